@@ -1,0 +1,13 @@
+# Pure computation: no files, no configuration, no threads (TBB and HDF5 stay out).
+add_library(graindrag_engine STATIC
+  bed.cpp
+  cell_list.cpp
+  forces_reference.cpp
+  integrator.cpp
+  neighbour_list.cpp
+  particles.cpp
+  shape.cpp
+  system.cpp
+)
+target_include_directories(graindrag_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(graindrag_engine PUBLIC Eigen3::Eigen)

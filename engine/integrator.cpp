@@ -1,0 +1,35 @@
+#include "integrator.hpp"
+
+namespace gd {
+
+void half_kick(Particles& p, double dt, double g) {
+  const double h = 0.5 * dt;
+  const std::size_t n = p.size();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict w = p.omega.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict tau = p.torque.data();
+  const double* __restrict im = p.inv_mass.data();
+  const double* __restrict iI = p.inv_inertia.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] += h * (fx[i] * im[i]);
+    vy[i] += h * (fy[i] * im[i] - g);
+    w[i] += h * (tau[i] * iI[i]);
+  }
+}
+
+void drift(Particles& p, double dt) {
+  const std::size_t n = p.size();
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+  }
+}
+
+}  // namespace gd

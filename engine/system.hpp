@@ -1,0 +1,81 @@
+#pragma once
+// The simulated scene and its time step, in explicit stages:
+//   half kick -> drift (grains and intruder) -> neighbour lists if stale -> forces -> half kick.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "forces.hpp"
+#include "integrator.hpp"
+#include "intruder.hpp"
+#include "neighbour_list.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+struct SystemParams {
+  ContactLaw law;
+  Container box;
+  double dt = 1.749e-5;      // s
+  double g = 9.81;           // m/s^2
+  double skin = 0.6e-3;      // m
+  double max_overlap = 0.3;  // blow-up: overlap / (sum of radii) beyond this stops the run
+};
+
+// A numerical blow-up: a position that is not finite, or an overlap beyond SystemParams::max_overlap.
+class BlowUp : public std::runtime_error {
+ public:
+  BlowUp(const std::string& what, std::uint64_t step, std::uint32_t grain)
+      : std::runtime_error(what), step(step), grain(grain) {}
+  std::uint64_t step;
+  std::uint32_t grain;  // Particles::id of a grain involved
+};
+
+// How a System starts: evaluate the forces of the given state, or trust the forces stored in the grains
+// (a checkpoint: their half-step velocities are gone, so the forces cannot be recomputed).
+enum class Start { Evaluate, Restore };
+
+class System {
+ public:
+  System(Particles grains, std::optional<Intruder> intruder, const SystemParams& params,
+         Start start = Start::Evaluate);
+
+  // Rebuilds the lists and evaluates the forces from the current state (positions and velocities).
+  void refresh();
+  // One time step. Throws BlowUp.
+  void step();
+  // The next step rebuilds the lists whatever they are (checkpoints rebuild, so a resumed run matches).
+  void request_rebuild() { rebuild_requested_ = true; }
+
+  Particles& grains() { return p_; }
+  const Particles& grains() const { return p_; }
+  Intruder* intruder() { return intruder_ ? &*intruder_ : nullptr; }
+  const Intruder* intruder() const { return intruder_ ? &*intruder_ : nullptr; }
+  const ForceResult& forces() const { return result_; }
+  const NeighbourList& neighbours() const { return nl_; }
+  const SystemParams& params() const { return params_; }
+
+  // Lists built so far; part of the state a checkpoint keeps.
+  std::size_t list_builds() const { return nl_.builds(); }
+
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  void set_clock(double time, std::uint64_t steps) { time_ = time, steps_ = steps; }
+
+ private:
+  void evaluate_forces();
+  void check_overlap() const;
+
+  Particles p_;
+  std::optional<Intruder> intruder_;
+  SystemParams params_;
+  ForceSetup setup_;
+  NeighbourList nl_;
+  ForceResult result_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  bool rebuild_requested_ = false;
+};
+
+}  // namespace gd

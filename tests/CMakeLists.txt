@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+function(graindrag_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE graindrag_engine GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+graindrag_test(test_collisions test_collisions.cpp)
+graindrag_test(test_conservation test_conservation.cpp)
+graindrag_test(test_sliding test_sliding.cpp)
+graindrag_test(test_rest test_rest.cpp)
+graindrag_test(test_shapes test_shapes.cpp)
+graindrag_test(test_neighbours test_neighbours.cpp)
+graindrag_test(test_column test_column.cpp)
+graindrag_test(test_intruder test_intruder.cpp)

@@ -1,0 +1,135 @@
+// The neighbour lists against an all-pairs O(N^2) search, on random dense configurations, before and after
+// motion; and the intruder's candidate list against every grain.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "rng.hpp"
+#include "support.hpp"
+
+namespace gd::test {
+namespace {
+
+// Random grains overlapping by at most 10 % of the sum of radii, none within 1.5 cm of (hole_x, hole_y).
+Particles dense(std::uint64_t seed, int n, double box, double hole_x = -1.0, double hole_y = -1.0) {
+  Rng rng(seed);
+  Particles p;
+  while (static_cast<int>(p.size()) < n) {
+    const bool large = rng.below(2);
+    const double d = large ? d2 : d1;
+    const double x = rng.uniform(0.0, box), y = rng.uniform(0.0, box);
+    bool ok = std::hypot(x - hole_x, y - hole_y) > 0.015;
+    for (std::size_t j = 0; j < p.size() && ok; ++j) ok = std::hypot(x - p.x[j], y - p.y[j]) > 0.9 * (0.5 * d + p.radius[j]);
+    if (ok) add_grain(p, x, y, d, large ? m2 : m1);
+  }
+  return p;
+}
+
+using Pairs = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+Pairs brute(const Particles& p, double extra) {
+  Pairs out;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j = 0; j < p.size(); ++j) {
+      if (i == j) continue;
+      const double c = p.radius[i] + p.radius[j] + extra;
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      if (dx * dx + dy * dy < c * c) out.insert({i, j});
+    }
+  return out;
+}
+
+Pairs listed(const NeighbourList& nl) {
+  Pairs out;
+  for (std::uint32_t i = 0; i + 1 < nl.offsets().size(); ++i)
+    for (auto e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) out.insert({i, nl.neighbours()[e]});
+  return out;
+}
+
+TEST(Neighbours, ExactlyThePairsWithinReachAndEveryContactAfterMotion) {
+  const double skin = 0.2 * d1;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    Particles p = dense(seed, 900, 0.12);
+    Intruder in;
+    in.x = in.y = 0.06;
+    NeighbourList nl(skin);
+    nl.build(p, &in);
+    const Pairs expect = brute(p, skin);
+    const Pairs got = listed(nl);
+    ASSERT_EQ(got, expect);
+    // No duplicates: the list is exactly as long as the set.
+    ASSERT_EQ(nl.neighbours().size(), expect.size());
+    ASSERT_GT(expect.size(), 1500u);
+
+    // Move every grain by less than half the skin in a random direction: still valid, still complete.
+    Rng rng(seed + 100);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = 0.499 * skin * std::sqrt(rng.uniform()), t = 2 * std::numbers::pi * rng.uniform();
+      p.x[i] += r * std::cos(t);
+      p.y[i] += r * std::sin(t);
+    }
+    ASSERT_FALSE(nl.stale(nl.motion(p, &in)));
+    const Pairs touching = brute(p, 0.0);
+    for (const auto& pr : touching) ASSERT_TRUE(got.count(pr)) << pr.first << " " << pr.second;
+
+    // One grain moves further: the list knows it is stale, and a rebuild is exact again.
+    p.x[7] += 1.01 * skin;
+    ASSERT_TRUE(nl.stale(nl.motion(p, &in)));
+    nl.build(p, &in);
+    ASSERT_EQ(listed(nl), brute(p, skin));
+  }
+}
+
+TEST(Neighbours, IntruderCandidatesHoldEveryGrainThatCanTouchIt) {
+  const double skin = 0.2 * d1;
+  Particles p = dense(9, 900, 0.12);
+  for (Shape shape : {Shape::Circle, Shape::HalfCircle, Shape::InvertedHalfCircle}) {
+    Intruder in;
+    in.shape = shape;
+    in.x = in.y = 0.06;
+    NeighbourList nl(skin);
+    nl.build(p, &in);
+    const auto& cand = nl.intruder_candidates();
+    ASSERT_TRUE(std::is_sorted(cand.begin(), cand.end()));
+    // The intruder moves by just under half the skin: every grain within reach of its outline is listed.
+    in.x += 0.49 * skin;
+    ASSERT_FALSE(nl.stale(nl.motion(p, &in)));
+    int near = 0;
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      const SurfacePoint sp = closest_point(shape, in.radius, p.x[i] - in.x, p.y[i] - in.y);
+      if (sp.s < p.radius[i] + 0.5 * skin) {
+        ++near;
+        ASSERT_TRUE(std::binary_search(cand.begin(), cand.end(), i)) << "grain " << i;
+      }
+    }
+    EXPECT_GT(near, 20);
+  }
+}
+
+// Dynamics with lists kept by the System: at every step, every touching pair found by brute force is in
+// the list the forces were computed from.
+TEST(Neighbours, NoContactIsMissedDuringDynamics) {
+  SystemParams params = quiet_params(1.749e-5);
+  params.g = 9.81;
+  params.box.width = 0.12;
+  Particles p = dense(4, 600, 0.12, 0.02, 0.05);
+  for (std::size_t i = 0; i < p.size(); ++i) p.vx[i] = (i % 3 == 0 ? 2.0 : -1.0), p.vy[i] = (i % 2 ? 1.5 : -1.5);
+  Intruder in;
+  in.x = 0.02;
+  in.y = 0.05;
+  in.vx = 3.0;
+  System sys(std::move(p), in, params);
+  for (int s = 0; s < 600; ++s) {
+    sys.step();
+    if (s % 10) continue;
+    const Pairs got = listed(sys.neighbours());
+    for (const auto& pr : brute(sys.grains(), 0.0)) ASSERT_TRUE(got.count(pr)) << "step " << s;
+  }
+  EXPECT_GT(sys.neighbours().builds(), 5u);
+}
+
+}  // namespace
+}  // namespace gd::test

@@ -1,0 +1,118 @@
+// A grain launched along the floor without spin: Coulomb friction decelerates it at mu g until its contact
+// point stops slipping, after which it rolls at v0 / (1 + k), k = I / (m a^2) (rigid-body theory).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support.hpp"
+
+namespace gd::test {
+namespace {
+
+struct Slide {
+  double decel = 0.0;        // measured during the sliding phase
+  double t_roll = 0.0;       // when the slip first fell below 1 % of v0
+  double v_roll = 0.0;       // speed when rolling
+  double worst_roll_slip = 0.0;  // |v + omega a| while rolling
+  double v_end = 0.0;
+};
+
+Slide slide(FrictionModel model, double v0) {
+  SystemParams params = quiet_params(1.749e-5);
+  params.g = 9.81;
+  params.law.friction = model;
+  Particles p;
+  const double a = 0.5 * d1;
+  // Resting on the floor at the static overlap, so that F_N = m g from the start.
+  const double static_overlap = std::pow(m1 * params.g / params.law.kappa, 2.0 / 3.0);
+  add_grain(p, 0.1, a - static_overlap, d1, m1);
+  p.vx[0] = v0;
+  System sys(std::move(p), std::nullopt, params);
+  Slide out;
+  const Particles& g = sys.grains();
+  bool rolling = false;
+  double v_prev = v0, t_prev = 0.0;
+  double sliding_v_mid = 0, sliding_t_mid = 0;
+  for (long s = 0; s < 23000; ++s) {  // 0.4 s: rolling starts at 0.15 s, the wall is 0.8 m away
+    sys.step();
+    const double slip = g.vx[0] + g.omega[0] * a;
+    if (!rolling && s == 200) sliding_v_mid = g.vx[0], sliding_t_mid = sys.time();
+    if (!rolling && std::fabs(slip) < 0.01 * v0) {
+      rolling = true;
+      out.t_roll = sys.time();
+      out.v_roll = g.vx[0];
+      out.decel = (sliding_v_mid - v_prev) / (t_prev - sliding_t_mid);
+    }
+    if (rolling && sys.time() > out.t_roll + 0.01) out.worst_roll_slip = std::max(out.worst_roll_slip, std::fabs(slip));
+    v_prev = g.vx[0];
+    t_prev = sys.time();
+  }
+  out.v_end = g.vx[0];
+  return out;
+}
+
+class Sliding : public ::testing::TestWithParam<FrictionModel> {};
+
+TEST_P(Sliding, DeceleratesAtMuGThenRollsWithoutSlipping) {
+  const double v0 = 0.5, mu = 0.10, g = 9.81, k = 0.4;  // sphere inertia: I = 2/5 m a^2
+  const Slide s = slide(GetParam(), v0);
+  EXPECT_NEAR(s.decel / (mu * g), 1.0, 0.01);
+  // The slip falls as v0 - mu g (1 + k)/k t; the 1 % threshold is reached at 0.99 of the rolling time.
+  EXPECT_NEAR(s.t_roll / (0.99 * v0 * k / (mu * g * (1 + k))), 1.0, 0.01);
+  EXPECT_NEAR(s.v_end / (v0 / (1 + k)), 1.0, 0.002);
+  EXPECT_LT(s.worst_roll_slip, 1e-4 * v0);
+  EXPECT_NEAR(s.v_end, s.v_roll, 0.01 * v0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, Sliding, ::testing::Values(FrictionModel::SlipCap, FrictionModel::Viscous),
+                         [](const auto& info) {
+                           return info.param == FrictionModel::SlipCap ? std::string("slip_cap") : "viscous";
+                         });
+
+}  // namespace
+}  // namespace gd::test
+
+namespace gd::test {
+namespace {
+
+// The paper's law taken literally (sign of the slip) cannot hold a zero slip: once rolling, the friction
+// force flips direction every step (the slip of the half step flips with it, by about mu g dt (1 + k)/k).
+// This is what the regularised models exist to remove; with them the force settles to zero.
+double rolling_friction_flips(FrictionModel model, double* worst_force) {
+  SystemParams params = quiet_params(1.749e-5);
+  params.g = 9.81;
+  params.law.friction = model;
+  Particles p;
+  const double a = 0.5 * d1;
+  add_grain(p, 0.1, a - std::pow(m1 * params.g / params.law.kappa, 2.0 / 3.0), d1, m1);
+  p.vx[0] = 0.5;
+  System sys(std::move(p), std::nullopt, params);
+  int flips = 0, steps = 0;
+  double prev = 0.0;
+  *worst_force = 0.0;
+  for (long s = 0; s < 23000; ++s) {
+    sys.step();
+    const double f = sys.forces().floor.x;
+    if (sys.time() > 0.2) {
+      ++steps;
+      flips += f * prev < 0.0;
+      *worst_force = std::max(*worst_force, std::fabs(f));
+    }
+    prev = f;
+  }
+  return static_cast<double>(flips) / steps;
+}
+
+TEST(Sliding, LiteralSignLawChattersWhenRollingRegularisedLawsDoNot) {
+  const double coulomb = 0.1 * m1 * 9.81;
+  double worst = 0.0;
+  EXPECT_GT(rolling_friction_flips(FrictionModel::Sign, &worst), 0.9);
+  EXPECT_NEAR(worst, coulomb, 0.01 * coulomb);
+  for (auto model : {FrictionModel::SlipCap, FrictionModel::Viscous}) {
+    EXPECT_LT(rolling_friction_flips(model, &worst), 0.01);
+    EXPECT_LT(worst, 1e-6 * coulomb);
+  }
+}
+
+}  // namespace
+}  // namespace gd::test
