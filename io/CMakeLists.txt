@@ -1,0 +1,1 @@
+# io: see the folder's files

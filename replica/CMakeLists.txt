@@ -1,0 +1,1 @@
+# replica: see the folder's files
