@@ -1,9 +1,13 @@
 include(GoogleTest)
 
+# graindrag_test(name source... [LINK library...]): a GoogleTest executable, its tests registered with ctest.
 function(graindrag_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE graindrag_engine GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  cmake_parse_arguments(T "" "" "LINK" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE graindrag_engine ${T_LINK} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GRAINDRAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             GRAINDRAG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
 graindrag_test(test_collisions test_collisions.cpp)
