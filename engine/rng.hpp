@@ -33,7 +33,8 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Uniform integer in [0, n), n > 0 (Lemire's method without the rejection step's bias for small n).
   std::uint64_t below(std::uint64_t n) {
-    const unsigned __int128 m = static_cast<unsigned __int128>(next()) * n;
+    __extension__ using u128 = unsigned __int128;  // a GCC/Clang extension; -Wpedantic would flag it
+    const u128 m = static_cast<u128>(next()) * n;
     return static_cast<std::uint64_t>(m >> 64);
   }
   const std::array<std::uint64_t, 4>& state() const { return s_; }
