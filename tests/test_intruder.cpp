@@ -77,9 +77,11 @@ TEST(Intruder, LoadIsTheReactionAndContactsAreClassified) {
       const double gx = p.x[c.slot] - in.x, gy = p.y[c.slot] - in.y;
       EXPECT_DOUBLE_EQ(c.phi, std::atan2(gy, gx));
       EXPECT_EQ(c.top, gy > 0);
-      if (c.feature == Feature::Flat) EXPECT_EQ(c.py, 0.0);
-      // Contacts on the flat side push the intruder into the body (up for the half-circle).
-      if (c.feature == Feature::Flat) EXPECT_GT(shape == Shape::HalfCircle ? c.fy : -c.fy, 0.0);
+      if (c.feature == Feature::Flat) {
+        EXPECT_EQ(c.py, 0.0);
+        // Contacts on the flat side push the intruder into the body (up for the half-circle).
+        EXPECT_GT(shape == Shape::HalfCircle ? c.fy : -c.fy, 0.0);
+      }
     }
     EXPECT_NEAR(f.intruder.torque, moment, 1e-15);
   }
