@@ -1,0 +1,56 @@
+// graindrag: command line. Each subcommand parses its arguments here and hands over to its module.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "config/schema_doc.hpp"
+#include "exit_codes.hpp"
+#include "replica_commands.hpp"
+#include "schema.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gd::app;
+  CLI::App app{"graindrag: drag and lift on an intruder moving through a settled granular bed (2D DEM)"};
+  app.require_subcommand(1);
+
+  ReplicaArgs ra;
+  auto add_config = [&](CLI::App* sub) {
+    sub->add_option("config", ra.config, "replica config (TOML)")->required()->check(CLI::ExistingFile);
+    sub->add_option("--set", ra.sets, "override a key: --set drag.speed=2.06 (repeatable)");
+  };
+
+  CLI::App* settle = app.add_subcommand("settle", "generate and settle a bed, write it for later runs");
+  add_config(settle);
+  settle->add_option("--out", ra.out, "settled bed (HDF5)")->required();
+
+  CLI::App* run = app.add_subcommand("run", "one replica: settle (or reuse a bed), drag, measure");
+  add_config(run);
+  run->add_option("--out", ra.out, "result (HDF5; snapshots add an .xdmf beside it)")->required();
+  run->add_option("--bed", ra.bed, "start from this settled bed instead of settling");
+  run->add_option("--checkpoint", ra.checkpoint, "write checkpoints here; resume from it if it exists");
+  run->add_option("--threads", ra.threads, "threads for this replica")->check(CLI::PositiveNumber);
+
+  CLI::App* show = app.add_subcommand("config", "print the resolved config (every key) as TOML");
+  add_config(show);
+
+  CLI::App* keys = app.add_subcommand("keys", "print every config key: type, default, units, allowed values");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "graindrag: %s (see graindrag --help)\n", e.what());
+    return kBadInput;
+  }
+
+  if (settle->parsed()) return settle_command(ra);
+  if (run->parsed()) return run_command(ra);
+  if (show->parsed()) return print_config_command(ra);
+  if (keys->parsed()) {
+    std::fputs(gd::cfg::schema_markdown(gd::replica_schema()).c_str(), stdout);
+    return kOk;
+  }
+  return kBadInput;
+}

@@ -1,0 +1,157 @@
+#include "replica_commands.hpp"
+
+#include <cstdio>
+#include <fmt/format.h>
+
+#include "bed_file.hpp"
+#include "checkpoint_file.hpp"
+#include "config/error.hpp"
+#include "config/load.hpp"
+#include "exit_codes.hpp"
+#include "h5.hpp"
+#include "progress.hpp"
+#include "replica_file.hpp"
+#include "schema.hpp"
+
+namespace gd::app {
+
+namespace {
+
+struct Loaded {
+  cfg::Config config;
+  ReplicaSpec spec;
+};
+
+Loaded load(const ReplicaArgs& a) {
+  cfg::Config c = cfg::load(replica_schema(), a.config, a.sets);
+  ReplicaSpec s = to_spec(c, a.config.filename().string());
+  return {std::move(c), std::move(s)};
+}
+
+void check_out(const std::filesystem::path& out, const char* option) {
+  const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : ".";
+  if (!std::filesystem::is_directory(dir))
+    throw cfg::Error(option, "", fmt::format("{}: directory {} does not exist", out.string(), dir.string()));
+}
+
+void print_settle(const SettleReport& s) {
+  std::printf("settled in %.3f s (%llu steps, %.1f s wall): KE %.3g J per grain, median speed %.3g m/s, max %.3g m/s, "
+              "surface at %.4f m\n",
+              s.time, static_cast<unsigned long long>(s.steps), s.wall_seconds, s.ke_per_grain, s.median_speed,
+              s.max_speed, s.surface_height);
+}
+
+double entry(const std::vector<SummaryEntry>& es, const std::string& name) {
+  for (const SummaryEntry& e : es)
+    if (e.name == name) return e.value;
+  return 0.0;
+}
+
+void print_summary(const Replica& r) {
+  const auto s = r.summary();
+  std::printf("drag R = %.6g +- %.2g N, lift L = %.6g +- %.2g N (top %.6g, bottom %.6g, flat %.6g N), contacts %.3g\n",
+              entry(s, "drag_mean"), entry(s, "drag_sem"), entry(s, "lift_mean"), entry(s, "lift_sem"),
+              entry(s, "lift_top_mean"), entry(s, "lift_bottom_mean"), entry(s, "lift_flat_mean"),
+              entry(s, "contacts_mean"));
+  std::printf("depth %.4f m below the surface at %.4f m; speed %.4g m/s (Fr = %.3g)\n", entry(s, "depth"),
+              entry(s, "surface_height"), entry(s, "speed"), entry(s, "froude"));
+  const double wall = entry(s, "wall_seconds"), ps = entry(s, "particle_steps");
+  // One greppable performance line (miniMD style).
+  std::printf("PERF phase=drag grains=%.0f steps=%.0f particle_steps=%.6g wall_s=%.3f Mps_per_s=%.2f\n",
+              entry(s, "grains"), entry(s, "steps"), ps, wall, wall > 0 ? ps / wall * 1e-6 : 0.0);
+}
+
+// Runs a replica to its end (or, with stop_at_settled, to the end of settling), writing checkpoints.
+template <class OnSettled>
+void drive(Replica& r, const ReplicaArgs& a, const cfg::Config& c, OnSettled on_settled) {
+  ProgressPrinter progress(a.config.filename().string());
+  for (;;) {
+    const Replica::Stop stop = r.advance(std::ref(progress));
+    if (stop == Replica::Stop::Checkpoint) {
+      if (a.checkpoint) store::write_checkpoint(*a.checkpoint, r.state(), c);
+    } else if (stop == Replica::Stop::Settled) {
+      progress.finish();
+      print_settle(r.settle_report());
+      if (on_settled(r)) return;
+    } else {
+      progress.finish();
+      return;
+    }
+  }
+}
+
+template <class F>
+int guarded(F&& body) {
+  try {
+    return body();
+  } catch (const cfg::Error& e) {
+    std::fprintf(stderr, "graindrag: %s\n", e.what());
+    return kBadInput;
+  } catch (const store::BedMismatch& e) {
+    std::fprintf(stderr, "graindrag: %s\n", e.what());
+    return kBadInput;
+  } catch (const BlowUp& e) {
+    std::fprintf(stderr, "\ngraindrag: %s\n", e.what());
+    return kBlowUp;
+  } catch (const SettleTimeout& e) {
+    std::fprintf(stderr, "\ngraindrag: %s\n", e.what());
+    return kNoRest;
+  } catch (const h5::Error& e) {
+    std::fprintf(stderr, "graindrag: %s\n", e.what());
+    return kFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "graindrag: %s\n", e.what());
+    return kFailed;
+  }
+}
+
+}  // namespace
+
+int settle_command(const ReplicaArgs& a) {
+  return guarded([&] {
+    const Loaded l = load(a);
+    check_out(a.out, "--out");
+    Replica r = Replica::fresh(l.spec);
+    drive(r, a, l.config, [&](const Replica& settled) {
+      store::write_bed(a.out, settled.bed(), l.config);
+      std::printf("bed written to %s\n", a.out.string().c_str());
+      return true;
+    });
+    return kOk;
+  });
+}
+
+int run_command(const ReplicaArgs& a) {
+  return guarded([&] {
+    const Loaded l = load(a);
+    check_out(a.out, "--out");
+    if (a.checkpoint) check_out(*a.checkpoint, "--checkpoint");
+    std::optional<Replica> r;
+    if (a.checkpoint && std::filesystem::exists(*a.checkpoint)) {
+      r.emplace(Replica::resume(l.spec, store::read_checkpoint(*a.checkpoint, l.config)));
+      std::fprintf(stderr, "resuming from %s\n", a.checkpoint->string().c_str());
+    } else if (a.bed) {
+      if (!std::filesystem::exists(*a.bed))
+        throw cfg::Error("--bed", "", fmt::format("{}: no such file", a.bed->string()));
+      r.emplace(Replica::from_bed(l.spec, store::read_bed(*a.bed, l.config)));
+    } else {
+      r.emplace(Replica::fresh(l.spec));
+    }
+    drive(*r, a, l.config, [](const Replica&) { return false; });
+    store::write_replica(a.out, *r, l.config);
+    if (a.checkpoint) std::filesystem::remove(*a.checkpoint);
+    print_summary(*r);
+    std::printf("result written to %s\n", a.out.string().c_str());
+    return kOk;
+  });
+}
+
+int print_config_command(const ReplicaArgs& a) {
+  return guarded([&] {
+    const Loaded l = load(a);
+    std::fputs(l.config.to_toml().c_str(), stdout);
+    return kOk;
+  });
+}
+
+}  // namespace gd::app

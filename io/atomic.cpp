@@ -1,0 +1,67 @@
+#include "atomic.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+namespace gd::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& what, const fs::path& path, int error = errno) {
+  throw std::system_error(error, std::generic_category(), what + " " + path.string());
+}
+
+void sync(const fs::path& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) fail("write_atomically: cannot open for fsync", path);
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    fail("write_atomically: fsync failed for", path, error);
+  }
+  ::close(fd);
+}
+
+fs::path temporary_beside(const fs::path& target) {
+  static std::atomic<unsigned long> counter{0};
+  return target.parent_path() / fmt::format(".{}.tmp.{}.{}", target.filename().string(), ::getpid(), counter++);
+}
+
+}  // namespace
+
+void write_atomically(const fs::path& target, const std::function<void(const fs::path& tmp)>& write) {
+  if (target.filename().empty()) fail("write_atomically: not a file name:", target, EINVAL);
+  const fs::path tmp = temporary_beside(target);
+  try {
+    write(tmp);
+    sync(tmp, O_RDONLY);
+    if (::rename(tmp.c_str(), target.c_str()) != 0)
+      fail("write_atomically: cannot rename " + tmp.string() + " to", target);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw;
+  }
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  sync(dir, O_RDONLY | O_DIRECTORY);
+}
+
+void write_text_atomically(const fs::path& target, std::string_view text) {
+  write_atomically(target, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) fail("write_text_atomically: cannot write", tmp);
+  });
+}
+
+}  // namespace gd::io

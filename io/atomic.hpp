@@ -1,0 +1,18 @@
+#pragma once
+// Files appear whole or not at all: a reader, or a run that was killed, never leaves or sees half a file.
+#include <filesystem>
+#include <functional>
+#include <string_view>
+
+namespace gd::io {
+
+// `write` fills a temporary file beside `target` (".<name>.tmp.<pid>.<n>") and must have closed it on return;
+// it is then synced to disk and renamed over `target`, and the directory is synced so the rename persists.
+// If `write` throws, the temporary file is removed, `target` is untouched and the exception propagates.
+// A process killed mid-write leaves only its temporary file behind.
+void write_atomically(const std::filesystem::path& target,
+                      const std::function<void(const std::filesystem::path& tmp)>& write);
+
+void write_text_atomically(const std::filesystem::path& target, std::string_view text);
+
+}  // namespace gd::io

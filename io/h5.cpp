@@ -1,0 +1,251 @@
+// Files, groups and datasets.
+#include <fmt/format.h>
+
+#include <cstring>
+#include <functional>
+#include <numeric>
+
+#include "h5_detail.hpp"
+
+namespace gd::h5 {
+
+using namespace detail;
+
+namespace {
+
+std::string str(std::string_view s) { return std::string(s); }
+
+std::vector<std::string> components(std::string_view path) {
+  std::vector<std::string> out;
+  for (std::size_t begin = 0; begin < path.size();) {
+    const std::size_t end = std::min(path.find('/', begin), path.size());
+    if (end > begin) out.emplace_back(path.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return out;
+}
+
+// Time stamps would make two otherwise identical files differ.
+Handle creation_plist(Id cls, Id loc, std::string_view name) {
+  Handle p = own(H5Pcreate(cls), loc, name, "cannot create a property list");
+  check(H5Pset_obj_track_times(p.get(), false), loc, name, "cannot turn off time tracking");
+  return p;
+}
+
+Handle access_plist(const std::string& path) {
+  Handle p(H5Pcreate(H5P_FILE_ACCESS));
+  // A pinned format version keeps the bytes stable across library upgrades; 1.8's is read everywhere.
+  if (p.get() < 0 || H5Pset_libver_bounds(p.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) < 0 ||
+      H5Pset_fclose_degree(p.get(), H5F_CLOSE_STRONG) < 0)
+    fail(path, "/", "cannot set up file access" + hdf5_says());
+  return p;
+}
+
+}  // namespace
+
+// ---- File
+
+File File::create(const std::string& path) {
+  quiet_this_thread();
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));  // a group creation list too: it governs the root group
+  if (fcpl.get() < 0 || H5Pset_obj_track_times(fcpl.get(), false) < 0)
+    fail(path, "/", "cannot set up file creation" + hdf5_says());
+  const Handle fapl = access_plist(path);  // named: closing a temporary would clear HDF5's error report
+  const Id id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
+  if (id < 0) fail(path, "/", "cannot create the file" + hdf5_says());
+  return File(Handle(id), path);
+}
+
+File File::open(const std::string& path) {
+  quiet_this_thread();
+  const Handle fapl = access_plist(path);
+  const Id id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
+  if (id < 0) fail(path, "/", "cannot open the file for reading" + hdf5_says());
+  return File(Handle(id), path);
+}
+
+Group File::root() const {
+  quiet_this_thread();
+  const Id id = H5Gopen2(h_.get(), "/", H5P_DEFAULT);
+  if (id < 0) fail(path_, "/", "cannot open the root group (is the file closed?)" + hdf5_says());
+  return Group(Handle(id));
+}
+
+void File::flush() const {
+  quiet_this_thread();
+  if (H5Fflush(h_.get(), H5F_SCOPE_GLOBAL) < 0) fail(path_, "/", "cannot flush" + hdf5_says());
+}
+
+void File::close() {
+  quiet_this_thread();
+  const Id id = h_.release();
+  if (id < 0 || H5Iis_valid(id) <= 0) return;
+  if (H5Fclose(id) < 0) fail(path_, "/", "cannot close the file" + hdf5_says());
+}
+
+// ---- Group structure
+
+Id Group::id() const {
+  quiet_this_thread();
+  return h_.get();
+}
+
+std::string Group::path() const { return name_of(id()); }
+
+Group Group::group(std::string_view path) const {
+  Group g = path.starts_with('/') ? open_group("/") : *this;
+  for (const std::string& name : components(path)) {
+    const Id loc = g.id();
+    const bool present = check(H5Lexists(loc, name.c_str(), H5P_DEFAULT), loc, name, "cannot look up") > 0;
+    // Created one level at a time: intermediate groups made by HDF5 itself would carry time stamps.
+    g = Group(present ? own(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), loc, name, "cannot open the group")
+                      : own(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT,
+                                       creation_plist(H5P_GROUP_CREATE, loc, name).get(), H5P_DEFAULT),
+                            loc, name, "cannot create the group"));
+  }
+  return g;
+}
+
+Group Group::open_group(std::string_view path) const {
+  return Group(own(H5Gopen2(id(), str(path).c_str(), H5P_DEFAULT), id(), path, "cannot open the group"));
+}
+
+bool Group::exists(std::string_view path) const {
+  const std::vector<std::string> parts = components(path);
+  std::string prefix = path.starts_with('/') ? "/" : "";
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    prefix += (i > 0 ? "/" : "") + parts[i];
+    // H5Lexists wants every parent to be a group, so descend one level at a time.
+    if (H5Lexists(id(), prefix.c_str(), H5P_DEFAULT) <= 0 || H5Oexists_by_name(id(), prefix.c_str(), H5P_DEFAULT) <= 0)
+      return false;
+    if (i + 1 < parts.size() && kind(prefix) != Kind::group) return false;
+  }
+  return true;
+}
+
+Kind Group::kind(std::string_view path) const {
+  Handle object = own(H5Oopen(id(), str(path).c_str(), H5P_DEFAULT), id(), path, "cannot open the object");
+  switch (H5Iget_type(object.get())) {
+    case H5I_GROUP: return Kind::group;
+    case H5I_DATASET: return Kind::dataset;
+    default: return Kind::other;
+  }
+}
+
+std::vector<std::string> Group::children() const {
+  std::vector<std::string> names;
+  const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  };
+  check(H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), id(), "", "cannot list the members");
+  return names;
+}
+
+// ---- Datasets
+
+namespace {
+
+template <Element T>
+void write_numeric(const Group& g, std::string_view name, std::span<const T> values, const Dims& dims,
+                   std::string_view units) {
+  const Id loc = g.id();
+  const std::size_t n = std::accumulate(dims.begin(), dims.end(), std::size_t{1}, std::multiplies<>());
+  if (n != values.size())
+    fail_at(loc, name, fmt::format("{} values do not fill dims [{}]", values.size(), fmt::join(dims, ", ")));
+  const std::string key(name);
+  Handle ds = own(H5Dcreate2(loc, key.c_str(), file_type<T>(), dataspace(dims, loc, name).get(), H5P_DEFAULT,
+                             creation_plist(H5P_DATASET_CREATE, loc, name).get(), H5P_DEFAULT),
+                  loc, name, "cannot create the dataset");
+  if (n > 0)
+    check(H5Dwrite(ds.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), loc, name,
+          "cannot write the dataset");
+  write_string_attr(ds.get(), "units", units);
+}
+
+Handle open_dataset(Id loc, std::string_view name) {
+  return own(H5Dopen2(loc, str(name).c_str(), H5P_DEFAULT), loc, name, "cannot open the dataset");
+}
+
+}  // namespace
+
+void Group::write(std::string_view name, std::span<const double> v, const Dims& dims, std::string_view units) const {
+  write_numeric(*this, name, v, dims, units);
+}
+void Group::write(std::string_view name, std::span<const float> v, const Dims& dims, std::string_view units) const {
+  write_numeric(*this, name, v, dims, units);
+}
+void Group::write(std::string_view name, std::span<const std::int64_t> v, const Dims& dims,
+                  std::string_view units) const {
+  write_numeric(*this, name, v, dims, units);
+}
+void Group::write(std::string_view name, std::span<const std::uint64_t> v, const Dims& dims,
+                  std::string_view units) const {
+  write_numeric(*this, name, v, dims, units);
+}
+void Group::write(std::string_view name, std::span<const std::uint32_t> v, const Dims& dims,
+                  std::string_view units) const {
+  write_numeric(*this, name, v, dims, units);
+}
+void Group::write(std::string_view name, std::span<const std::uint8_t> v, const Dims& dims,
+                  std::string_view units) const {
+  write_numeric(*this, name, v, dims, units);
+}
+
+void Group::write_string(std::string_view name, std::string_view text, std::string_view units) const {
+  const Id loc = id();
+  Handle type = string_type(text.size() + 1, loc, name);
+  Handle ds = own(H5Dcreate2(loc, str(name).c_str(), type.get(), dataspace({}, loc, name).get(), H5P_DEFAULT,
+                             creation_plist(H5P_DATASET_CREATE, loc, name).get(), H5P_DEFAULT),
+                  loc, name, "cannot create the dataset");
+  check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, str(text).c_str()), loc, name,
+        "cannot write the dataset");
+  write_string_attr(ds.get(), "units", units);
+}
+
+template <Element T>
+std::vector<T> Group::read(std::string_view name, Dims* dims) const {
+  const Id loc = id();
+  Handle ds = open_dataset(loc, name);
+  Handle type = own(H5Dget_type(ds.get()), loc, name, "cannot get the type");
+  if (H5Tequal(type.get(), file_type<T>()) <= 0)
+    fail_at(loc, name, fmt::format("holds {}, read as {}", describe_type(type.get()), describe_type(file_type<T>())));
+  Handle space = own(H5Dget_space(ds.get()), loc, name, "cannot get the dataspace");
+  const hssize_t n = check(H5Sget_simple_extent_npoints(space.get()), loc, name, "cannot count the elements");
+  std::vector<T> out(static_cast<std::size_t>(n));
+  if (n > 0)
+    check(H5Dread(ds.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), loc, name,
+          "cannot read the dataset");
+  if (dims) *dims = extent(space.get());
+  return out;
+}
+template std::vector<double> Group::read(std::string_view, Dims*) const;
+template std::vector<float> Group::read(std::string_view, Dims*) const;
+template std::vector<std::int64_t> Group::read(std::string_view, Dims*) const;
+template std::vector<std::uint64_t> Group::read(std::string_view, Dims*) const;
+template std::vector<std::uint32_t> Group::read(std::string_view, Dims*) const;
+template std::vector<std::uint8_t> Group::read(std::string_view, Dims*) const;
+
+std::string Group::read_string(std::string_view name) const {
+  const Id loc = id();
+  Handle ds = open_dataset(loc, name);
+  Handle type = own(H5Dget_type(ds.get()), loc, name, "cannot get the type");
+  Handle space = own(H5Dget_space(ds.get()), loc, name, "cannot get the dataspace");
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0 ||
+      H5Sget_simple_extent_type(space.get()) != H5S_SCALAR)
+    fail_at(loc, name, fmt::format("holds {}, read as one fixed-length string", describe_type(type.get())));
+  std::string text(H5Tget_size(type.get()), '\0');
+  check(H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), loc, name,
+        "cannot read the dataset");
+  text.resize(strnlen(text.data(), text.size()));
+  return text;
+}
+
+std::string Group::units(std::string_view dataset) const {
+  Handle ds = open_dataset(id(), dataset);
+  const std::vector<std::string> u = read_string_attr(ds.get(), "units");
+  if (u.size() != 1) fail_at(id(), dataset, "attribute 'units' is not a single string");
+  return u.front();
+}
+
+}  // namespace gd::h5

@@ -1,0 +1,55 @@
+#include "provenance.hpp"
+
+#include <sys/utsname.h>
+
+#include <ctime>
+#include <fstream>
+
+namespace gd::io {
+
+namespace {
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(':');
+    if (line.starts_with("model name") && colon != std::string::npos) {
+      const auto begin = line.find_first_not_of(" \t", colon + 1);
+      return begin == std::string::npos ? "unknown" : line.substr(begin);
+    }
+  }
+  return "unknown";
+}
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[sizeof "2024-05-01T12:00:00Z"];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string host() {
+  utsname u{};
+  return uname(&u) == 0 ? u.nodename : "unknown";
+}
+
+}  // namespace
+
+std::string_view project_version() { return GRAINDRAG_VERSION; }
+
+Provenance current_provenance() { return {GRAINDRAG_VERSION, GRAINDRAG_COMMIT, cpu_model(), now_utc(), host()}; }
+
+void write_provenance(h5::Group root, const Provenance& p, std::string_view resolved_config_toml, std::uint64_t seed) {
+  const h5::Group g = root.group("/provenance");
+  g.set_attr("version", p.version);
+  g.set_attr("commit", p.commit);
+  g.set_attr("cpu_model", p.cpu_model);
+  g.set_attr("date_utc", p.date_utc);
+  g.set_attr("host", p.host);
+  g.set_attr("seed", seed);
+  root.write_string("/config", resolved_config_toml, "1");
+}
+
+}  // namespace gd::io

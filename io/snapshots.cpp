@@ -1,0 +1,141 @@
+#include "snapshots.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "provenance.hpp"
+
+namespace gd::io {
+
+namespace {
+
+void check_frames(const std::vector<Snapshot>& frames, std::size_t grains, std::string_view who) {
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const Snapshot& s = frames[f];
+    for (const std::vector<double>* v : {&s.x, &s.y, &s.vx, &s.vy, &s.radius})
+      if (v->size() != grains)
+        throw std::invalid_argument(
+            fmt::format("{}: frame {} has an array of {} values for {} grains", who, f, v->size(), grains));
+  }
+}
+
+// An H5MD time-dependent element: the samples, and the step and time at which each was taken.
+void write_element(const h5::Group& particles, std::string_view name, const std::vector<double>& value,
+                   const h5::Dims& dims, std::string_view units, const std::vector<std::int64_t>& steps,
+                   const std::vector<double>& times) {
+  const h5::Group g = particles.group(name);
+  g.write("value", value, dims, units);
+  g.write("step", steps, {steps.size()}, "1");
+  g.write("time", times, {times.size()}, "s");
+}
+
+}  // namespace
+
+void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, double box_width, double box_height) {
+  if (frames.empty()) return;
+  const std::size_t n = frames.front().x.size(), nf = frames.size();
+  check_frames(frames, n, "write_h5md_snapshots");
+
+  const h5::Group h5md = root.group("h5md");
+  const std::vector<std::int64_t> version{1, 1};
+  h5md.set_attr("version", version);
+  h5md.group("author").set_attr("name", "graindrag");
+  const h5::Group creator = h5md.group("creator");
+  creator.set_attr("name", "graindrag");
+  creator.set_attr("version", project_version());
+
+  const h5::Group all = root.group("particles/all");
+  const h5::Group box = all.group("box");
+  box.set_attr("dimension", std::int64_t{2});
+  const std::vector<std::string> walls{"none", "none"};  // not periodic
+  box.set_attr("boundary", walls);
+  const std::vector<double> edges{box_width, box_height};
+  box.write("edges", edges, {2}, "m");
+
+  std::vector<std::int64_t> steps;
+  std::vector<double> times, position, velocity, radius;
+  for (const Snapshot& s : frames) {
+    steps.push_back(s.step);
+    times.push_back(s.time);
+    for (std::size_t i = 0; i < n; ++i) {
+      position.insert(position.end(), {s.x[i], s.y[i]});
+      velocity.insert(velocity.end(), {s.vx[i], s.vy[i]});
+    }
+    radius.insert(radius.end(), s.radius.begin(), s.radius.end());
+  }
+  write_element(all, "position", position, {nf, n, 2}, "m", steps, times);
+  write_element(all, "velocity", velocity, {nf, n, 2}, "m/s", steps, times);
+  write_element(all, "radius", radius, {nf, n}, "m", steps, times);
+}
+
+namespace {
+
+std::string xml_escaped(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// A block of a float64 dataset: `count` values from `start`, with unit stride.
+std::string hyperslab(std::string_view file, std::string_view dataset, const h5::Dims& dims, const h5::Dims& start,
+                      const h5::Dims& count) {
+  const h5::Dims stride(dims.size(), 1);
+  return fmt::format(
+      "          <DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"{3}\">\n"
+      "            <DataItem Dimensions=\"3 {0}\" Format=\"XML\">{1} {2} {3}</DataItem>\n"
+      "            <DataItem Dimensions=\"{4}\" NumberType=\"Float\" Precision=\"8\" "
+      "Format=\"HDF\">{5}:{6}</DataItem>\n"
+      "          </DataItem>\n",
+      dims.size(), fmt::join(start, " "), fmt::join(stride, " "), fmt::join(count, " "), fmt::join(dims, " "), file,
+      dataset);
+}
+
+}  // namespace
+
+std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames) {
+  if (frames.empty()) return "";
+  check_frames(frames, grains, "xdmf_for_h5md");
+  const std::string file = xml_escaped(h5_file_name);
+  const std::size_t nf = frames.size();
+  const h5::Dims vectors{nf, grains, 2}, scalars{nf, grains};
+  const auto attribute = [&](std::string_view name, std::string_view dataset, const h5::Dims& dims,
+                             const h5::Dims& start, const h5::Dims& count) {
+    return fmt::format(
+        "        <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n{}"
+        "        </Attribute>\n",
+        name, hyperslab(file, dataset, dims, start, count));
+  };
+  std::string out =
+      "<?xml version=\"1.0\" ?>\n"
+      "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+      "<Xdmf Version=\"2.0\">\n"
+      "  <Domain>\n"
+      "    <Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t f = 0; f < nf; ++f) {
+    out += fmt::format(
+        "      <Grid Name=\"step {}\" GridType=\"Uniform\">\n"
+        "        <Time Value=\"{}\"/>\n"
+        "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n"
+        "        <Geometry GeometryType=\"XY\">\n{}"
+        "        </Geometry>\n",
+        frames[f].step, frames[f].time, grains,
+        hyperslab(file, "/particles/all/position/value", vectors, {f, 0, 0}, {1, grains, 2}));
+    out += attribute("radius", "/particles/all/radius/value", scalars, {f, 0}, {1, grains});
+    out += attribute("vx", "/particles/all/velocity/value", vectors, {f, 0, 0}, {1, grains, 1});
+    out += attribute("vy", "/particles/all/velocity/value", vectors, {f, 0, 1}, {1, grains, 1});
+    out += "      </Grid>\n";
+  }
+  out += "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  return out;
+}
+
+}  // namespace gd::io

@@ -1,0 +1,31 @@
+#pragma once
+// Grain snapshots as H5MD 1.1 particle data, and an XDMF sidecar through which ParaView reads them.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "h5.hpp"
+
+namespace gd::io {
+
+// One frame; every frame lists the same grains in the same order (by identity). SI units.
+struct Snapshot {
+  double time;
+  std::int64_t step;
+  std::vector<double> x, y, vx, vy, radius;
+};
+
+// Writes /h5md (version, author, creator) and /particles/all: box (dimension 2, walls, edges [width, height])
+// and the time-dependent elements position and velocity (value [frames, grains, 2]) and radius
+// (value [frames, grains]), each with its step and time. Writes nothing for no frames.
+void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, double box_width, double box_height);
+
+// An XDMF 2 temporal collection over the frames written by write_h5md_snapshots into `h5_file_name`
+// (as the XDMF file will name it, normally relative to it): one point cloud per frame, with radius, vx and
+// vy on the points, each frame a hyperslab of the H5MD datasets. Empty for no frames.
+// ParaView: open with its "XDMF Reader"; its Xdmf3 readers do not support hyperslabs (5.11 crashes).
+std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames);
+
+}  // namespace gd::io

@@ -1,0 +1,271 @@
+#include "replica.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "surface.hpp"
+
+namespace gd {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+Intruder held_intruder(const ReplicaSpec& spec) {
+  Intruder in;
+  in.shape = spec.shape;
+  in.radius = 0.5 * spec.intruder_diameter;
+  in.x = spec.start_x;
+  in.y = spec.intruder_height();
+  return in;
+}
+
+struct SpeedStats {
+  double ke_per_grain, median, max;
+};
+SpeedStats speed_stats(const Particles& p) {
+  std::vector<double> v(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) v[i] = std::hypot(p.vx[i], p.vy[i]);
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  const double median = *mid;
+  const double max = *std::max_element(v.begin(), v.end());
+  return {p.kinetic_energy() / static_cast<double>(p.size()), median, max};
+}
+
+}  // namespace
+
+Replica Replica::fresh(const ReplicaSpec& spec) {
+  Replica r(spec);
+  const Intruder in = held_intruder(spec);
+  Particles gas = generate_bed(spec.bed, spec.seed, Exclusion{in.x, in.y, in.radius});
+  r.sys_.emplace(std::move(gas), in, spec.system);
+  r.phase_ = Phase::Settle;
+  return r;
+}
+
+Replica Replica::from_bed(const ReplicaSpec& spec, Bed bed) {
+  Replica r(spec);
+  r.settle_ = bed.settle;
+  r.start_drag(std::move(bed));
+  return r;
+}
+
+Replica Replica::resume(const ReplicaSpec& spec, ReplicaState st) {
+  Replica r(spec);
+  r.phase_ = st.phase;
+  r.settle_ = st.settle;
+  r.series_ = std::move(st.series);
+  r.profiles_ = std::move(st.profiles);
+  r.fields_ = std::move(st.fields);
+  r.frames_ = std::move(st.frames);
+  r.wall_seconds_ = st.wall_seconds;
+  r.sys_.emplace(std::move(st.grains), st.intruder, spec.system, Start::Restore);
+  r.sys_->set_clock(st.time, st.steps);
+  return r;
+}
+
+ReplicaState Replica::state() const {
+  ReplicaState st;
+  st.phase = phase_;
+  st.grains = sys_->grains();
+  st.intruder = *sys_->intruder();
+  st.time = sys_->time();
+  st.steps = sys_->steps();
+  st.list_builds = sys_->list_builds();
+  st.settle = settle_;
+  st.series = series_;
+  st.profiles = profiles_;
+  st.fields = fields_;
+  st.frames = frames_;
+  st.wall_seconds = wall_seconds_;
+  return st;
+}
+
+Bed Replica::bed() const {
+  Bed b;
+  b.grains = sys_->grains();
+  b.intruder = *sys_->intruder();
+  b.settle = settle_;
+  return b;
+}
+
+void Replica::start_drag(Bed bed) {
+  Intruder in = bed.intruder;
+  in.vx = spec_.drag.speed;
+  in.vy = 0.0;
+  // The drag starts from the settled state with the intruder already moving: forces are evaluated afresh
+  // (the bed's were computed with the intruder at rest), at drag time 0.
+  sys_.emplace(std::move(bed.grains), in, spec_.system, Start::Evaluate);
+  phase_ = Phase::Drag;
+  series_ = TimeSeries{};
+  profiles_.reset(spec_.measure.phi_bins);
+  fields_.reset(spec_.measure.field_cells, spec_.measure.field_window);
+  frames_.clear();
+  wall_seconds_ = 0.0;
+  for (double t : spec_.measure.snapshot_times)
+    if (t <= 0.5 * spec_.system.dt) frames_.push_back(capture(sys_->grains(), 0.0, 0));
+}
+
+Replica::Stop Replica::advance(const ProgressFn& progress) {
+  if (settled_pending_) {
+    settled_pending_ = false;
+    start_drag(bed());
+  }
+  switch (phase_) {
+    case Phase::Settle:
+      return settle_until_event(progress);
+    case Phase::Drag:
+      return drag_until_event(progress);
+    case Phase::Done:
+      return Stop::Done;
+  }
+  return Stop::Done;
+}
+
+void Replica::report(const ProgressFn& progress, Clock::time_point t0, std::uint64_t s0) const {
+  if (!progress) return;
+  const double wall = seconds_since(t0);
+  const std::uint64_t done = sys_->steps() - s0;
+  const double rate = wall > 0 ? static_cast<double>(done) / wall : 0.0;
+  Progress p;
+  p.phase = phase_;
+  p.time = sys_->time();
+  p.displacement = phase_ == Phase::Drag ? sys_->intruder()->x - spec_.start_x : 0.0;
+  p.steps = sys_->steps();
+  p.total_steps = phase_ == Phase::Drag ? spec_.drag_steps() : 0;
+  p.particle_steps_per_second = rate * static_cast<double>(sys_->grains().size());
+  p.eta_seconds = p.total_steps && rate > 0 ? static_cast<double>(p.total_steps - p.steps) / rate : -1.0;
+  p.ke_per_grain = last_check_.ke_per_grain;
+  p.median_speed = last_check_.median_speed;
+  p.max_speed = last_check_.max_speed;
+  progress(p);
+}
+
+Replica::Stop Replica::settle_until_event(const ProgressFn& progress) {
+  const SettleSpec& s = spec_.settle;
+  const std::uint64_t check = spec_.steps_per(s.check_interval);
+  const std::uint64_t checkpoint = spec_.steps_per(spec_.checkpoint_interval);
+  const Clock::time_point t0 = Clock::now();
+  const std::uint64_t s0 = sys_->steps();
+  System& sys = *sys_;
+  for (;;) {
+    sys.step();
+    const std::uint64_t n = sys.steps();
+    if (n % 256 == 0) report(progress, t0, s0);
+    if (n % check == 0) {
+      const SpeedStats v = speed_stats(sys.grains());
+      last_check_.ke_per_grain = v.ke_per_grain;
+      last_check_.median_speed = v.median;
+      last_check_.max_speed = v.max;
+      if (sys.time() >= s.min_time && v.ke_per_grain < s.ke_per_grain && v.median < s.median_speed &&
+          v.max < s.max_speed) {
+        settle_.time = sys.time();
+        settle_.ke_per_grain = v.ke_per_grain;
+        settle_.median_speed = v.median;
+        settle_.max_speed = v.max;
+        settle_.steps = n;
+        settle_.surface_height = free_surface_height(sys.grains(), spec_.bed.width, spec_.bed.d_large);
+        settle_.wall_seconds += seconds_since(t0);
+        settled_pending_ = true;
+        return Stop::Settled;
+      }
+      if (sys.time() >= s.max_time) {
+        std::ostringstream m;
+        m << "the bed did not come to rest within settle.max_time = " << s.max_time << " s: kinetic energy "
+          << v.ke_per_grain << " J per grain (limit " << s.ke_per_grain << "), median speed " << v.median
+          << " m/s (limit " << s.median_speed << "), max speed " << v.max << " m/s (limit " << s.max_speed
+          << "); raise settle.max_time or relax the rest criterion";
+        throw SettleTimeout(m.str());
+      }
+    }
+    if (n % checkpoint == 0) {
+      sys.request_rebuild();
+      settle_.wall_seconds += seconds_since(t0);
+      return Stop::Checkpoint;
+    }
+  }
+}
+
+bool Replica::in_window(double displacement) const {
+  return displacement >= spec_.drag.skip_start && displacement <= spec_.drag.distance - spec_.drag.skip_end;
+}
+
+Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
+  const std::uint64_t total = spec_.drag_steps();
+  const std::uint64_t sample = spec_.steps_per(spec_.drag.sample_interval);
+  const std::uint64_t field = spec_.steps_per(spec_.measure.field_interval);
+  const std::uint64_t checkpoint = spec_.steps_per(spec_.checkpoint_interval);
+  const auto& snaps = spec_.measure.snapshot_times;
+  const Clock::time_point t0 = Clock::now();
+  const std::uint64_t s0 = sys_->steps();
+  System& sys = *sys_;
+  while (sys.steps() < total) {
+    sys.step();
+    const std::uint64_t n = sys.steps();
+    const Intruder& in = *sys.intruder();
+    const double displacement = in.x - spec_.start_x;
+    series_.add_step(sys.forces());
+    if (n % sample == 0 || n == total) series_.close_row(sys.time(), in.x);
+    if (in_window(displacement)) {
+      profiles_.add_step(sys.forces());
+      if (n % field == 0) fields_.add_frame(sys.grains(), in);
+    }
+    if (frames_.size() < snaps.size() && sys.time() >= snaps[frames_.size()] - 0.5 * spec_.system.dt)
+      frames_.push_back(capture(sys.grains(), sys.time(), static_cast<std::int64_t>(n)));
+    if (n % 256 == 0) report(progress, t0, s0);
+    if (n % checkpoint == 0 && n < total) {
+      sys.request_rebuild();
+      wall_seconds_ += seconds_since(t0);
+      return Stop::Checkpoint;
+    }
+  }
+  wall_seconds_ += seconds_since(t0);
+  phase_ = Phase::Done;
+  return Stop::Done;
+}
+
+std::vector<SummaryEntry> Replica::summary() const {
+  std::vector<SummaryEntry> out;
+  // Rows whose interval lies in the window (by the intruder's displacement at the row's end).
+  std::vector<std::size_t> rows;
+  const auto& x = series_.columns[TimeSeries::X];
+  for (std::size_t r = 0; r < series_.rows(); ++r)
+    if (in_window(x[r] - spec_.start_x)) rows.push_back(r);
+  auto stat = [&](int column) {
+    std::vector<double> v;
+    v.reserve(rows.size());
+    for (std::size_t r : rows) v.push_back(series_.columns[column][r]);
+    return block_average(v);
+  };
+  for (int c = TimeSeries::Drag; c < TimeSeries::kColumns; ++c) {
+    const MeanSem m = stat(c);
+    const std::string name(TimeSeries::name(c));
+    const std::string units(TimeSeries::units(c));
+    out.push_back({name + "_mean", m.mean, units});
+    out.push_back({name + "_sem", m.sem, units});
+  }
+  const double V = spec_.drag.speed, g = spec_.system.g;
+  const double H = spec_.intruder_height();
+  const double steps = static_cast<double>(sys_->steps());
+  out.push_back({"speed", V, "m/s"});
+  out.push_back({"froude", V * V / (g * spec_.intruder_diameter), "1"});
+  out.push_back({"surface_height", settle_.surface_height, "m"});
+  out.push_back({"intruder_height", H, "m"});
+  out.push_back({"depth", settle_.surface_height - H, "m"});
+  out.push_back({"depth_nominal", spec_.depth, "m"});
+  out.push_back({"window_start", spec_.drag.skip_start, "m"});
+  out.push_back({"window_end", spec_.drag.distance - spec_.drag.skip_end, "m"});
+  out.push_back({"window_samples", static_cast<double>(rows.size()), "1"});
+  out.push_back({"grains", static_cast<double>(sys_->grains().size()), "1"});
+  out.push_back({"steps", steps, "1"});
+  out.push_back({"particle_steps", steps * static_cast<double>(sys_->grains().size()), "1"});
+  out.push_back({"wall_seconds", wall_seconds_, "s"});
+  out.push_back({"settle_time", settle_.time, "s"});
+  return out;
+}
+
+}  // namespace gd

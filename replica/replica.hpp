@@ -1,0 +1,123 @@
+#pragma once
+// One replica of the paper's experiment as a resumable state machine:
+//   generate a random gas -> settle under gravity with the intruder held -> drag at constant speed.
+// advance() runs until the next event (a checkpoint boundary, the end of settling, the end of the drag);
+// the caller decides what to write at each. A replica resumed from its state at a checkpoint boundary
+// continues bit for bit as if it had never stopped.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "observables.hpp"
+#include "statistics.hpp"
+#include "spec.hpp"
+#include "system.hpp"
+
+namespace gd {
+
+enum class Phase : std::uint8_t { Settle, Drag, Done };
+
+struct SettleReport {
+  double time = 0.0;            // s of settling
+  double ke_per_grain = 0.0;    // J
+  double median_speed = 0.0;    // m/s
+  double max_speed = 0.0;       // m/s
+  double surface_height = 0.0;  // m, measured
+  std::uint64_t steps = 0;
+  double wall_seconds = 0.0;
+};
+
+// A settled bed: the start of every drag that shares its grains, shape, depth and seed.
+struct Bed {
+  Particles grains;
+  Intruder intruder;  // held in place, at rest
+  SettleReport settle;
+};
+
+// Everything a checkpoint must hold to continue a replica exactly.
+struct ReplicaState {
+  Phase phase = Phase::Settle;
+  Particles grains;  // including the forces of the last evaluation
+  Intruder intruder;
+  double time = 0.0;  // of the phase
+  std::uint64_t steps = 0;
+  std::size_t list_builds = 0;
+  SettleReport settle;
+  TimeSeries series;
+  Profiles profiles;
+  Fields fields;
+  std::vector<Frame> frames;
+  double wall_seconds = 0.0;  // of the drag so far
+};
+
+struct Progress {
+  Phase phase;
+  double time;          // s of the phase
+  double displacement;  // m of intruder travel (drag)
+  std::uint64_t steps, total_steps;  // total 0 while settling (unknown)
+  double particle_steps_per_second;
+  double eta_seconds;   // < 0 when unknown
+  double ke_per_grain, median_speed, max_speed;  // settling: at the last check of the rest criterion
+};
+using ProgressFn = std::function<void(const Progress&)>;
+
+class SettleTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SummaryEntry {
+  std::string name;
+  double value;
+  std::string units;
+};
+
+class Replica {
+ public:
+  enum class Stop { Checkpoint, Settled, Done };
+
+  static Replica fresh(const ReplicaSpec& spec);                  // a new random gas, to settle
+  static Replica from_bed(const ReplicaSpec& spec, Bed bed);      // straight to the drag
+  static Replica resume(const ReplicaSpec& spec, ReplicaState state);
+
+  // Runs to the next event. Throws BlowUp (engine) or SettleTimeout.
+  Stop advance(const ProgressFn& progress = {});
+
+  Phase phase() const { return phase_; }
+  ReplicaState state() const;
+  Bed bed() const;  // after Stop::Settled (and during the drag: the bed it started from is not kept)
+  std::vector<SummaryEntry> summary() const;  // after Stop::Done
+  const TimeSeries& series() const { return series_; }
+  const Profiles& profiles() const { return profiles_; }
+  const Fields& fields() const { return fields_; }
+  const std::vector<Frame>& frames() const { return frames_; }
+  const SettleReport& settle_report() const { return settle_; }
+  const System& system() const { return *sys_; }
+  const ReplicaSpec& spec() const { return spec_; }
+
+ private:
+  explicit Replica(const ReplicaSpec& spec) : spec_(spec) {}
+  void start_drag(Bed bed);
+  Stop settle_until_event(const ProgressFn& progress);
+  Stop drag_until_event(const ProgressFn& progress);
+  bool in_window(double displacement) const;
+  void report(const ProgressFn& progress, std::chrono::steady_clock::time_point t0, std::uint64_t s0) const;
+
+  ReplicaSpec spec_;
+  Phase phase_ = Phase::Settle;
+  bool settled_pending_ = false;  // settling ended; the drag starts on the next advance()
+  std::optional<System> sys_;
+  SettleReport settle_;
+  TimeSeries series_;
+  Profiles profiles_;
+  Fields fields_;
+  std::vector<Frame> frames_;
+  double wall_seconds_ = 0.0;
+  SettleReport last_check_;  // the rest criterion's quantities when last tested
+};
+
+}  // namespace gd

@@ -1,0 +1,10 @@
+# What goes into files: settled beds, checkpoints, replica results (through io/).
+add_library(graindrag_store STATIC
+  bed_file.cpp
+  checkpoint_file.cpp
+  particles_io.cpp
+  replica_file.cpp
+  settle_io.cpp
+)
+target_include_directories(graindrag_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(graindrag_store PUBLIC graindrag_replica_config graindrag_io)

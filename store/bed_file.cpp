@@ -1,0 +1,45 @@
+#include "bed_file.hpp"
+
+#include "atomic.hpp"
+#include "config/load.hpp"
+#include "config/value.hpp"
+#include "h5.hpp"
+#include "particles_io.hpp"
+#include "provenance.hpp"
+#include "schema.hpp"
+#include "settle_io.hpp"
+
+namespace gd::store {
+
+void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Config& config) {
+  io::write_atomically(path, [&](const std::filesystem::path& tmp) {
+    h5::File f = h5::File::create(tmp.string());
+    const h5::Group root = f.root();
+    io::write_provenance(root, io::current_provenance(), config.to_toml(),
+                         static_cast<std::uint64_t>(config.integer("seed")));
+    write_particles(root.group("bed/grains"), bed.grains);
+    write_intruder(root.group("bed/intruder"), bed.intruder);
+    write_settle(root.group("settle"), bed.settle);
+    f.close();
+  });
+}
+
+Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
+  const h5::File f = h5::File::open(path.string());
+  const h5::Group root = f.root();
+  if (!root.exists("bed/grains") || !root.exists("config"))
+    throw BedMismatch(path.string() + " is not a bed written by graindrag settle");
+  const cfg::Config made = cfg::parse(replica_schema(), root.read_string("config"), path.string() + ":/config");
+  const std::string key = first_bed_difference(made, run_config);
+  if (!key.empty())
+    throw BedMismatch(path.string() + " was settled with " + key + " = " + cfg::to_toml(made.value(key)) +
+                      ", but this run has " + key + " = " + cfg::to_toml(run_config.value(key)) +
+                      ": settle a bed for this run (graindrag settle CONFIG --out BED)");
+  Bed b;
+  b.grains = read_particles(root.open_group("bed/grains"));
+  b.intruder = read_intruder(root.open_group("bed/intruder"));
+  b.settle = read_settle(root.open_group("settle"));
+  return b;
+}
+
+}  // namespace gd::store

@@ -1,0 +1,135 @@
+#include "checkpoint_file.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "atomic.hpp"
+#include "h5.hpp"
+#include "particles_io.hpp"
+#include "provenance.hpp"
+#include "settle_io.hpp"
+
+namespace gd::store {
+
+namespace {
+
+void write_series(const h5::Group& g, const TimeSeries& s) {
+  for (int c = 0; c < TimeSeries::kColumns; ++c)
+    g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::units(c));
+  g.write("pending", std::span<const double>(s.pending), {s.pending.size()}, "1");
+  g.set_attr("pending_steps", static_cast<std::uint64_t>(s.pending_steps));
+}
+
+TimeSeries read_series(const h5::Group& g) {
+  TimeSeries s;
+  for (int c = 0; c < TimeSeries::kColumns; ++c) s.columns[c] = g.read<double>(TimeSeries::name(c));
+  const std::vector<double> pending = g.read<double>("pending");
+  if (pending.size() != s.pending.size()) throw std::runtime_error(g.path() + "/pending has the wrong length");
+  std::copy(pending.begin(), pending.end(), s.pending.begin());
+  s.pending_steps = g.attr_u64("pending_steps");
+  return s;
+}
+
+void write_frames(const h5::Group& g, const std::vector<Frame>& frames) {
+  g.set_attr("count", static_cast<std::uint64_t>(frames.size()));
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Frame& f = frames[k];
+    const h5::Group fg = g.group(std::to_string(k));
+    fg.set_attr("time", f.time);
+    fg.set_attr("step", f.step);
+    const h5::Dims d{f.x.size()};
+    fg.write("x", std::span<const double>(f.x), d, "m");
+    fg.write("y", std::span<const double>(f.y), d, "m");
+    fg.write("vx", std::span<const double>(f.vx), d, "m/s");
+    fg.write("vy", std::span<const double>(f.vy), d, "m/s");
+    fg.write("radius", std::span<const double>(f.radius), d, "m");
+  }
+}
+
+std::vector<Frame> read_frames(const h5::Group& g) {
+  std::vector<Frame> frames(g.attr_u64("count"));
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const h5::Group fg = g.open_group(std::to_string(k));
+    Frame& f = frames[k];
+    f.time = fg.attr_f64("time");
+    f.step = fg.attr_i64("step");
+    f.x = fg.read<double>("x");
+    f.y = fg.read<double>("y");
+    f.vx = fg.read<double>("vx");
+    f.vy = fg.read<double>("vy");
+    f.radius = fg.read<double>("radius");
+  }
+  return frames;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st, const cfg::Config& config) {
+  io::write_atomically(path, [&](const std::filesystem::path& tmp) {
+    h5::File f = h5::File::create(tmp.string());
+    const h5::Group root = f.root();
+    io::write_provenance(root, io::current_provenance(), config.to_toml(),
+                         static_cast<std::uint64_t>(config.integer("seed")));
+    const h5::Group c = root.group("checkpoint");
+    c.set_attr("phase", static_cast<std::int64_t>(st.phase));
+    c.set_attr("time", st.time);
+    c.set_attr("steps", static_cast<std::uint64_t>(st.steps));
+    c.set_attr("list_builds", static_cast<std::uint64_t>(st.list_builds));
+    c.set_attr("wall_seconds", st.wall_seconds);
+    write_particles(c.group("grains"), st.grains);
+    write_intruder(c.group("intruder"), st.intruder);
+    write_settle(c.group("settle"), st.settle);
+    write_series(c.group("series"), st.series);
+    const h5::Group pr = c.group("profiles");
+    pr.set_attr("bins", static_cast<std::int64_t>(st.profiles.bins));
+    pr.set_attr("steps", static_cast<std::uint64_t>(st.profiles.steps));
+    for (const auto& [name, v] : {std::pair{"lift", &st.profiles.lift}, {"drag", &st.profiles.drag},
+                                  {"contacts", &st.profiles.contacts}})
+      pr.write(name, std::span<const double>(*v), {v->size()}, name == std::string("contacts") ? "1" : "N");
+    const h5::Group fi = c.group("fields");
+    fi.set_attr("cells", static_cast<std::int64_t>(st.fields.cells));
+    fi.set_attr("window", st.fields.window);
+    fi.set_attr("frames", static_cast<std::uint64_t>(st.fields.frames));
+    for (const auto& [name, v, u] : {std::tuple{"count", &st.fields.count, "1"}, {"vx", &st.fields.vx, "m/s"},
+                                     {"vy", &st.fields.vy, "m/s"}, {"area", &st.fields.area, "m^2"}})
+      fi.write(name, std::span<const double>(*v), {v->size()}, u);
+    write_frames(c.group("frames"), st.frames);
+    f.close();
+  });
+}
+
+ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config) {
+  const h5::File f = h5::File::open(path.string());
+  const h5::Group root = f.root();
+  if (root.read_string("config") != config.to_toml())
+    throw std::runtime_error(path.string() + " was written by a run with a different configuration");
+  const h5::Group c = root.open_group("checkpoint");
+  ReplicaState st;
+  st.phase = static_cast<Phase>(c.attr_i64("phase"));
+  st.time = c.attr_f64("time");
+  st.steps = c.attr_u64("steps");
+  st.list_builds = c.attr_u64("list_builds");
+  st.wall_seconds = c.attr_f64("wall_seconds");
+  st.grains = read_particles(c.open_group("grains"));
+  st.intruder = read_intruder(c.open_group("intruder"));
+  st.settle = read_settle(c.open_group("settle"));
+  st.series = read_series(c.open_group("series"));
+  const h5::Group pr = c.open_group("profiles");
+  st.profiles.bins = static_cast<int>(pr.attr_i64("bins"));
+  st.profiles.steps = pr.attr_u64("steps");
+  st.profiles.lift = pr.read<double>("lift");
+  st.profiles.drag = pr.read<double>("drag");
+  st.profiles.contacts = pr.read<double>("contacts");
+  const h5::Group fi = c.open_group("fields");
+  st.fields.cells = static_cast<int>(fi.attr_i64("cells"));
+  st.fields.window = fi.attr_f64("window");
+  st.fields.frames = fi.attr_u64("frames");
+  st.fields.count = fi.read<double>("count");
+  st.fields.vx = fi.read<double>("vx");
+  st.fields.vy = fi.read<double>("vy");
+  st.fields.area = fi.read<double>("area");
+  st.frames = read_frames(c.open_group("frames"));
+  return st;
+}
+
+}  // namespace gd::store

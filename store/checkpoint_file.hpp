@@ -1,0 +1,15 @@
+#pragma once
+// A replica's whole state at a checkpoint boundary: grains (with their last forces), intruder, clock,
+// accumulators, frames taken so far. Written atomically; read back, the replica continues bit for bit.
+#include <filesystem>
+
+#include "config/config.hpp"
+#include "replica.hpp"
+
+namespace gd::store {
+
+void write_checkpoint(const std::filesystem::path& path, const ReplicaState& state, const cfg::Config& config);
+// Refuses (std::runtime_error) a checkpoint written by a run with a different resolved config.
+ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config);
+
+}  // namespace gd::store

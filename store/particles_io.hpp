@@ -1,0 +1,15 @@
+#pragma once
+// Grains and intruder in and out of an HDF5 group, exactly: every stored double reads back bit for bit.
+#include "h5.hpp"
+#include "intruder.hpp"
+#include "particles.hpp"
+
+namespace gd::store {
+
+void write_particles(const h5::Group& g, const Particles& p);
+Particles read_particles(const h5::Group& g);
+
+void write_intruder(const h5::Group& g, const Intruder& in);
+Intruder read_intruder(const h5::Group& g);
+
+}  // namespace gd::store

@@ -1,0 +1,17 @@
+#pragma once
+// The result of one replica: resolved config and provenance, /summary, /settle, /timeseries, /profiles,
+// /fields and the snapshots (H5MD, with an XDMF sidecar beside the file for ParaView).
+#include <filesystem>
+
+#include "config/config.hpp"
+#include "replica.hpp"
+
+namespace gd::store {
+
+// Attributes that change from run to run of the same inputs (timings): left out of bit-for-bit comparisons.
+inline const std::vector<std::string> kTimingAttributes{"wall_seconds"};
+
+// Writes `path` atomically and, when the replica took snapshots, `path` with the extension .xdmf.
+void write_replica(const std::filesystem::path& path, const Replica& replica, const cfg::Config& config);
+
+}  // namespace gd::store

@@ -1,0 +1,11 @@
+#pragma once
+// The settling report as attributes of a group (/settle in bed and replica files).
+#include "h5.hpp"
+#include "replica.hpp"
+
+namespace gd::store {
+
+void write_settle(const h5::Group& g, const SettleReport& s);
+SettleReport read_settle(const h5::Group& g);
+
+}  // namespace gd::store

@@ -1,0 +1,108 @@
+// The command line refuses bad input before running anything: exit status 2, one message naming the key
+// and the value, and no output file. A blow-up stops with status 3 naming the step and suggesting a smaller
+// dt; a bed that will not settle in time, status 4. Nothing half-written is left behind in any case.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include "replica_support.hpp"
+
+namespace gd::test {
+namespace {
+
+struct Outcome {
+  int status;
+  std::string err;
+};
+
+Outcome graindrag(const std::string& args) {
+  const std::string cmd = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag " + args + " 2>&1 >/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+const std::string small = source_path("tests/data/replica/small.toml").string();
+
+struct Bad {
+  std::string args, must_mention;
+};
+
+class BadInput : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadInput, ExitsWithStatus2NamingTheKeyAndWritesNothing) {
+  const auto dir = scratch("cli-bad");
+  const std::string out = (dir / "out.h5").string();
+  const Outcome o = graindrag(GetParam().args + " --out " + out);
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find(GetParam().must_mention), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadInput,
+    ::testing::Values(Bad{"run " + small + " --set drag.sped=1", "drag.sped"},              // unknown key
+                      Bad{"run " + small + " --set bed.grains=1.5", "bed.grains"},          // wrong type
+                      Bad{"run " + small + " --set bed.grains=0", "bed.grains"},            // zero grains
+                      Bad{"run " + small + " --set time.dt=-1e-5", "time.dt"},              // negative dt
+                      Bad{"run " + small + " --set drag.speed=0", "drag.speed"},            // out of range
+                      Bad{"run " + small + " --set intruder.shape=square", "inverted-half-circle"},
+                      Bad{"run " + small + " --set intruder.depth=0.2", "into the floor"},
+                      Bad{"run " + small + " --set intruder.depth=0.005", "through the surface"},
+                      Bad{"run " + small + " --set drag.distance=0.2", "right wall"},
+                      Bad{"run " + small + " --set snapshots.times=[0.5]", "snapshots.times"},
+                      Bad{"run " + small + " --set drag.speed", "--set"},                   // no '='
+                      Bad{"run " + small + " --frobnicate", "frobnicate"},                  // unknown option
+                      Bad{"run /no/such/config.toml", "config.toml"},
+                      Bad{"settle " + small + " --set settle.max_time=0.1", "settle.max_time"}));
+
+TEST(Cli, MalformedTomlNamesTheLine) {
+  const auto dir = scratch("cli-toml");
+  std::ofstream(dir / "bad.toml") << "seed = 3\n[bed]\ngrains = = 12\n";
+  const Outcome o = graindrag("run " + (dir / "bad.toml").string() + " --out " + (dir / "o.h5").string());
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("bad.toml:3"), std::string::npos) << o.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o.h5"));
+}
+
+TEST(Cli, MismatchedBedIsRefused) {
+  const auto dir = scratch("cli-bed");
+  const std::string bed = (dir / "bed.h5").string();
+  ASSERT_EQ(graindrag("settle " + small + " --out " + bed).status, 0);
+  for (const std::string set : {"seed=5", "intruder.shape=half-circle", "intruder.depth=0.03", "bed.grains=1000"}) {
+    const Outcome o = graindrag("run " + small + " --set " + set + " --bed " + bed + " --out " + (dir / "o.h5").string());
+    EXPECT_EQ(o.status, 2) << set << ": " << o.err;
+    EXPECT_NE(o.err.find(set.substr(0, set.find('='))), std::string::npos) << o.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.h5"));
+  }
+  const Outcome missing = graindrag("run " + small + " --bed " + (dir / "none.h5").string() + " --out " + (dir / "o.h5").string());
+  EXPECT_EQ(missing.status, 2) << missing.err;
+}
+
+TEST(Cli, BlowUpStopsWithStatus3NamingStepAndRemedy) {
+  const auto dir = scratch("cli-blowup");
+  const Outcome o = graindrag("run " + small + " --set time.dt=4e-4 --out " + (dir / "o.h5").string());
+  EXPECT_EQ(o.status, 3) << o.err;
+  EXPECT_NE(o.err.find("step"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("smaller time.dt"), std::string::npos) << o.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(Cli, BedThatWillNotSettleStopsWithStatus4) {
+  const auto dir = scratch("cli-norest");
+  const Outcome o = graindrag("settle " + small +
+                              " --set settle.max_time=0.6 --set settle.median_speed=1e-12 --out " + (dir / "b.h5").string());
+  EXPECT_EQ(o.status, 4) << o.err;
+  EXPECT_NE(o.err.find("settle.max_time"), std::string::npos) << o.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace gd::test

@@ -1,0 +1,242 @@
+// Snapshots: an independent reader (h5py, with the standard library's XML parser) checks the H5MD layout
+// and that every XDMF reference names a dataset of the stated dims whose selected block is the frame's data.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "atomic.hpp"
+#include "h5.hpp"
+#include "snapshots.hpp"
+#include "test_io_support.hpp"
+
+namespace gd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Values exactly representable in binary, so that Python's arithmetic reproduces them bit for bit.
+std::vector<io::Snapshot> frames(std::size_t count, std::size_t grains) {
+  std::vector<io::Snapshot> out;
+  for (std::size_t f = 0; f < count; ++f) {
+    io::Snapshot s{0.25 * static_cast<double>(f) + 0.5, 1000 * static_cast<std::int64_t>(f), {}, {}, {}, {}, {}};
+    for (std::size_t i = 0; i < grains; ++i) {
+      const double fi = static_cast<double>(f), ii = static_cast<double>(i);
+      s.x.push_back(0.5 * ii + 0.125 * fi);
+      s.y.push_back(-0.25 * ii + fi);
+      s.vx.push_back(0.0625 * ii - fi);
+      s.vy.push_back(2.0 * ii + 0.5 * fi);
+      s.radius.push_back(0.125 + 0.0625 * ii);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+constexpr const char* checker = R"PY(
+import os, sys
+import numpy as np
+import h5py
+import xml.etree.ElementTree as ET
+
+h5_path, xdmf_path = sys.argv[1], sys.argv[2]
+F, N = int(sys.argv[3]), int(sys.argv[4])
+W, H = float(sys.argv[5]), float(sys.argv[6])
+
+f = np.arange(F, dtype=float)[:, None]
+i = np.arange(N, dtype=float)[None, :]
+expected = {'x': 0.5 * i + 0.125 * f, 'y': -0.25 * i + f, 'vx': 0.0625 * i - f, 'vy': 2.0 * i + 0.5 * f,
+            'radius': 0.125 + 0.0625 * i + 0.0 * f}
+times = 0.25 * np.arange(F) + 0.5
+steps = 1000 * np.arange(F)
+
+def check(ok, what):
+    if not ok:
+        print('FAIL:', what)
+        sys.exit(1)
+
+def text(v):
+    return v.decode() if isinstance(v, bytes) else str(v)
+
+def dims(item):
+    return [int(d) for d in item.get('Dimensions').split()]
+
+h5 = h5py.File(h5_path, 'r')
+check(list(h5['h5md'].attrs['version']) == [1, 1], 'h5md version')
+check(text(h5['h5md/author'].attrs['name']) != '', 'h5md author name')
+check(text(h5['h5md/creator'].attrs['name']) == 'graindrag', 'h5md creator name')
+check(text(h5['h5md/creator'].attrs['version']) != '', 'h5md creator version')
+box = h5['particles/all/box']
+check(int(box.attrs['dimension']) == 2, 'box dimension')
+check([text(b) for b in box.attrs['boundary']] == ['none', 'none'], 'box boundary')
+check(list(box['edges'][()]) == [W, H] and text(box['edges'].attrs['units']) == 'm', 'box edges')
+for name, shape, units in [('position', (F, N, 2), 'm'), ('velocity', (F, N, 2), 'm/s'), ('radius', (F, N), 'm')]:
+    g = h5['particles/all/' + name]
+    check(g['value'].shape == shape and g['value'].dtype == np.float64, name + '/value shape and type')
+    check(text(g['value'].attrs['units']) == units, name + '/value units')
+    check(g['step'].dtype.kind == 'i' and np.array_equal(g['step'][()], steps), name + '/step')
+    check(text(g['step'].attrs['units']) == '1', name + '/step units')
+    check(np.array_equal(g['time'][()], times) and text(g['time'].attrs['units']) == 's', name + '/time')
+pos, vel = h5['particles/all/position/value'][()], h5['particles/all/velocity/value'][()]
+check(np.array_equal(pos[..., 0], expected['x']) and np.array_equal(pos[..., 1], expected['y']), 'positions')
+check(np.array_equal(vel[..., 0], expected['vx']) and np.array_equal(vel[..., 1], expected['vy']), 'velocities')
+check(np.array_equal(h5['particles/all/radius/value'][()], expected['radius']), 'radii')
+
+heavy_items_read = 0
+
+def hdf_dataset(item):
+    global heavy_items_read
+    check(item.get('Format') == 'HDF', 'heavy data in HDF')
+    check(item.get('NumberType') == 'Float' and item.get('Precision') == '8', 'float64 declared')
+    file, path = item.text.strip().split(':', 1)
+    check(file == os.path.basename(h5_path), 'file name ' + file)
+    check(path in h5, path + ' exists')
+    ds = h5[path]
+    check(list(ds.shape) == dims(item), path + ' has the stated dims')
+    check(ds.dtype == np.float64, path + ' is float64')
+    heavy_items_read += 1
+    return ds
+
+def values(item):
+    if item.get('ItemType') != 'HyperSlab':
+        return hdf_dataset(item)[()]
+    selection, data = list(item)
+    start, stride, count = np.array(selection.text.split(), dtype=int).reshape(3, -1)
+    check(dims(selection) == [3, len(start)], 'hyperslab selection dims')
+    ds = hdf_dataset(data)
+    check(len(start) == ds.ndim, 'hyperslab rank')
+    check(all(start + (count - 1) * stride < ds.shape), 'hyperslab inside the dataset')
+    block = ds[tuple(slice(a, a + c * s, s) for a, s, c in zip(start, stride, count))]
+    check(list(block.shape) == list(count) == dims(item), 'hyperslab block matches its Dimensions')
+    return block
+
+root = ET.parse(xdmf_path).getroot()
+check(root.tag == 'Xdmf' and root.get('Version') == '2.0', 'Xdmf 2.0 root')
+collection = root.find('Domain/Grid')
+check(collection.get('GridType') == 'Collection' and collection.get('CollectionType') == 'Temporal', 'temporal')
+grids = collection.findall('Grid')
+check(len(grids) == F, 'one grid per frame')
+for k, grid in enumerate(grids):
+    check(float(grid.find('Time').get('Value')) == times[k], 'time of frame %d' % k)
+    topology = grid.find('Topology')
+    check(topology.get('TopologyType') == 'Polyvertex' and int(topology.get('NumberOfElements')) == N, 'points')
+    geometry = grid.find('Geometry')
+    check(geometry.get('GeometryType') == 'XY', 'XY geometry')
+    xy = values(geometry.find('DataItem')).reshape(N, 2)
+    check(np.array_equal(xy[:, 0], expected['x'][k]) and np.array_equal(xy[:, 1], expected['y'][k]), 'xy %d' % k)
+    attributes = {a.get('Name'): a for a in grid.findall('Attribute')}
+    check(sorted(attributes) == ['radius', 'vx', 'vy'], 'attributes')
+    for name, a in attributes.items():
+        check(a.get('Center') == 'Node' and a.get('AttributeType') == 'Scalar', name + ' on the points')
+        check(np.array_equal(values(a.find('DataItem')).reshape(N), expected[name][k]), '%s of frame %d' % (name, k))
+check(heavy_items_read == sum(1 for d in root.iter('DataItem') if d.get('Format') == 'HDF'), 'all refs read')
+check(heavy_items_read == 4 * F, 'four references per frame')
+print('OK')
+)PY";
+
+// Runs a shell command; returns its exit status and puts its output, stderr included, in `output`.
+int run(const std::string& command, std::string& output) {
+  output.clear();
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  std::array<char, 512> buf;
+  while (fgets(buf.data(), buf.size(), p)) output += buf.data();
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+constexpr std::size_t kFrames = 4, kGrains = 5;
+constexpr double kWidth = 0.3, kHeight = 0.2;
+
+// replica.h5 and replica.xdmf beside it, written as a replica would write them.
+fs::path write_replica(const fs::path& dir) {
+  const std::vector<io::Snapshot> s = frames(kFrames, kGrains);
+  io::write_atomically(dir / "replica.h5", [&](const fs::path& tmp) {
+    h5::File f = h5::File::create(tmp);
+    io::write_h5md_snapshots(f.root(), s, kWidth, kHeight);
+    f.close();
+  });
+  io::write_text_atomically(dir / "replica.xdmf", io::xdmf_for_h5md("replica.h5", kGrains, s));
+  return dir / "replica.xdmf";
+}
+
+TEST(IoSnapshots, H5mdAndXdmfReadByH5pyMatchTheFrames) {
+  std::string out;
+  ASSERT_EQ(run("/usr/bin/python3 -c 'import h5py, numpy'", out), 0)
+      << "Debian's python3 with h5py is needed to check snapshot files (scripts/setup.sh installs python3-h5py):\n"
+      << out;
+  const fs::path dir = scratch_dir(), xdmf = write_replica(dir), script = dir / "check_h5md.py";
+  std::ofstream(script) << checker;
+  std::ostringstream command;  // paths print quoted
+  command.precision(17);
+  command << "/usr/bin/python3 " << script << ' ' << dir / "replica.h5" << ' ' << xdmf << ' ' << kFrames << ' '
+          << kGrains << ' ' << kWidth << ' ' << kHeight;
+  EXPECT_EQ(run(command.str(), out), 0) << out;
+  EXPECT_EQ(out, "OK\n");
+}
+
+// ParaView's own reader, where ParaView is installed (the project does not require it).
+constexpr const char* paraview_checker = R"PY(
+import sys
+from paraview.simple import XDMFReader
+from paraview import servermanager
+xdmf, F, N = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+reader = XDMFReader(FileNames=[xdmf])
+reader.UpdatePipelineInformation()
+times = list(reader.TimestepValues)
+assert times == [0.25 * k + 0.5 for k in range(F)], times
+for k, t in enumerate(times):
+    reader.UpdatePipeline(t)
+    grid = servermanager.Fetch(reader)
+    assert grid.GetNumberOfPoints() == N, grid.GetNumberOfPoints()
+    data = grid.GetPointData()
+    for i in range(N):
+        assert grid.GetPoint(i) == (0.5 * i + 0.125 * k, -0.25 * i + k, 0.0), (k, i, grid.GetPoint(i))
+        assert data.GetArray('radius').GetValue(i) == 0.125 + 0.0625 * i, (k, i)
+        assert data.GetArray('vx').GetValue(i) == 0.0625 * i - k, (k, i)
+        assert data.GetArray('vy').GetValue(i) == 2.0 * i + 0.5 * k, (k, i)
+print('OK')
+)PY";
+
+TEST(IoSnapshots, ParaViewsXdmfReaderShowsTheFrames) {
+  if (access("/usr/bin/pvbatch", X_OK) != 0) GTEST_SKIP() << "ParaView's pvbatch is not installed";
+  const fs::path dir = scratch_dir(), xdmf = write_replica(dir), script = dir / "check_paraview.py";
+  std::ofstream(script) << paraview_checker;
+  std::ostringstream command;
+  command << "/usr/bin/pvbatch --force-offscreen-rendering " << script << ' ' << fs::absolute(xdmf) << ' ' << kFrames
+          << ' ' << kGrains;
+  std::string out;
+  EXPECT_EQ(run(command.str(), out), 0) << out;
+  EXPECT_TRUE(out.ends_with("OK\n")) << out;
+}
+
+TEST(IoSnapshots, NoFramesWriteNothing) {
+  h5::File f = h5::File::create(scratch_dir() / "empty.h5");
+  io::write_h5md_snapshots(f.root(), {}, 1.0, 1.0);
+  EXPECT_TRUE(f.root().children().empty());
+  EXPECT_EQ(io::xdmf_for_h5md("empty.h5", 0, {}), "");
+}
+
+TEST(IoSnapshots, RaggedFramesAreRejectedBeforeAnythingIsWritten) {
+  h5::File f = h5::File::create(scratch_dir() / "ragged.h5");
+  std::vector<io::Snapshot> s = frames(3, 4);
+  s[2].vy.pop_back();
+  EXPECT_THROW(io::write_h5md_snapshots(f.root(), s, 1.0, 1.0), std::invalid_argument);
+  EXPECT_TRUE(f.root().children().empty());
+  EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 4, s), std::invalid_argument);
+  EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 5, frames(3, 4)), std::invalid_argument);
+}
+
+TEST(IoSnapshots, XdmfEscapesTheFileName) {
+  const std::string x = io::xdmf_for_h5md("a&b<c>.h5", 2, frames(1, 2));
+  EXPECT_NE(x.find("a&amp;b&lt;c&gt;.h5:/particles/all/position/value"), std::string::npos);
+  EXPECT_EQ(x.find("a&b"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gd::test

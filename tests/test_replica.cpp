@@ -1,0 +1,175 @@
+// One replica end to end on a small bed: the physics has the right sign, the result file is complete and
+// consistent, and the same inputs give the same bits whether settled inline, from a bed file, twice, or
+// resumed from a checkpoint.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+
+#include "bed_file.hpp"
+#include "checkpoint_file.hpp"
+#include "compare.hpp"
+#include "h5.hpp"
+#include "replica_file.hpp"
+#include "replica_support.hpp"
+
+namespace gd::test {
+namespace {
+
+std::map<std::string, double> summary_of(const Replica& r) {
+  std::map<std::string, double> m;
+  for (const auto& e : r.summary()) m[e.name] = e.value;
+  return m;
+}
+
+// One inline run shared by the tests below (settling takes most of the time).
+struct Inline {
+  cfg::Config config = small_config();
+  ReplicaSpec spec = to_spec(config, "small.toml");
+  std::filesystem::path dir = scratch("replica");
+  std::filesystem::path result = dir / "inline.h5";
+  std::optional<Bed> bed;
+  std::map<std::string, double> summary;
+  Inline() {
+    Replica r = Replica::fresh(spec);
+    run_to_end(r, [&](Replica& rr, Replica::Stop s) {
+      if (s == Replica::Stop::Settled) bed = rr.bed();
+      return false;
+    });
+    store::write_replica(result, r, config);
+    summary = summary_of(r);
+  }
+};
+const Inline& inline_run() {
+  static const Inline run;
+  return run;
+}
+
+TEST(Replica, CircleFeelsPositiveDragAndLift) {
+  const auto& s = inline_run().summary;
+  EXPECT_GT(s.at("drag_mean"), 3 * s.at("drag_sem"));
+  EXPECT_GT(s.at("lift_mean"), 2 * s.at("lift_sem"));
+  // The bottom of the circle is pushed up harder than the top is pushed down (hydrostatic pressure).
+  EXPECT_GT(s.at("lift_bottom_mean"), -s.at("lift_top_mean"));
+  EXPECT_NEAR(s.at("lift_top_mean") + s.at("lift_bottom_mean"), s.at("lift_mean"), 1e-12);
+  EXPECT_EQ(s.at("lift_flat_mean"), 0.0);  // a circle has no flat side
+  EXPECT_GT(s.at("contacts_mean"), 1.0);
+  EXPECT_NEAR(s.at("depth"), 0.035, 0.01);  // measured surface vs expected
+  EXPECT_EQ(s.at("particle_steps"), s.at("steps") * 1200);
+}
+
+TEST(Replica, ResultFileHoldsEveryDatasetWithConsistentShapes) {
+  const h5::File f = h5::File::open(inline_run().result.string());
+  const h5::Group root = f.root();
+  const h5::Group summary = root.open_group("summary");
+  for (const char* a : {"drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean", "lift_bottom_mean",
+                        "contacts_mean", "surface_height", "depth", "steps", "grains", "particle_steps",
+                        "wall_seconds"})
+    EXPECT_TRUE(summary.has_attr(a)) << a;
+  const h5::Group settle = root.open_group("settle");
+  for (const char* a : {"time", "ke_per_grain", "median_speed", "max_speed"}) EXPECT_TRUE(settle.has_attr(a)) << a;
+  h5::Dims d;
+  const std::size_t rows = root.open_group("timeseries").read<double>("time", &d).size();
+  EXPECT_GT(rows, 70u);
+  for (int c = 0; c < TimeSeries::kColumns; ++c) {
+    EXPECT_EQ(root.open_group("timeseries").read<double>(TimeSeries::name(c)).size(), rows);
+    EXPECT_EQ(root.open_group("timeseries").units(TimeSeries::name(c)), TimeSeries::units(c));
+  }
+  for (const char* p : {"phi", "lift", "drag", "contacts"}) EXPECT_EQ(root.open_group("profiles").read<double>(p).size(), 72u);
+  for (const char* p : {"number_density", "packing_fraction", "vx", "vy", "count"}) {
+    root.open_group("fields").read<double>(p, &d);
+    EXPECT_EQ(d, (h5::Dims{12, 12})) << p;
+  }
+  root.open_group("particles/all/position").read<double>("value", &d);
+  EXPECT_EQ(d, (h5::Dims{2, 1200, 2}));
+  EXPECT_TRUE(std::filesystem::exists(inline_run().dir / "inline.xdmf"));
+  EXPECT_FALSE(root.read_string("config").empty());
+  // Profiles sum to the totals: the mean lift over the window equals the sum over the bins.
+  double lift = 0;
+  for (double v : root.open_group("profiles").read<double>("lift")) lift += v;
+  EXPECT_NEAR(lift, inline_run().summary.at("lift_mean"), 0.05 * std::fabs(inline_run().summary.at("lift_mean")));
+}
+
+TEST(Replica, ReadableByH5py) {
+  const std::string cmd = "/usr/bin/python3 " + source_path("tests/check_replica_h5.py").string() + " " +
+                          inline_run().result.string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+TEST(Replica, BedFromSettleReusedByRunIsBitIdenticalToSettlingInline) {
+  const Inline& in = inline_run();
+  const std::filesystem::path bed = in.dir / "bed.h5", reused = in.dir / "reused.h5";
+  store::write_bed(bed, *in.bed, in.config);
+  Replica r = Replica::from_bed(in.spec, store::read_bed(bed, in.config));
+  run_to_end(r);
+  store::write_replica(reused, r, in.config);
+  std::string diff;
+  EXPECT_TRUE(io::same_except_provenance(in.result, reused, store::kTimingAttributes, &diff)) << diff;
+}
+
+TEST(Replica, SameSeedSameBitsOtherSeedOtherBits) {
+  const Inline& in = inline_run();
+  Replica again = Replica::fresh(in.spec);
+  run_to_end(again);
+  store::write_replica(in.dir / "again.h5", again, in.config);
+  std::string diff;
+  EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "again.h5", store::kTimingAttributes, &diff)) << diff;
+
+  const cfg::Config other_cfg = small_config({"seed=4"});
+  Replica other = Replica::fresh(to_spec(other_cfg, "small.toml"));
+  run_to_end(other);
+  store::write_replica(in.dir / "other.h5", other, other_cfg);
+  EXPECT_FALSE(io::same_except_provenance(in.result, in.dir / "other.h5", store::kTimingAttributes));
+}
+
+TEST(Replica, ResumedFromCheckpointsFinishesBitIdentical) {
+  const Inline& in = inline_run();
+  const std::filesystem::path ckpt = in.dir / "ckpt.h5";
+  // Stop at the 3rd checkpoint (settling) and again at the first one of the drag, each time rebuilding
+  // the replica from the file alone.
+  std::optional<Replica> r(Replica::fresh(in.spec));
+  int checkpoints = 0, resumes = 0;
+  bool resumed_in_drag = false;
+  for (;;) {
+    const Replica::Stop s = r->advance();
+    if (s == Replica::Stop::Done) break;
+    if (s != Replica::Stop::Checkpoint) continue;
+    ++checkpoints;
+    const bool drag = r->phase() == Phase::Drag;
+    if (checkpoints == 3 || (drag && !resumed_in_drag)) {
+      store::write_checkpoint(ckpt, r->state(), in.config);
+      r.reset();
+      r.emplace(Replica::resume(in.spec, store::read_checkpoint(ckpt, in.config)));
+      ++resumes;
+      resumed_in_drag = resumed_in_drag || drag;
+    }
+  }
+  EXPECT_EQ(resumes, 2);
+  store::write_replica(in.dir / "resumed.h5", *r, in.config);
+  std::string diff;
+  EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "resumed.h5", store::kTimingAttributes, &diff)) << diff;
+}
+
+TEST(Replica, BedOfAnotherRunIsRefusedNamingTheKey) {
+  const Inline& in = inline_run();
+  const std::filesystem::path bed = in.dir / "bed-refuse.h5";
+  store::write_bed(bed, *in.bed, in.config);
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"bed.grains=1100", "bed.grains"},
+           {"intruder.shape=half-circle", "intruder.shape"},
+           {"intruder.depth=0.03", "intruder.depth"},
+           {"seed=9", "seed"}}) {
+    try {
+      store::read_bed(bed, small_config({set}));
+      ADD_FAILURE() << "accepted a bed for " << set;
+    } catch (const store::BedMismatch& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  // The drag's own keys may differ: that is what sharing a bed across speeds means.
+  EXPECT_NO_THROW(store::read_bed(bed, small_config({"drag.speed=2.0"})));
+}
+
+}  // namespace
+}  // namespace gd::test
