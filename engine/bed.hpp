@@ -17,7 +17,7 @@ struct BedSpec {
   double fraction_large = 0.5;         // by number
   Inertia inertia = Inertia::Sphere;
   double generation_fraction = 0.45;   // packing fraction of the initial random gas
-  double packing_fraction = 0.842;     // expected settled packing fraction (gives the expected surface height)
+  double packing_fraction = 0.864;     // expected settled packing fraction (gives the expected surface height)
 };
 
 // Height of the free surface a settled bed would have at BedSpec::packing_fraction.

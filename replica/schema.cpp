@@ -26,7 +26,8 @@ cfg::Schema build() {
            "moment of inertia: 2/5 m a^2 (the masses are spheres') or 1/2 m a^2");
   s.real("bed.generation_fraction", 0.45, "", "packing fraction of the initial random gas",
          {0.0, 0.55, false, true});
-  s.real("bed.packing_fraction", 0.842, "", "expected settled packing fraction: sets the expected surface height",
+  s.real("bed.packing_fraction", 0.864, "",
+         "expected settled packing fraction: sets the expected surface, and so the intruder height H",
          {0.0, 0.9069, false, true});
 
   s.real("contact.kappa", 1.04e5, "N/m^1.5", "Hertz hardness", Range::above(0));

@@ -106,3 +106,21 @@ TEST(Cli, BedThatWillNotSettleStopsWithStatus4) {
 
 }  // namespace
 }  // namespace gd::test
+
+namespace gd::test {
+namespace {
+
+TEST(Cli, ConfigKeysDocumentationIsUpToDate) {
+  const std::string cmd = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag keys";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string keys;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) keys.append(buf.data(), n);
+  ASSERT_EQ(pclose(p), 0);
+  std::ifstream doc(source_path("docs/config.md"));
+  const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(keys), std::string::npos) << "docs/config.md is stale: regenerate it from `graindrag keys`";
+}
+
+}  // namespace
+}  // namespace gd::test
