@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 #include "replica_commands.hpp"
 #include "schema.hpp"
+#include "sweep/sweep_commands.hpp"
 
 int main(int argc, char** argv) {
   using namespace gd::app;
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
 
   CLI::App* keys = app.add_subcommand("keys", "print every config key: type, default, units, allowed values");
 
+  const gd::sweep::Commands sweeps(app);  // sweep, status, aggregate
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,6 +51,7 @@ int main(int argc, char** argv) {
   if (settle->parsed()) return settle_command(ra);
   if (run->parsed()) return run_command(ra);
   if (show->parsed()) return print_config_command(ra);
+  if (const auto status = sweeps.run()) return *status;
   if (keys->parsed()) {
     std::fputs(gd::cfg::schema_markdown(gd::replica_schema()).c_str(), stdout);
     return kOk;

@@ -1,13 +1,18 @@
 include(GoogleTest)
 
-# graindrag_test(name source... [LINK library...]): a GoogleTest executable, its tests registered with ctest.
+# graindrag_test(name source... [LINK library...] [WHOLE]): a GoogleTest executable, its tests registered
+# with ctest one by one, or, with WHOLE, as one ctest test (its tests share expensive fixtures in-process).
 function(graindrag_test name)
-  cmake_parse_arguments(T "" "" "LINK" ${ARGN})
+  cmake_parse_arguments(T "WHOLE" "" "LINK" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE graindrag_engine ${T_LINK} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GRAINDRAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GRAINDRAG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(T_WHOLE)
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
 endfunction()
 
 graindrag_test(test_collisions test_collisions.cpp)
@@ -23,9 +28,34 @@ graindrag_test(test_config_schema test_config_schema.cpp LINK graindrag_config)
 graindrag_test(test_config_files test_config_files.cpp LINK graindrag_config)
 graindrag_test(test_config_sweep test_config_sweep.cpp LINK graindrag_config)
 graindrag_test(test_io_h5 test_io_h5.cpp LINK graindrag_io HDF5::HDF5)
-graindrag_test(test_replica test_replica.cpp LINK graindrag_store)
+graindrag_test(test_replica test_replica.cpp LINK graindrag_store WHOLE)
 graindrag_test(test_cli test_cli.cpp LINK graindrag_replica_config)
 add_dependencies(test_cli graindrag)
 graindrag_test(test_io_atomic test_io_atomic.cpp LINK graindrag_io)
 graindrag_test(test_io_compare test_io_compare.cpp LINK graindrag_io)
 graindrag_test(test_io_snapshots test_io_snapshots.cpp LINK graindrag_io)
+
+# The sweep manager (sweep/, docs/sweep.md). The plan in process; sweeps run by the binary, compared with one
+# reference sweep (tests/sweep/small.toml on one thread) made afresh once per ctest run by the fixture
+# sweep_reference.
+graindrag_test(test_sweep_plan test_sweep_plan.cpp LINK graindrag_sweep)
+set(GRAINDRAG_SWEEP_REFERENCE ${CMAKE_CURRENT_BINARY_DIR}/sweep-reference)
+add_test(NAME sweep_reference_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${GRAINDRAG_SWEEP_REFERENCE})
+add_test(NAME sweep_reference COMMAND graindrag sweep ${PROJECT_SOURCE_DIR}/tests/sweep/small.toml
+                                      --dir ${GRAINDRAG_SWEEP_REFERENCE} --threads 1)
+set_tests_properties(sweep_reference_clean PROPERTIES FIXTURES_SETUP sweep_reference_clean)
+set_tests_properties(sweep_reference PROPERTIES FIXTURES_SETUP sweep_reference FIXTURES_REQUIRED sweep_reference_clean)
+foreach(name test_sweep_run test_sweep_kill)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE graindrag_sweep GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GRAINDRAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GRAINDRAG_BINARY_DIR="${PROJECT_BINARY_DIR}" GRAINDRAG_SWEEP_REFERENCE="${GRAINDRAG_SWEEP_REFERENCE}")
+  add_dependencies(${name} graindrag)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       PROPERTIES FIXTURES_REQUIRED sweep_reference)
+endforeach()
+# A real single-node Slurm cluster runs the sweep as a job array (needs root and the Debian packages
+# slurmctld slurmd slurm-client munge, which scripts/setup.sh installs).
+add_test(NAME sweep_slurm COMMAND sh ${PROJECT_SOURCE_DIR}/tests/sweep/slurm_test.sh $<TARGET_FILE:graindrag>
+                                     ${GRAINDRAG_SWEEP_REFERENCE})
+set_tests_properties(sweep_slurm PROPERTIES FIXTURES_REQUIRED sweep_reference TIMEOUT 300)

@@ -1,0 +1,29 @@
+#pragma once
+// The results table of a sweep: one row per cell (replicas that differ only in their seed), in plan order,
+// with the means over the seeds of each replica's window averages and their standard errors across seeds.
+//
+//   results.csv  shape, speed (m/s), depth (m, as configured), the extra keys, froude = V^2/(g d_I), runs
+//                (results found), planned, failed, complete, then <q>_mean and <q>_sem for drag, lift,
+//                lift_top, lift_bottom, lift_flat (N), contacts, contacts_top, contacts_bottom, and
+//                depth_measured (m, below the settled surface). A mean of no run is nan, a sem of fewer
+//                than two is nan. Reals are printed in their shortest round-trip form, so the table is a
+//                pure function of the result files.
+//   results.h5   the same columns under /table, and per cell /cells/c0000: the seed-averaged profiles
+//                (phi, lift, drag, contacts) and fields (x, y, number_density, packing_fraction, count, and
+//                vx, vy weighted by the grain counts), with the cell's columns and replica ids as attributes.
+#include <cstddef>
+
+#include "layout.hpp"
+#include "plan.hpp"
+
+namespace gd::sweep {
+
+struct TableReport {
+  std::size_t rows = 0, complete = 0, results = 0;
+};
+
+// Reads every result the directory has (checking each against the manifest's config hash) and writes both
+// files atomically.
+TableReport aggregate(const Layout& layout, const PlanTable& table);
+
+}  // namespace gd::sweep

@@ -1,0 +1,47 @@
+#include "census.hpp"
+
+#include <fstream>
+
+#include "lock.hpp"
+
+namespace gd::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+State state_of(const Layout& layout, const std::string& id) {
+  if (fs::exists(layout.result(id))) return State::Done;
+  if (fs::exists(layout.failure(id))) return State::Failed;
+  if (Lock::is_held(layout.lock(id))) return State::Running;
+  if (fs::exists(layout.checkpoint(id))) return State::Checkpointed;
+  return State::Pending;
+}
+
+}  // namespace
+
+Census take_census(const Layout& layout, const PlanTable& t, const Shard& shard) {
+  Census c;
+  for (std::size_t b = 0; b < t.beds.size(); ++b) {
+    if (!shard.has_bed(b)) continue;
+    ++c.beds;
+    const std::string& id = t.beds[b].id;
+    if (fs::exists(layout.bed(id)))
+      ++c.beds_settled;
+    else if (Lock::is_held(layout.lock(id)))
+      ++c.beds_settling;
+  }
+  for (std::size_t i = 0; i < t.replicas.size(); ++i)
+    if (shard.has_bed(t.replicas[i].bed))
+      c.replicas[static_cast<std::size_t>(state_of(layout, t.replicas[i].id))].push_back(i);
+  return c;
+}
+
+std::string failure_message(const Layout& layout, const std::string& id) {
+  std::ifstream in(layout.failure(id));
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+}  // namespace gd::sweep

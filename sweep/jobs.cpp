@@ -1,0 +1,134 @@
+#include "jobs.hpp"
+
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "atomic.hpp"
+#include "bed_file.hpp"
+#include "checkpoint_file.hpp"
+#include "lock.hpp"
+#include "replica_file.hpp"
+#include "schema.hpp"
+
+namespace gd::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double entry(const std::vector<SummaryEntry>& es, std::string_view name) {
+  for (const SummaryEntry& e : es)
+    if (e.name == name) return e.value;
+  return 0.0;
+}
+
+// A checkpoint left behind by a process killed after it wrote the finished file, removed by whoever gets the
+// lock (nobody else can be using it: the work it belongs to is done).
+void remove_leftover_checkpoint(const Layout& layout, const std::string& id) {
+  if (!fs::exists(layout.checkpoint(id))) return;
+  if (const std::optional<Lock> lock = Lock::try_acquire(layout.lock(id))) fs::remove(layout.checkpoint(id));
+}
+
+// Runs r to its next Settled or Done, writing a checkpoint at every boundary on the way.
+Replica::Stop advance_checkpointed(Replica& r, const fs::path& checkpoint, const cfg::Config& config,
+                                   const ProgressFn& progress) {
+  for (;;) {
+    const Replica::Stop stop = r.advance(progress);
+    if (stop != Replica::Stop::Checkpoint) return stop;
+    store::write_checkpoint(checkpoint, r.state(), config);
+  }
+}
+
+}  // namespace
+
+Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
+  const PlannedBed& bed = ctx.plan.table.beds[b];
+  const fs::path file = ctx.layout.bed(bed.id), checkpoint = ctx.layout.checkpoint(bed.id);
+  if (fs::exists(file)) {
+    remove_leftover_checkpoint(ctx.layout, bed.id);
+    return Outcome::Done;
+  }
+  const std::optional<Lock> lock = Lock::try_acquire(ctx.layout.lock(bed.id));
+  if (!lock) return Outcome::Busy;
+  if (fs::exists(file)) return Outcome::Done;  // settled by the process that held the lock before us
+  remove_stale_temporaries(file);
+  remove_stale_temporaries(checkpoint);
+
+  // Settling depends only on bed-deciding keys, which every replica of the bed shares: the first one's config
+  // settles it, so the bed is the same whichever replica's process gets here first.
+  const cfg::Config& config = ctx.plan.configs[bed.first];
+  std::optional<int> job;
+  try {
+    const ReplicaSpec spec = to_spec(config, bed.id);
+    const bool resumed = fs::exists(checkpoint);
+    Replica r = resumed ? Replica::resume(spec, store::read_checkpoint(checkpoint, config)) : Replica::fresh(spec);
+    job = ctx.monitor.begin(bed.id, Phase::Settle, bed.grains, r.system().steps(), bed.settle_steps);
+    advance_checkpointed(r, checkpoint, config, ctx.monitor.progress(*job));  // to Stop::Settled
+    store::write_bed(file, r.bed(), config);
+    const SettleReport& s = r.settle_report();
+    ctx.journal.record("settled", bed.id, static_cast<double>(s.steps * bed.grains), s.wall_seconds);
+    fs::remove(checkpoint);
+    ctx.monitor.end(*job, Monitor::End::Settled,
+                    fmt::format("{} settled in {:.3f} s of simulated time ({} steps, {:.1f} s wall{})", bed.id, s.time,
+                                s.steps, s.wall_seconds, resumed ? ", resumed from its checkpoint" : ""));
+    return Outcome::Done;
+  } catch (const std::exception& e) {
+    why = e.what();
+    if (job) ctx.monitor.end(*job, Monitor::End::Failed, fmt::format("{} failed to settle: {}", bed.id, why));
+    return Outcome::Failed;
+  }
+}
+
+Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
+  const PlannedReplica& planned = ctx.plan.table.replicas[i];
+  const std::string& id = planned.id;
+  const fs::path result = ctx.layout.result(id), checkpoint = ctx.layout.checkpoint(id);
+  if (fs::exists(result)) {
+    remove_leftover_checkpoint(ctx.layout, id);
+    return Outcome::Done;
+  }
+  const std::optional<Lock> lock = Lock::try_acquire(ctx.layout.lock(id));
+  if (!lock) return Outcome::Busy;
+  if (fs::exists(result)) return Outcome::Done;
+  remove_stale_temporaries(result);
+  remove_stale_temporaries(checkpoint);
+
+  const cfg::Config& config = ctx.plan.configs[i];
+  const std::string who = describe(ctx.plan.table, i);
+  std::optional<int> job;
+  try {
+    const ReplicaSpec spec = to_spec(config, id);
+    const bool resumed = fs::exists(checkpoint);
+    Replica r =
+        resumed ? Replica::resume(spec, store::read_checkpoint(checkpoint, config))
+                : Replica::from_bed(spec, store::read_bed(ctx.layout.bed(ctx.plan.table.beds[planned.bed].id), config));
+    job = ctx.monitor.begin(threads > 1 ? fmt::format("{}x{}", id, threads) : id, Phase::Drag, planned.grains,
+                            r.system().steps(), planned.drag_steps);
+    advance_checkpointed(r, checkpoint, config, ctx.monitor.progress(*job));  // to Stop::Done
+    store::write_replica(result, r, config);
+    const std::vector<SummaryEntry> s = r.summary();
+    ctx.journal.record("completed", id, entry(s, "particle_steps"), entry(s, "wall_seconds"));
+    fs::remove(checkpoint);
+    ctx.monitor.end(*job, Monitor::End::Completed,
+                    fmt::format("{} done: drag {:.4g} N, lift {:.4g} N ({:.1f} s wall{})", who, entry(s, "drag_mean"),
+                                entry(s, "lift_mean"), entry(s, "wall_seconds"), resumed ? ", resumed" : ""));
+    return Outcome::Done;
+  } catch (const std::exception& e) {
+    record_failure(ctx, i, e.what());
+    if (job)
+      ctx.monitor.end(*job, Monitor::End::Failed, fmt::format("{} failed: {}", who, e.what()));
+    else
+      ctx.monitor.failed_unstarted(1, static_cast<double>(planned.drag_particle_steps()),
+                                   fmt::format("{} failed: {}", who, e.what()));
+    return Outcome::Failed;
+  }
+}
+
+void record_failure(const Context& ctx, std::size_t i, const std::string& message) {
+  const std::string& id = ctx.plan.table.replicas[i].id;
+  io::write_text_atomically(ctx.layout.failure(id), message + "\n");
+  ctx.journal.record("failed", id, 0, 0, message);
+}
+
+}  // namespace gd::sweep

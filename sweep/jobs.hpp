@@ -1,0 +1,35 @@
+#pragma once
+// What one task of a sweep does: settle a bed, or drag a replica, from its last checkpoint if it has one,
+// under the lock of what it works on, writing every file atomically. A task that finds its work done or
+// held by another process returns at once.
+#include <cstddef>
+#include <string>
+
+#include "journal.hpp"
+#include "layout.hpp"
+#include "monitor.hpp"
+#include "plan.hpp"
+
+namespace gd::sweep {
+
+struct Context {
+  const Plan& plan;
+  const Layout& layout;
+  Journal& journal;
+  Monitor& monitor;
+};
+
+enum class Outcome { Done, Failed, Busy };
+
+// Makes sure the bed's file exists. Busy: another process is settling it. Failed: it would not settle
+// (a blow-up, no rest within settle.max_time, an unreadable checkpoint); `why` says so.
+Outcome settle_bed(const Context& ctx, std::size_t bed, std::string& why);
+
+// Runs the replica to its result. Busy: another process holds it. Failed: recorded in failed/. threads: its
+// share of the thread budget (see threads_per_replica in scheduler.cpp).
+Outcome run_replica(const Context& ctx, std::size_t replica, std::size_t threads);
+
+// failed/<id>.txt and the journal say the replica failed, and why.
+void record_failure(const Context& ctx, std::size_t replica, const std::string& message);
+
+}  // namespace gd::sweep

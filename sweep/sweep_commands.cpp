@@ -1,0 +1,207 @@
+#include "sweep_commands.hpp"
+
+#include <fmt/format.h>
+#include <tbb/info.h>
+
+#include <cstdio>
+
+#include "aggregate.hpp"
+#include "app/exit_codes.hpp"
+#include "census.hpp"
+#include "config/error.hpp"
+#include "manifest.hpp"
+#include "scheduler.hpp"
+#include "schema.hpp"
+#include "status.hpp"
+
+namespace gd::sweep {
+
+namespace fs = std::filesystem;
+using namespace gd::app;
+
+Commands::Commands(CLI::App& app) {
+  sweep_ = app.add_subcommand("sweep", "run (or resume) every replica of a sweep file, then aggregate the results");
+  sweep_->add_option("config", sweep_args_.config, "sweep file (TOML: base, [axes], [set])")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep_->add_option("--dir", sweep_args_.dir, "sweep directory: made if new, resumed if it exists")->required();
+  sweep_->add_option("--threads", sweep_args_.threads, "replicas running at once (default: every core)")
+      ->check(CLI::PositiveNumber);
+  sweep_->add_option("--shard", sweep_args_.shard, "run only slice I of N of the plan, 0 <= I < N (e.g. 3/16)");
+  sweep_->add_flag("--retry-failed", sweep_args_.retry_failed, "run again the replicas recorded as failed");
+  sweep_->add_flag("--dry-run", sweep_args_.dry_run, "check the sweep and print the plan; run nothing");
+
+  status_ = app.add_subcommand("status", "where a sweep stands: done, running, failed, throughput, ETA");
+  status_->add_option("dir", dir_, "sweep directory")->required()->check(CLI::ExistingDirectory);
+  aggregate_ = app.add_subcommand("aggregate", "write DIR/results.csv and DIR/results.h5 from the results so far");
+  aggregate_->add_option("dir", dir_, "sweep directory")->required()->check(CLI::ExistingDirectory);
+}
+
+std::optional<int> Commands::run() const {
+  if (sweep_->parsed()) return sweep_command(sweep_args_);
+  if (status_->parsed()) return status_command(dir_);
+  if (aggregate_->parsed()) return aggregate_command(dir_);
+  return std::nullopt;
+}
+
+namespace {
+
+template <class F>
+int guarded(F&& body) {
+  try {
+    return body();
+  } catch (const cfg::Error& e) {
+    std::fprintf(stderr, "graindrag: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "graindrag: %s\n", e.what());
+    return kFailed;
+  }
+}
+
+std::string axes_text(const cfg::Sweep& sweep) {
+  std::string out;
+  for (const cfg::Axis& a : sweep.axes())
+    out += fmt::format("{}{} {}", out.empty() ? "" : " x ", a.key, a.values.size());
+  return out.empty() ? "no axes" : out;
+}
+
+void print_plan(const cfg::Sweep& sweep, const Plan& plan, const fs::path& config) {
+  const PlanTable& t = plan.table;
+  double drag = 0, settle = 0;
+  for (const PlannedReplica& r : t.replicas) drag += static_cast<double>(r.drag_particle_steps());
+  for (const PlannedBed& b : t.beds) settle += static_cast<double>(b.grains * b.settle_steps);
+  std::printf("sweep %s: %zu replicas (%s), %zu beds to settle, %zu rows in the results table\n",
+              config.string().c_str(), t.replicas.size(), axes_text(sweep).c_str(), t.beds.size(), t.cells);
+  std::printf(
+      "  estimated %.3g particle-steps: %.3g dragging + ~%.3g settling (a bed taken to rest in "
+      "4 settle.min_time)\n",
+      drag + settle, drag, settle);
+}
+
+// What this process will compute: the drags of `todo` and the beds they still need.
+double work_of(const Layout& layout, const PlanTable& t, const std::vector<std::size_t>& todo) {
+  double work = 0;
+  std::vector<bool> bed(t.beds.size(), false);
+  for (std::size_t i : todo) {
+    work += static_cast<double>(t.replicas[i].drag_particle_steps());
+    bed[t.replicas[i].bed] = true;
+  }
+  for (std::size_t b = 0; b < t.beds.size(); ++b)
+    if (bed[b] && !fs::exists(layout.bed(t.beds[b].id)))
+      work += static_cast<double>(t.beds[b].grains * t.beds[b].settle_steps);
+  return work;
+}
+
+std::size_t scope_of(const Census& c) {
+  std::size_t n = 0;
+  for (const auto& list : c.replicas) n += list.size();
+  return n;
+}
+
+// The replicas of the census still to run, in plan order.
+std::vector<std::size_t> unfinished(const Census& c) {
+  std::vector<std::size_t> todo;
+  for (State s : {State::Running, State::Checkpointed, State::Pending})
+    todo.insert(todo.end(), c.in(s).begin(), c.in(s).end());
+  std::sort(todo.begin(), todo.end());
+  return todo;
+}
+
+std::string census_text(const Census& c) {
+  std::string out;
+  for (std::size_t s = 0; s < kStateNames.size(); ++s)
+    out += fmt::format("{}{} {}", s ? ", " : "", c.replicas[s].size(), kStateNames[s]);
+  return out + fmt::format("; {} of {} beds settled", c.beds_settled, c.beds);
+}
+
+void print_table(const Layout& layout, const TableReport& r) {
+  std::printf("results table: %s and %s (%zu rows, %zu complete, from %zu results)\n",
+              layout.table_csv().string().c_str(), layout.table_h5().string().c_str(), r.rows, r.complete, r.results);
+}
+
+}  // namespace
+
+int sweep_command(const Commands::SweepArgs& a) {
+  return guarded([&] {
+    const cfg::Sweep sweep = cfg::load_sweep(replica_schema(), a.config);
+    const Plan plan = make_plan(sweep, a.config.filename().string());
+    const Shard shard = parse_shard(a.shard);
+    const Layout layout(a.dir);
+    const fs::path source = fs::absolute(a.config);
+    const std::size_t threads = a.threads ? a.threads : static_cast<std::size_t>(tbb::info::default_concurrency());
+    print_plan(sweep, plan, a.config);
+    if (a.dry_run) {
+      if (fs::exists(layout.manifest())) {
+        check_manifest(layout, plan, source);
+        std::printf("  %s: %s\n", layout.dir().string().c_str(), census_text(take_census(layout, plan.table)).c_str());
+      }
+      return kOk;
+    }
+
+    create_or_check(layout, plan, source);
+    const PlanTable& t = plan.table;
+    if (a.retry_failed) {
+      const Census failed = take_census(layout, t, shard);
+      for (std::size_t i : failed.in(State::Failed)) fs::remove(layout.failure(t.replicas[i].id));
+    }
+    const Census before = take_census(layout, t, shard);
+    const std::vector<std::size_t> todo = unfinished(before);
+    std::printf("  %s%s: %s; %zu to run, %zu threads\n", layout.dir().string().c_str(),
+                shard.count > 1 ? fmt::format(", shard {}/{}", shard.index, shard.count).c_str() : "",
+                census_text(before).c_str(), todo.size(), threads);
+    std::fflush(stdout);
+
+    Journal journal(layout.journal(), fmt::format("sweep {} --dir {} --threads {} --shard {}/{}", source.string(),
+                                                  a.dir.string(), threads, shard.index, shard.count));
+    Monitor::Totals totals;
+    RunReport run;
+    {
+      Monitor monitor(scope_of(before), before.in(State::Done).size(), before.in(State::Failed).size(),
+                      work_of(layout, t, todo));
+      const Context ctx{plan, layout, journal, monitor};
+      run = run_replicas(ctx, todo, threads);
+      totals = monitor.totals();
+    }
+    if (totals.particle_steps > 0)
+      std::printf(
+          "PERF sweep threads=%zu replicas=%zu wall_s=%.3f particle_steps=%.6g Mps_per_s=%.3f "
+          "replicas_per_hour=%.1f\n",
+          threads, totals.completed, totals.wall_seconds, totals.particle_steps,
+          totals.particle_steps / totals.wall_seconds * 1e-6, totals.completed / (totals.wall_seconds / 3600));
+
+    const Census after = take_census(layout, t, shard);
+    if (shard.count == 1)
+      print_table(layout, aggregate(layout, t));
+    else
+      std::printf("shard %zu/%zu finished; `graindrag aggregate %s` once every shard has\n", shard.index, shard.count,
+                  layout.dir().string().c_str());
+    if (run.elsewhere)
+      std::printf("%zu replicas were running in other processes: `graindrag status %s` shows when they finish\n",
+                  run.elsewhere, layout.dir().string().c_str());
+    const std::vector<std::size_t>& failed = after.in(State::Failed);
+    if (failed.empty()) return kOk;
+    std::fprintf(stderr, "graindrag: %zu replicas failed:\n", failed.size());
+    for (std::size_t i : failed)
+      std::fprintf(stderr, "  %s: %s\n", describe(t, i).c_str(), failure_message(layout, t.replicas[i].id).c_str());
+    std::fprintf(stderr, "(`graindrag sweep ... --retry-failed` runs them again)\n");
+    return kFailed;
+  });
+}
+
+int status_command(const fs::path& dir) {
+  return guarded([&] {
+    std::fputs(status_report(Layout(dir)).c_str(), stdout);
+    return kOk;
+  });
+}
+
+int aggregate_command(const fs::path& dir) {
+  return guarded([&] {
+    const Layout layout(dir);
+    print_table(layout, aggregate(layout, read_manifest(layout)));
+    return kOk;
+  });
+}
+
+}  // namespace gd::sweep

@@ -1,0 +1,182 @@
+// A sweep killed with SIGKILL again and again (while a bed settles, while a replica is dragged, in the
+// middle of writing a file, and at random moments) and resumed each time ends with the reference's table,
+// byte for byte, no bed settled twice, no replica finished twice, and no temporary file left behind.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/inotify.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <random>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "sweep/support.hpp"
+
+namespace gd::test {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+enum class Kind { Settling, Dragging, Writing, Random };
+const char* name(Kind k) {
+  return k == Kind::Settling   ? "settling"
+         : k == Kind::Dragging ? "dragging"
+         : k == Kind::Writing  ? "writing"
+                               : "random";
+}
+
+pid_t start_sweep(const fs::path& dir, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    execl(kGraindrag.c_str(), "graindrag", "sweep", kSmallSweep.c_str(), "--dir", dir.c_str(), "--threads", "2",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+bool running(pid_t pid) { return waitpid(pid, nullptr, WNOHANG) == 0; }
+
+// Watches the directories a sweep writes into. A sweep announces what it is doing by its files: a bed
+// checkpoint renamed into place means it is settling, a replica checkpoint that it is dragging, a
+// temporary file being created that it is in the middle of a write.
+class Watch {
+ public:
+  explicit Watch(const fs::path& dir) : fd_(inotify_init1(IN_NONBLOCK | IN_CLOEXEC)) {
+    for (const char* sub : {"beds", "checkpoints", "results"})
+      inotify_add_watch(fd_, (dir / sub).c_str(), IN_CREATE | IN_MOVED_TO);
+    dirs_ = {dir / "beds", dir / "checkpoints", dir / "results"};
+  }
+  ~Watch() { ::close(fd_); }
+
+  struct Seen {
+    Kind kind;
+    fs::path file;  // empty if the process ended or the time passed first
+  };
+  // The first file within `timeout` that shows the process doing one of the `wanted` kinds of work.
+  Seen wait_for(const std::set<Kind>& wanted, pid_t pid, std::chrono::duration<double> timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    alignas(inotify_event) char buf[8192];
+    while (std::chrono::steady_clock::now() < deadline && running(pid)) {
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, 20) <= 0) continue;
+      const ssize_t n = read(fd_, buf, sizeof buf);
+      for (ssize_t off = 0; off < n;) {
+        const auto* e = reinterpret_cast<const inotify_event*>(buf + off);
+        off += static_cast<ssize_t>(sizeof(inotify_event) + e->len);
+        const std::string file = e->len ? e->name : "";
+        const fs::path dir = dirs_[static_cast<std::size_t>(e->wd - 1)];
+        const bool in_checkpoints = dir.filename() == "checkpoints" && (e->mask & IN_MOVED_TO);
+        const Kind kind = file.starts_with('.') && file.find(".tmp.") != std::string::npos && (e->mask & IN_CREATE)
+                              ? Kind::Writing
+                          : in_checkpoints && file.starts_with('b') ? Kind::Settling
+                          : in_checkpoints && file.starts_with('r') ? Kind::Dragging
+                                                                    : Kind::Random;
+        if (wanted.contains(kind)) return {kind, dir / file};
+      }
+    }
+    return {Kind::Random, ""};
+  }
+
+ private:
+  int fd_;
+  std::vector<fs::path> dirs_;
+};
+
+bool has_temporaries(const fs::path& dir) {
+  for (const char* sub : {"beds", "checkpoints", "results"})
+    for (const auto& e : fs::directory_iterator(dir / sub))
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) return true;
+  return false;
+}
+
+TEST(SweepKill, ResumesAfterSigkillsToTheReferenceTable) {
+  const fs::path ref = reference(), work = scratch("sweep-kill"), dir = work / "run", log = work / "log.txt";
+  const unsigned seed = std::random_device{}();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> moment(0.3, 1.5);
+  SCOPED_TRACE("random seed " + std::to_string(seed) + ", log " + log.string());
+
+  std::map<Kind, int> hits;
+  // The next kill: one during a drag until there has been one, once a bed exists or every other kind has
+  // been hit (then the process is left alone until a drag shows, however slow the machine); otherwise the
+  // kind hit least so far, settling only while a bed is unsettled.
+  const auto next_kind = [&] {
+    const bool settled = fs::exists(dir / "beds/b0000.h5") || fs::exists(dir / "beds/b0001.h5");
+    const bool unsettled = !fs::exists(dir / "beds/b0000.h5") || !fs::exists(dir / "beds/b0001.h5");
+    const bool others = hits[Kind::Settling] > 0 && hits[Kind::Writing] > 0 && hits[Kind::Random] > 0;
+    if ((settled || others) && hits[Kind::Dragging] == 0) return Kind::Dragging;
+    Kind best = Kind::Random;
+    for (Kind k : {Kind::Writing, Kind::Settling, Kind::Random})
+      if ((k != Kind::Settling || unsettled) && hits[k] < hits[best]) best = k;
+    return best;
+  };
+  for (int kills = 0; kills < 20; ++kills) {
+    const Kind kind = next_kind();
+    const pid_t pid = start_sweep(dir, log);
+    while (running(pid) && !fs::exists(dir / "manifest.tsv")) std::this_thread::sleep_for(2ms);
+    // A random moment, and then for the other kinds the next file that shows the process doing what it
+    // should be killed in; any kind not hit yet is taken as soon as it shows (the sweep is short and may
+    // finish before the moment). The drags are too short to wait for a moment.
+    std::set<Kind> unmet;
+    for (Kind k : {Kind::Settling, Kind::Dragging, Kind::Writing})
+      if (hits[k] == 0) unmet.insert(k);
+    Watch watch(dir);
+    Watch::Seen seen =
+        watch.wait_for(unmet, pid, std::chrono::duration<double>(kind == Kind::Dragging ? 0 : moment(rng)));
+    if (seen.file.empty() && kind != Kind::Random) {
+      unmet.insert(kind);
+      seen = watch.wait_for(kind == Kind::Dragging ? std::set<Kind>{Kind::Dragging} : unmet, pid, 300s);
+    }
+    const bool killed = kill(pid, SIGKILL) == 0 && (seen.kind == Kind::Random || !seen.file.empty());
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFSIGNALED(status)) {  // the sweep finished before the moment came
+      std::ofstream(log, std::ios::app) << "=== finished while waiting to kill (" << name(kind) << ")\n";
+      break;
+    }
+    ASSERT_TRUE(killed);
+    // What the process was doing when it died, from what it left.
+    const std::string id = seen.file.stem().string();
+    const bool confirmed = seen.kind == Kind::Random ||
+                           (seen.kind == Kind::Writing && fs::exists(seen.file)) ||  // the write never completed
+                           (seen.kind == Kind::Settling && !fs::exists(dir / "beds" / (id + ".h5"))) ||
+                           (seen.kind == Kind::Dragging && !fs::exists(dir / "results" / (id + ".h5")));
+    if (confirmed) ++hits[seen.kind];
+    if (confirmed && seen.kind == Kind::Dragging) {
+      // The dead process holds no lock, and its replica shows as checkpointed.
+      const Outcome status = graindrag("status " + dir.string());
+      std::smatch m;
+      ASSERT_TRUE(std::regex_search(status.out, m, std::regex(R"((\d+) running, (\d+) checkpointed)"))) << status.out;
+      EXPECT_EQ(m[1], "0") << status.out;
+      EXPECT_NE(m[2], "0") << status.out;
+    }
+    std::ofstream(log, std::ios::app) << "=== killed (" << name(seen.kind) << (confirmed ? "" : ", unconfirmed") << ") "
+                                      << seen.file.filename().string() << "\n";
+    const auto hit = [&](Kind k) { return hits[k] > 0; };
+    if (kills >= 7 && hit(Kind::Settling) && hit(Kind::Dragging) && hit(Kind::Writing) && hit(Kind::Random)) break;
+  }
+  for (Kind k : {Kind::Settling, Kind::Dragging, Kind::Writing, Kind::Random})
+    EXPECT_GE(hits[k], 1) << "no kill while " << name(k) << "\n" << text_of(log);
+
+  const Outcome last = graindrag("sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 2");
+  ASSERT_EQ(last.status, 0) << last.err;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(ref / "results.csv"));
+  for (const char* event : {"completed", "settled"})
+    for (const auto& [id, n] : journal_count(dir, event)) EXPECT_EQ(n, 1) << event << " twice: " << id;
+  EXPECT_FALSE(has_temporaries(dir));
+  EXPECT_TRUE(fs::is_empty(dir / "checkpoints"));
+  // Killed work continued from its checkpoints rather than from the start.
+  EXPECT_NE((text_of(log) + last.err).find("resumed"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gd::test

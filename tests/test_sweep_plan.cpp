@@ -1,0 +1,240 @@
+// The plan of a sweep, without running anything: which replicas share a bed and a results row (checked
+// against replica/schema's own rule pair by pair), shards, the manifest and its refusals, locks, journal.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <set>
+
+#include "config/error.hpp"
+#include "replica_support.hpp"
+#include "sweep/journal.hpp"
+#include "sweep/lock.hpp"
+#include "sweep/manifest.hpp"
+#include "sweep/plan.hpp"
+
+namespace gd::test {
+namespace {
+
+using sweep::Plan;
+
+cfg::Sweep sweep_of(const std::string& body) {
+  const std::string text = "base = \"" + source_path("tests/data/replica/small.toml").string() + "\"\n" + body;
+  return cfg::parse_sweep(replica_schema(), text, scratch("sweep-plan-file") / "s.toml");
+}
+
+Plan plan_of(const std::string& body) { return sweep::make_plan(sweep_of(body), "s.toml"); }
+
+const std::string kGrid = R"(
+[axes]
+seed = [1, 2, 3, 4, 5]
+"intruder.shape" = ["circle", "half-circle", "inverted-half-circle"]
+"intruder.depth" = [0.03, 0.035]
+"drag.speed" = [0.5, 1.0]
+[set]
+"snapshots.times" = []
+)";
+
+bool differ_only_in_seed(const cfg::Config& a, const cfg::Config& b) {
+  for (const cfg::KeySpec& k : a.schema().keys())
+    if (k.key != "seed" && !(a.value(k.key) == b.value(k.key))) return false;
+  return true;
+}
+
+TEST(SweepPlan, SpeedsShareABedAndSeedsShareARow) {
+  const Plan p = plan_of(kGrid);
+  const sweep::PlanTable& t = p.table;
+  ASSERT_EQ(t.replicas.size(), 60u);
+  EXPECT_EQ(t.beds.size(), 30u);  // one per (seed, shape, depth)
+  EXPECT_EQ(t.cells, 12u);        // one per (shape, depth, speed)
+  for (std::size_t i = 0; i < 60; ++i) {
+    EXPECT_EQ(t.replicas[i].id, "r00" + std::string(i < 10 ? "0" : "") + std::to_string(i));
+    for (std::size_t j = 0; j < 60; ++j) {
+      EXPECT_EQ(t.replicas[i].bed == t.replicas[j].bed, first_bed_difference(p.configs[i], p.configs[j]).empty())
+          << i << " " << j;
+      EXPECT_EQ(t.replicas[i].cell == t.replicas[j].cell, differ_only_in_seed(p.configs[i], p.configs[j]))
+          << i << " " << j;
+    }
+  }
+  for (const sweep::PlannedBed& b : t.beds) {
+    EXPECT_EQ(b.replicas.size(), 2u);
+    EXPECT_EQ(b.first, b.replicas.front());
+  }
+  EXPECT_TRUE(t.extra_keys.empty());
+}
+
+TEST(SweepPlan, ReplicaColumnsAreTheirConfigsValues) {
+  const Plan p = plan_of(kGrid);
+  for (std::size_t i = 0; i < p.configs.size(); ++i) {
+    const ReplicaSpec s = to_spec(p.configs[i], "test");
+    const sweep::PlannedReplica& r = p.table.replicas[i];
+    EXPECT_EQ(r.speed, p.configs[i].real("drag.speed"));
+    EXPECT_EQ(r.depth, p.configs[i].real("intruder.depth"));
+    EXPECT_EQ(r.shape, p.configs[i].text("intruder.shape"));
+    EXPECT_EQ(r.seed, p.configs[i].integer("seed"));
+    EXPECT_DOUBLE_EQ(r.froude, r.speed * r.speed / (9.81 * 0.0254));
+    EXPECT_EQ(r.grains, 1200u);
+    EXPECT_EQ(r.drag_steps, s.drag_steps());
+  }
+  // The last axis in schema order varies fastest: drag.speed, then depth, shape, seed.
+  EXPECT_EQ(p.table.replicas[1].speed, 1.0);
+  EXPECT_EQ(p.table.replicas[2].depth, 0.035);
+  EXPECT_EQ(p.table.replicas[4].shape, "half-circle");
+  EXPECT_EQ(p.table.replicas[12].seed, 2);
+}
+
+TEST(SweepPlan, KeysThatVaryBecomeColumnsOthersDoNot) {
+  const Plan p =
+      plan_of("[axes]\n\"contact.mu_pp\" = [0.1, 0.2]\n\"bed.grains\" = [1200]\n[set]\n\"drag.distance\" = 0.07\n");
+  EXPECT_EQ(p.table.extra_keys, std::vector<std::string>{"contact.mu_pp"});
+  EXPECT_EQ(p.table.replicas[1].extras, std::vector<std::string>{"0.2"});
+  EXPECT_EQ(p.table.beds.size(), 2u);  // friction decides the bed
+  EXPECT_EQ(p.table.cells, 2u);
+}
+
+TEST(SweepPlan, AnInconsistentReplicaIsNamedWithItsKey) {
+  try {
+    plan_of("[axes]\n\"intruder.depth\" = [0.035, 0.2]\n");
+    FAIL() << "accepted a depth below the floor";
+  } catch (const cfg::Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("r0001"), std::string::npos) << m;
+    EXPECT_NE(m.find("intruder.depth = 0.2"), std::string::npos) << m;
+    EXPECT_NE(m.find("into the floor"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+TEST(SweepShard, SlicesAreWholeBedsDisjointAndCoverThePlan) {
+  const sweep::PlanTable t = plan_of(kGrid).table;
+  for (std::size_t n = 1; n <= 7; ++n) {
+    std::vector<int> owners(t.beds.size(), 0);
+    std::vector<std::size_t> replicas(n, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const sweep::Shard s = sweep::parse_shard(std::to_string(k) + "/" + std::to_string(n));
+      for (std::size_t b = 0; b < t.beds.size(); ++b)
+        if (s.has_bed(b)) {
+          ++owners[b];
+          replicas[k] += t.beds[b].replicas.size();
+        }
+    }
+    for (int o : owners) EXPECT_EQ(o, 1) << n << " shards";
+    const auto [lo, hi] = std::minmax_element(replicas.begin(), replicas.end());
+    EXPECT_LE(*hi - *lo, 2u) << n << " shards";  // at most one bed (2 replicas) apart
+  }
+}
+
+TEST(SweepShard, BadSlicesAreRefused) {
+  for (const char* bad : {"3", "a/b", "2/2", "0/0", "1/-2", "1/2/3", "/2"})
+    EXPECT_THROW(sweep::parse_shard(bad), cfg::Error) << bad;
+}
+
+TEST(SweepManifest, RoundTripsToTheSameTableAndBytes) {
+  const sweep::PlanTable t =
+      plan_of("[axes]\nseed = [1, 2]\n\"contact.mu_pp\" = [0.1, 0.2]\n\"drag.speed\" = [0.5, 1.0]\n").table;
+  const std::string text = sweep::manifest_text(t, "/somewhere/s.toml");
+  const sweep::PlanTable back = sweep::parse_manifest(text, "manifest");
+  EXPECT_EQ(sweep::manifest_text(back, "/somewhere/s.toml"), text);
+  ASSERT_EQ(back.replicas.size(), t.replicas.size());
+  for (std::size_t i = 0; i < t.replicas.size(); ++i) {
+    EXPECT_EQ(back.replicas[i].speed, t.replicas[i].speed);  // bit for bit
+    EXPECT_EQ(back.replicas[i].froude, t.replicas[i].froude);
+    EXPECT_EQ(back.replicas[i].bed, t.replicas[i].bed);
+    EXPECT_EQ(back.replicas[i].cell, t.replicas[i].cell);
+    EXPECT_EQ(back.replicas[i].config_hash, t.replicas[i].config_hash);
+    EXPECT_EQ(back.replicas[i].extras, t.replicas[i].extras);
+  }
+  for (std::size_t b = 0; b < t.beds.size(); ++b) EXPECT_EQ(back.beds[b].replicas, t.beds[b].replicas);
+  EXPECT_THROW(sweep::parse_manifest("replica\tr0000\tb0009\n", "m"), std::runtime_error);
+}
+
+std::set<std::string> listing(const std::filesystem::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) names.insert(e.path().string());
+  return names;
+}
+
+TEST(SweepManifest, AnotherSweepIsRefusedNamingTheDifference) {
+  const std::string body = "[axes]\nseed = [1, 2]\n\"drag.speed\" = [0.5, 1.0]\n";
+  const sweep::Layout dir(scratch("sweep-manifest") / "run");
+  sweep::create_or_check(dir, plan_of(body), "a.toml");
+  const std::set<std::string> made = listing(dir.dir());
+  EXPECT_NO_THROW(sweep::create_or_check(dir, plan_of(body), "elsewhere/a.toml"));  // the source may move
+
+  const auto refusal = [&](const std::string& other) {
+    try {
+      sweep::create_or_check(dir, plan_of(other), "b.toml");
+    } catch (const cfg::Error& e) {
+      EXPECT_EQ(listing(dir.dir()), made) << "a refused sweep changed the directory";
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string set = refusal(body + "[set]\n\"drag.distance\" = 0.07\n");
+  EXPECT_NE(set.find("drag.distance = 0.08"), std::string::npos) << set;
+  EXPECT_NE(set.find("a.toml"), std::string::npos) << set;  // names the sweep that made it
+  const std::string axis = refusal("[axes]\nseed = [1, 2]\n\"drag.speed\" = [0.5, 1.1]\n");
+  EXPECT_NE(axis.find("V = 1.1 m/s"), std::string::npos) << axis;
+  const std::string more = refusal("[axes]\nseed = [1, 2, 3]\n\"drag.speed\" = [0.5, 1.0]\n");
+  EXPECT_NE(more.find("4 replicas, this sweep 6"), std::string::npos) << more;
+}
+
+TEST(SweepManifest, ADirectoryOfOtherFilesIsRefused) {
+  const std::filesystem::path dir = scratch("sweep-foreign");
+  std::ofstream(dir / "notes.txt") << "mine\n";
+  EXPECT_THROW(sweep::create_or_check(sweep::Layout(dir), plan_of(kGrid), "s.toml"), cfg::Error);
+  EXPECT_EQ(listing(dir).size(), 1u);
+}
+
+TEST(SweepLock, ExcludesOtherHoldersUntilReleasedOrKilled) {
+  const std::filesystem::path lock = scratch("sweep-lock") / "x.lock";
+  {
+    std::optional<sweep::Lock> a = sweep::Lock::try_acquire(lock);
+    ASSERT_TRUE(a);
+    EXPECT_FALSE(sweep::Lock::try_acquire(lock)) << "a second holder in the same process";
+    EXPECT_TRUE(sweep::Lock::is_held(lock));
+  }
+  EXPECT_FALSE(sweep::Lock::is_held(lock));
+
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    const auto held = sweep::Lock::try_acquire(lock);
+    const char c = held ? 'y' : 'n';
+    (void)!write(ready[1], &c, 1);
+    pause();
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  ASSERT_EQ(c, 'y');
+  EXPECT_FALSE(sweep::Lock::try_acquire(lock)) << "taken from another process";
+  EXPECT_TRUE(sweep::Lock::is_held(lock));
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  EXPECT_TRUE(sweep::Lock::try_acquire(lock)) << "a killed holder's lock was not released";
+}
+
+TEST(SweepJournal, ReadsBackWhatWasRecorded) {
+  const std::filesystem::path dir = scratch("sweep-journal");
+  {
+    sweep::Journal j(dir, "sweep x");
+    j.record("settled", "b0001", 1.5e9, 12.25);
+    j.record("failed", "r0003", 0, 0, "blow-up\tat step 3\nsee above");
+  }
+  const std::vector<sweep::JournalEntry> e = sweep::read_journal(dir);
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0].event, "start");
+  EXPECT_EQ(e[0].note, "sweep x");
+  EXPECT_EQ(e[1].id, "b0001");
+  EXPECT_EQ(e[1].particle_steps, 1.5e9);
+  EXPECT_EQ(e[1].wall_seconds, 12.25);
+  EXPECT_EQ(e[2].note, "blow-up at step 3 see above");
+  EXPECT_GE(e[2].time, e[0].time);
+}
+
+}  // namespace
+}  // namespace gd::test

@@ -1,0 +1,241 @@
+// Sweeps of tests/sweep/small.toml (2 beds, 4 replicas) run by the binary: the table is the seed statistics
+// of the result files, each result is the single run of its config, and every way of running the sweep
+// (two threads, resumed, two processes at once, two shards) gives the reference's table byte for byte.
+// Failures are recorded and named while the others finish; bad input changes nothing.
+#include <cmath>
+#include <set>
+#include <thread>
+
+#include "compare.hpp"
+#include "h5.hpp"
+#include "replica_file.hpp"
+#include "sweep/manifest.hpp"
+#include "sweep/support.hpp"
+
+namespace gd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::vector<std::string>> csv(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text_of(file));
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) rows.back().push_back(f);
+  }
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+std::string sweep_into(const fs::path& dir, const std::string& options = "--threads 1") {
+  const Outcome o = graindrag("sweep " + kSmallSweep.string() + " --dir " + dir.string() + " " + options);
+  EXPECT_EQ(o.status, 0) << o.err;
+  return o.out;
+}
+
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  for (const char* id : {"r0000", "r0001", "r0002", "r0003"}) {
+    std::string diff;
+    EXPECT_TRUE(io::same_except_provenance(a / "results" / (std::string(id) + ".h5"),
+                                           b / "results" / (std::string(id) + ".h5"), store::kTimingAttributes, &diff))
+        << id << ": " << diff;
+  }
+}
+
+TEST(SweepRun, TableIsTheSeedStatisticsOfItsResults) {
+  const fs::path ref = reference();
+  const sweep::PlanTable t = sweep::read_manifest(sweep::Layout(ref));
+  const auto rows = csv(ref / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);  // header + one row per speed
+  const auto& h = rows[0];
+  for (const char* q :
+       {"drag", "lift", "lift_top", "lift_bottom", "lift_flat", "contacts", "contacts_top", "contacts_bottom"}) {
+    const std::size_t mean = column(h, std::string(q) + "_mean"), sem = column(h, std::string(q) + "_sem");
+    for (std::size_t c = 0; c < 2; ++c) {
+      std::vector<double> x;
+      for (const auto& r : t.replicas)
+        if (r.cell == c)
+          x.push_back(h5::File::open((ref / "results" / (r.id + ".h5")).string())
+                          .root()
+                          .open_group("summary")
+                          .attr_f64(std::string(q) + "_mean"));
+      ASSERT_EQ(x.size(), 2u);
+      const double m = 0.5 * (x[0] + x[1]);
+      const double s = std::fabs(x[0] - x[1]) / 2;  // sqrt(sum (x - m)^2 / (n - 1) / n) for n = 2
+      EXPECT_NEAR(std::stod(rows[1 + c][mean]), m, 1e-14 * std::fabs(m) + 1e-300) << q;
+      EXPECT_NEAR(std::stod(rows[1 + c][sem]), s, 1e-12 * std::fabs(m) + 1e-300) << q;
+    }
+  }
+  for (std::size_t c = 0; c < 2; ++c) {
+    const double v = std::stod(rows[1 + c][column(h, "speed")]);
+    EXPECT_EQ(v, c == 0 ? 0.5 : 1.0);
+    EXPECT_EQ(rows[1 + c][column(h, "shape")], "circle");
+    EXPECT_EQ(std::stod(rows[1 + c][column(h, "depth")]), 0.035);
+    EXPECT_NEAR(std::stod(rows[1 + c][column(h, "froude")]), v * v / (9.81 * 0.0254), 1e-15);
+    EXPECT_EQ(rows[1 + c][column(h, "runs")], "2");
+    EXPECT_EQ(rows[1 + c][column(h, "complete")], "true");
+  }
+  // The HDF5 table: the seed-averaged profile is the mean of the two runs' profiles.
+  const h5::File table = h5::File::open((ref / "results.h5").string());
+  const std::vector<double> lift = table.root().open_group("cells/c0001/profiles").read<double>("lift");
+  const auto profile = [&](const char* id) {
+    return h5::File::open((ref / "results" / (std::string(id) + ".h5")).string())
+        .root()
+        .open_group("profiles")
+        .read<double>("lift");
+  };
+  const std::vector<double> a = profile("r0001"), b = profile("r0003");  // V = 1 m/s, seeds 3 and 4
+  ASSERT_EQ(lift.size(), a.size());
+  for (std::size_t k = 0; k < lift.size(); ++k) EXPECT_NEAR(lift[k], 0.5 * (a[k] + b[k]), 1e-15) << k;
+  EXPECT_EQ(table.root().open_group("table").read<double>("drag_mean").size(), 2u);
+}
+
+TEST(SweepRun, EachResultIsTheSingleRunOfItsConfig) {
+  const fs::path dir = scratch("sweep-single");
+  const Outcome o =
+      graindrag("run " + source_path("tests/data/replica/small.toml").string() +
+                " --set seed=4 --set drag.speed=0.5 --set snapshots.times=[] --out " + (dir / "r.h5").string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  std::string diff;
+  EXPECT_TRUE(
+      io::same_except_provenance(dir / "r.h5", reference() / "results/r0002.h5", store::kTimingAttributes, &diff))
+      << diff;
+}
+
+TEST(SweepRun, TwoThreadsGiveTheSameBytes) {
+  const fs::path dir = scratch("sweep-threads") / "run";
+  sweep_into(dir, "--threads 2");
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  expect_same_results(dir, reference());
+}
+
+TEST(SweepRun, ResumingAFinishedSweepRunsNothing) {
+  const fs::path dir = scratch("sweep-resume") / "run";
+  fs::copy(reference(), dir, fs::copy_options::recursive);
+  fs::remove(dir / "results.csv");
+  const std::string out = sweep_into(dir, "--threads 2");
+  EXPECT_NE(out.find("0 to run"), std::string::npos) << out;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  for (const char* event : {"completed", "settled"})
+    for (const auto& [id, n] : journal_count(dir, event)) EXPECT_EQ(n, 1) << event << " " << id;
+}
+
+TEST(SweepRun, TwoProcessesOnOneDirectoryNeverRunTheSameReplica) {
+  const fs::path dir = scratch("sweep-two") / "run";
+  const std::string cmd = kGraindrag + " sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1";
+  const int st = std::system(
+      ("(" + cmd + " >/dev/null 2>&1 & " + cmd + " >/dev/null 2>&1; s=$?; wait $!; exit $(( s | $? )))").c_str());
+  EXPECT_EQ(st, 0);
+  for (const char* event : {"completed", "settled"}) {
+    const auto n = journal_count(dir, event);
+    EXPECT_EQ(n.size(), std::string(event) == "settled" ? 2u : 4u) << event;
+    for (const auto& [id, count] : n) EXPECT_EQ(count, 1) << event << " " << id;
+  }
+  // Each process aggregated when it ran out of work; the table is whole once both are done.
+  ASSERT_EQ(graindrag("aggregate " + dir.string()).status, 0);
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+}
+
+TEST(SweepRun, ShardsTogetherMakeTheWholeSweep) {
+  const fs::path dir = scratch("sweep-shards") / "run";
+  std::array<Outcome, 2> shard;
+  {
+    std::jthread first([&] {
+      shard[0] = graindrag("sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1 --shard 0/2");
+    });
+    shard[1] = graindrag("sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1 --shard 1/2");
+  }
+  for (const Outcome& o : shard) {
+    EXPECT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.out.find("graindrag aggregate"), std::string::npos) << o.out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "results.csv")) << "a shard wrote a partial table";
+  // Shard k settled bed b000k and ran its replicas, and nothing else.
+  std::map<std::string, std::set<std::string>> by_process;
+  for (const sweep::JournalEntry& e : sweep::read_journal(dir / "journal"))
+    if (e.event == "completed" || e.event == "settled") by_process[e.process].insert(e.id);
+  std::set<std::set<std::string>> slices;
+  for (const auto& [_, ids] : by_process) slices.insert(ids);
+  EXPECT_EQ(slices, (std::set<std::set<std::string>>{{"b0000", "r0000", "r0001"}, {"b0001", "r0002", "r0003"}}));
+  ASSERT_EQ(graindrag("aggregate " + dir.string()).status, 0);
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+}
+
+TEST(SweepRun, FailedReplicasAreRecordedAndNamedWhileTheOthersFinish) {
+  const fs::path work = scratch("sweep-fail"), dir = work / "run";
+  // r0000, r0001: a bed that cannot come to rest in 0.6 s; r0003: 20 m/s blows up; r0002 is fine.
+  std::ofstream(work / "fail.toml") << "base = \"" << source_path("tests/data/replica/small.toml").string()
+                                    << "\"\n[axes]\n\"settle.max_time\" = [0.6, 8.0]\n\"drag.speed\" = [1.0, 20.0]\n"
+                                       "[set]\n\"snapshots.times\" = []\n";
+  const std::string run = "sweep " + (work / "fail.toml").string() + " --dir " + dir.string() + " --threads 2";
+  const Outcome o = graindrag(run);
+  EXPECT_EQ(o.status, 1) << o.err;
+  const std::string named = o.err.substr(std::min(o.err.size(), o.err.find("3 replicas failed:")));
+  for (const char* what : {"r0000", "r0001", "r0003", "did not come to rest", "blow-up"})
+    EXPECT_NE(named.find(what), std::string::npos) << what << " in " << o.err;
+  EXPECT_EQ(named.find("r0002"), std::string::npos) << o.err;
+  EXPECT_TRUE(fs::exists(dir / "results/r0002.h5"));
+
+  const Outcome status = graindrag("status " + dir.string());
+  EXPECT_NE(status.out.find("1 done, 3 failed"), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("blow-up"), std::string::npos) << status.out;
+
+  const auto rows = csv(dir / "results.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  const auto& h = rows[0];
+  EXPECT_EQ(h[3], "settle.max_time");  // a key that varies is a column
+  EXPECT_EQ(rows[1][column(h, "runs")], "0");
+  EXPECT_EQ(rows[1][column(h, "failed")], "1");
+  EXPECT_EQ(rows[1][column(h, "complete")], "false");
+  EXPECT_EQ(rows[1][column(h, "drag_mean")], "nan");
+  EXPECT_EQ(rows[3][column(h, "complete")], "true");  // r0002
+  EXPECT_EQ(rows[3][column(h, "drag_sem")], "nan");   // one run: no spread
+
+  // Resuming leaves the failures alone; --retry-failed runs them again (and they fail again).
+  EXPECT_EQ(graindrag(run).status, 1);
+  for (const auto& [id, n] : journal_count(dir, "failed")) EXPECT_EQ(n, 1) << id;
+  EXPECT_EQ(graindrag(run + " --retry-failed").status, 1);
+  for (const auto& [id, n] : journal_count(dir, "failed")) EXPECT_EQ(n, 2) << id;
+  EXPECT_EQ(journal_count(dir, "completed").at("r0002"), 1);
+}
+
+TEST(SweepCli, BadInputExitsWith2InOneLineAndMakesNothing) {
+  const fs::path work = scratch("sweep-bad");
+  const std::string base = "base = \"" + source_path("tests/data/replica/small.toml").string() + "\"\n";
+  struct Bad {
+    std::string file, options, must_mention;
+  };
+  for (const Bad& b : {Bad{"[axes]\n\"drag.sped\" = [1.0]\n", "", "drag.sped"},
+                       Bad{"[axes]\n\"intruder.depth\" = [0.035, 0.3]\n", "", "intruder.depth = 0.3"},
+                       Bad{"[axes]\nseed = [1, 1]\n", "", "seed"}, Bad{"[set]\n\"bed.grains\" = 0\n", "", "bed.grains"},
+                       Bad{"", "--shard 1/1", "--shard"}, Bad{"", "--threads 0", "--threads"}}) {
+    std::ofstream(work / "s.toml") << base << b.file;
+    const Outcome o =
+        graindrag("sweep " + (work / "s.toml").string() + " --dir " + (work / "run").string() + " " + b.options);
+    EXPECT_EQ(o.status, 2) << b.file << o.err;
+    EXPECT_NE(o.err.find(b.must_mention), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_FALSE(fs::exists(work / "run")) << b.file;
+  }
+  const Outcome o = graindrag("status " + work.string());
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("no manifest.tsv"), std::string::npos) << o.err;
+}
+
+TEST(SweepCli, StatusOfTheReference) {
+  const Outcome o = graindrag("status " + reference().string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("4 replicas in 2 cells, 2 beds"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("4 done, 0 failed, 0 running, 0 checkpointed, 0 pending"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("M particle-steps/s"), std::string::npos) << o.out;
+}
+
+}  // namespace
+}  // namespace gd::test
