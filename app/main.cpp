@@ -6,7 +6,7 @@
 #include "exit_codes.hpp"
 #include "replica_commands.hpp"
 #include "schema.hpp"
-#include "sweep/sweep_commands.hpp"
+#include "sweep_commands.hpp"
 
 int main(int argc, char** argv) {
   using namespace gd::app;

@@ -7,14 +7,9 @@
 
 #include <fmt/format.h>
 
-namespace gd::app {
+#include "sweep/monitor.hpp"
 
-std::string format_duration(double s) {
-  if (s < 0) return "?";
-  if (s < 60) return fmt::format("{:.0f}s", s);
-  if (s < 3600) return fmt::format("{:.0f}m{:02.0f}s", std::floor(s / 60), std::fmod(s, 60));
-  return fmt::format("{:.0f}h{:02.0f}m", std::floor(s / 3600), std::floor(std::fmod(s, 3600) / 60));
-}
+namespace gd::app {
 
 ProgressPrinter::ProgressPrinter(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO)) {}
 
@@ -30,7 +25,7 @@ void ProgressPrinter::operator()(const Progress& p) {
                        label_, p.time, p.ke_per_grain, p.median_speed, p.max_speed, p.particle_steps_per_second * 1e-6);
   else
     line = fmt::format("{} drag  t = {:.3f} s  x = {:.1f} cm  {:.1f} M particle-steps/s  ETA {}", label_, p.time,
-                       p.displacement * 100, p.particle_steps_per_second * 1e-6, format_duration(p.eta_seconds));
+                       p.displacement * 100, p.particle_steps_per_second * 1e-6, sweep::duration_text(p.eta_seconds));
   if (tty_) {
     std::fprintf(stderr, "\r\033[K%s", line.c_str());
     drawn_ = true;

@@ -21,6 +21,4 @@ class ProgressPrinter {
   bool drawn_ = false;
 };
 
-std::string format_duration(double seconds);
-
 }  // namespace gd::app

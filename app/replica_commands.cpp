@@ -8,7 +8,7 @@
 #include "config/error.hpp"
 #include "config/load.hpp"
 #include "exit_codes.hpp"
-#include "h5.hpp"
+#include "guarded.hpp"
 #include "progress.hpp"
 #include "replica_file.hpp"
 #include "schema.hpp"
@@ -77,31 +77,6 @@ void drive(Replica& r, const ReplicaArgs& a, const cfg::Config& c, OnSettled on_
       progress.finish();
       return;
     }
-  }
-}
-
-template <class F>
-int guarded(F&& body) {
-  try {
-    return body();
-  } catch (const cfg::Error& e) {
-    std::fprintf(stderr, "graindrag: %s\n", e.what());
-    return kBadInput;
-  } catch (const store::BedMismatch& e) {
-    std::fprintf(stderr, "graindrag: %s\n", e.what());
-    return kBadInput;
-  } catch (const BlowUp& e) {
-    std::fprintf(stderr, "\ngraindrag: %s\n", e.what());
-    return kBlowUp;
-  } catch (const SettleTimeout& e) {
-    std::fprintf(stderr, "\ngraindrag: %s\n", e.what());
-    return kNoRest;
-  } catch (const h5::Error& e) {
-    std::fprintf(stderr, "graindrag: %s\n", e.what());
-    return kFailed;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "graindrag: %s\n", e.what());
-    return kFailed;
   }
 }
 

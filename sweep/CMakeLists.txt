@@ -1,5 +1,4 @@
-# The sweep manager: plans, runs (oneTBB), resumes and aggregates sweeps of replicas in a sweep directory,
-# and the `graindrag sweep / status / aggregate` subcommands. Include as "sweep/<header>.hpp".
+# The sweep manager: plans, runs (oneTBB), resumes and aggregates sweeps of replicas in a sweep directory. Include as "sweep/<header>.hpp".
 add_library(graindrag_sweep STATIC
   aggregate.cpp
   census.cpp
@@ -12,6 +11,5 @@ add_library(graindrag_sweep STATIC
   plan.cpp
   scheduler.cpp
   status.cpp
-  sweep_commands.cpp
 )
-target_link_libraries(graindrag_sweep PUBLIC graindrag_store CLI11::CLI11 PRIVATE TBB::tbb fmt::fmt)
+target_link_libraries(graindrag_sweep PUBLIC graindrag_store PRIVATE TBB::tbb fmt::fmt)

@@ -42,6 +42,13 @@ Replica::Stop advance_checkpointed(Replica& r, const fs::path& checkpoint, const
 
 }  // namespace
 
+void remove_leftover_checkpoints(const Context& ctx) {
+  for (const PlannedBed& b : ctx.plan.table.beds)
+    if (fs::exists(ctx.layout.bed(b.id))) remove_leftover_checkpoint(ctx.layout, b.id);
+  for (const PlannedReplica& r : ctx.plan.table.replicas)
+    if (fs::exists(ctx.layout.result(r.id))) remove_leftover_checkpoint(ctx.layout, r.id);
+}
+
 Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
   const PlannedBed& bed = ctx.plan.table.beds[b];
   const fs::path file = ctx.layout.bed(bed.id), checkpoint = ctx.layout.checkpoint(bed.id);

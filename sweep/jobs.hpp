@@ -29,6 +29,10 @@ Outcome settle_bed(const Context& ctx, std::size_t bed, std::string& why);
 // share of the thread budget (see threads_per_replica in scheduler.cpp).
 Outcome run_replica(const Context& ctx, std::size_t replica, std::size_t threads);
 
+// Removes the checkpoints of finished beds and replicas (a process killed between writing the finished
+// file and removing its checkpoint leaves one behind; finished work is never visited again otherwise).
+void remove_leftover_checkpoints(const Context& ctx);
+
 // failed/<id>.txt and the journal say the replica failed, and why.
 void record_failure(const Context& ctx, std::size_t replica, const std::string& message);
 

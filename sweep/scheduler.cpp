@@ -35,6 +35,7 @@ constexpr auto kBusyPoll = std::chrono::seconds(2);
 }  // namespace
 
 RunReport run_replicas(const Context& ctx, const std::vector<std::size_t>& replicas, std::size_t threads) {
+  remove_leftover_checkpoints(ctx);
   const PlanTable& t = ctx.plan.table;
   std::map<std::size_t, std::vector<std::size_t>> todo;  // bed -> its replicas to run, in plan order
   for (std::size_t r : replicas) todo[t.replicas[r].bed].push_back(r);

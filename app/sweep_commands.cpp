@@ -5,14 +5,15 @@
 
 #include <cstdio>
 
-#include "aggregate.hpp"
-#include "app/exit_codes.hpp"
-#include "census.hpp"
 #include "config/error.hpp"
-#include "manifest.hpp"
-#include "scheduler.hpp"
+#include "exit_codes.hpp"
+#include "guarded.hpp"
 #include "schema.hpp"
-#include "status.hpp"
+#include "sweep/aggregate.hpp"
+#include "sweep/census.hpp"
+#include "sweep/manifest.hpp"
+#include "sweep/scheduler.hpp"
+#include "sweep/status.hpp"
 
 namespace gd::sweep {
 
@@ -45,19 +46,6 @@ std::optional<int> Commands::run() const {
 }
 
 namespace {
-
-template <class F>
-int guarded(F&& body) {
-  try {
-    return body();
-  } catch (const cfg::Error& e) {
-    std::fprintf(stderr, "graindrag: %s\n", e.what());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "graindrag: %s\n", e.what());
-    return kFailed;
-  }
-}
 
 std::string axes_text(const cfg::Sweep& sweep) {
   std::string out;
