@@ -49,9 +49,12 @@ namespace {
 
 std::string axes_text(const cfg::Sweep& sweep) {
   std::string out;
-  for (const cfg::Axis& a : sweep.axes())
-    out += fmt::format("{}{} {}", out.empty() ? "" : " x ", a.key, a.values.size());
-  return out.empty() ? "no axes" : out;
+  for (const cfg::Grid& g : sweep.grids()) {
+    std::string grid;
+    for (const cfg::Axis& a : g.axes()) grid += fmt::format("{}{} {}", grid.empty() ? "" : " x ", a.key, a.values.size());
+    out += (out.empty() ? "" : " + ") + (grid.empty() ? std::string("no axes") : grid);
+  }
+  return out;
 }
 
 void print_plan(const cfg::Sweep& sweep, const Plan& plan, const fs::path& config) {

@@ -49,16 +49,45 @@ Axis read_axis(const Schema& schema, const detail::Entry& e) {
   return axis;
 }
 
+// The pieces of one grid, read from the table that holds its base, axes and set (the file, or a [[grid]]).
+struct GridParts {
+  std::filesystem::path base;
+  std::vector<Override> set;
+  std::vector<Axis> axes;
+};
+
+GridParts read_grid(const Schema& schema, const toml::table& t, const std::filesystem::path& file,
+                    std::string_view where) {
+  const std::string name = file.string();
+  for (const auto& [k, node] : t)
+    if (k != "base" && k != "axes" && k != "set")
+      throw Error(detail::where(name, node), std::string(k.str()),
+                  std::string(k.str()) + ": not a sweep key; " + std::string(where) + " has base, [axes] and [set]");
+  GridParts g{read_base(t, file), {}, {}};
+  if (const toml::table* axes = section(t, "axes", name))
+    for (const auto& e : detail::flatten(*axes, name)) g.axes.push_back(read_axis(schema, e));
+  if (const toml::table* set = section(t, "set", name))
+    for (const auto& e : detail::flatten(*set, name)) {
+      const auto on_axis = [&](const Axis& a) { return a.key == e.key; };
+      if (std::any_of(g.axes.begin(), g.axes.end(), on_axis))
+        throw Error(e.source, e.key, e.key + ": in both [axes] and [set]");
+      g.set.push_back({e.key, detail::read_value(schema.lookup(e.key, e.source), *e.node, e.source)});
+    }
+  const auto by_schema = [&](const auto& x, const auto& y) { return schema.index(x.key) < schema.index(y.key); };
+  std::sort(g.axes.begin(), g.axes.end(), by_schema);
+  std::sort(g.set.begin(), g.set.end(), by_schema);
+  return g;
+}
+
 }  // namespace
 
-std::size_t Sweep::size() const {
+std::size_t Grid::size() const {
   std::size_t n = 1;
   for (const auto& a : axes_) n *= a.values.size();
   return n;
 }
 
-std::vector<Override> Sweep::overrides(std::size_t i) const {
-  if (i >= size()) throw std::out_of_range("replica " + std::to_string(i) + " of a sweep of " + std::to_string(size()));
+std::vector<Override> Grid::overrides(std::size_t i) const {
   std::vector<Override> out = set_;
   for (auto a = axes_.rbegin(); a != axes_.rend(); ++a) {  // the last axis varies fastest
     out.push_back({a->key, a->values[i % a->values.size()]});
@@ -70,9 +99,29 @@ std::vector<Override> Sweep::overrides(std::size_t i) const {
   return out;
 }
 
+std::size_t Sweep::size() const {
+  std::size_t n = 0;
+  for (const Grid& g : grids_) n += g.size();
+  return n;
+}
+
+std::pair<const Grid&, std::size_t> Sweep::locate(std::size_t i) const {
+  for (const Grid& g : grids_) {
+    if (i < g.size()) return {g, i};
+    i -= g.size();
+  }
+  throw std::out_of_range("replica beyond the " + std::to_string(size()) + " of the sweep");
+}
+
+std::vector<Override> Sweep::overrides(std::size_t i) const {
+  const auto [grid, k] = locate(i);
+  return grid.overrides(k);
+}
+
 Config Sweep::config(std::size_t i) const {
-  Config c = base_config_;
-  for (const auto& o : overrides(i)) c.set(o.key, o.value, base_.string());
+  const auto [grid, k] = locate(i);
+  Config c = grid.base_config();
+  for (const auto& o : grid.overrides(k)) c.set(o.key, o.value, grid.base().string());
   return c;
 }
 
@@ -85,26 +134,24 @@ std::vector<std::vector<Override>> Sweep::expand() const {
 Sweep parse_sweep(const Schema& schema, std::string_view toml, const std::filesystem::path& file) {
   const std::string name = file.string();
   const toml::table doc = detail::parse_document(toml, name);
-  for (const auto& [k, node] : doc)
-    if (k != "base" && k != "axes" && k != "set")
-      throw Error(detail::where(name, node), std::string(k.str()),
-                  std::string(k.str()) + ": not a sweep key; a sweep file has base, [axes] and [set]");
-
-  std::filesystem::path base = read_base(doc, file);
-  Sweep sweep(base, load(schema, base));
-  if (const toml::table* axes = section(doc, "axes", name))
-    for (const auto& e : detail::flatten(*axes, name)) sweep.axes_.push_back(read_axis(schema, e));
-  if (const toml::table* set = section(doc, "set", name))
-    for (const auto& e : detail::flatten(*set, name)) {
-      const auto on_axis = [&](const Axis& a) { return a.key == e.key; };
-      if (std::any_of(sweep.axes_.begin(), sweep.axes_.end(), on_axis))
-        throw Error(e.source, e.key, e.key + ": in both [axes] and [set]");
-      sweep.set_.push_back({e.key, detail::read_value(schema.lookup(e.key, e.source), *e.node, e.source)});
-    }
-
-  const auto by_schema = [&](const auto& x, const auto& y) { return schema.index(x.key) < schema.index(y.key); };
-  std::sort(sweep.axes_.begin(), sweep.axes_.end(), by_schema);
-  std::sort(sweep.set_.begin(), sweep.set_.end(), by_schema);
+  std::vector<GridParts> parts;
+  if (const toml::node* grids = doc.get("grid")) {
+    const toml::array* list = grids->as_array();
+    if (!list || list->empty() || !list->is_array_of_tables())
+      throw Error(detail::where(name, *grids), "grid", "grid: must be a list of tables, each started by [[grid]]");
+    for (const auto& [k, node] : doc)
+      if (k != "grid")
+        throw Error(detail::where(name, node), std::string(k.str()),
+                    std::string(k.str()) + ": a sweep of [[grid]]s has nothing else at the top level");
+    for (const auto& g : *list) parts.push_back(read_grid(schema, *g.as_table(), file, "a [[grid]]"));
+  } else {
+    parts.push_back(read_grid(schema, doc, file, "a sweep file"));
+  }
+  Sweep sweep;
+  for (GridParts& g : parts) {
+    Config base_config = load(schema, g.base);
+    sweep.grids_.push_back(Grid(std::move(g.base), std::move(base_config), std::move(g.set), std::move(g.axes)));
+  }
   return sweep;
 }
 

@@ -23,12 +23,13 @@ std::string numbered(char prefix, std::size_t i, std::size_t count) {
   return fmt::format("{}{:0{}}", prefix, i, width);
 }
 
-// The replica's own values of the sweep's axes, as an error message names them.
+// The replica's own values of its grid's axes, as an error message names them.
 std::string axis_values(const cfg::Sweep& sweep, std::size_t i) {
+  const auto [grid, k] = sweep.locate(i);
   std::string out;
-  for (const cfg::Override& o : sweep.overrides(i)) {
+  for (const cfg::Override& o : grid.overrides(k)) {
     const auto on_axis = [&](const cfg::Axis& a) { return a.key == o.key; };
-    if (!std::any_of(sweep.axes().begin(), sweep.axes().end(), on_axis)) continue;
+    if (!std::any_of(grid.axes().begin(), grid.axes().end(), on_axis)) continue;
     out += (out.empty() ? "" : ", ") + o.key + " = " + cfg::to_toml(o.value);
   }
   return out;
@@ -53,8 +54,9 @@ std::string config_hash(std::string_view bytes) {
 }
 
 Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
-  cfg::Config common = sweep.base_config();
-  for (const cfg::Override& o : sweep.set()) common.set(o.key, o.value, source);
+  const cfg::Grid& first = sweep.grids().front();
+  cfg::Config common = first.base_config();
+  for (const cfg::Override& o : first.set()) common.set(o.key, o.value, source);
   Plan plan{{}, {}, std::move(common)};
   PlanTable& t = plan.table;
   const std::size_t n = sweep.size();
@@ -62,7 +64,7 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
   for (std::size_t i = 0; i < n; ++i) {
     plan.configs.push_back(sweep.config(i));
     const std::string where = fmt::format("{}, replica {} ({})", source, numbered('r', i, n), axis_values(sweep, i));
-    specs.push_back(to_spec(plan.configs.back(), sweep.axes().empty() ? source : where));
+    specs.push_back(to_spec(plan.configs.back(), sweep.size() == 1 ? std::string(source) : where));
   }
 
   const cfg::Schema& schema = replica_schema();

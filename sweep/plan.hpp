@@ -53,7 +53,7 @@ struct PlanTable {
 struct Plan {
   PlanTable table;
   std::vector<cfg::Config> configs;  // resolved, one per replica
-  cfg::Config common;                // what every replica starts from: the base file with [set] applied
+  cfg::Config common;                // what the (first) grid starts from: its base file with [set] applied
 };
 
 // Resolves and validates every replica as a single run would (cfg::Error naming `source`, the replica's axis

@@ -21,16 +21,16 @@ std::string base_line() { return "base = \"default.toml\"\n"; }
 
 TEST(ConfigSweep, TheIssueExampleResolvesItsBaseNextToTheSweepFile) {
   const Sweep s = load_sweep(schema(), data("sweep/issue.toml"));
-  EXPECT_EQ(s.base(), data("sweep/default.toml").lexically_normal());
-  EXPECT_EQ(s.base_config().real("drag.distance"), 0.25);
-  EXPECT_EQ(s.set(), (std::vector<Override>{{"bed.grains", std::int64_t{2000}}}));
+  EXPECT_EQ(s.grids()[0].base(), data("sweep/default.toml").lexically_normal());
+  EXPECT_EQ(s.grids()[0].base_config().real("drag.distance"), 0.25);
+  EXPECT_EQ(s.grids()[0].set(), (std::vector<Override>{{"bed.grains", std::int64_t{2000}}}));
   EXPECT_EQ(s.size(), 2u * 2u * 3u * 5u);
-  ASSERT_EQ(s.axes().size(), 4u);
+  ASSERT_EQ(s.grids()[0].axes().size(), 4u);
   // Schema order, not the file's.
-  EXPECT_EQ(s.axes()[0].key, "intruder.shape");
-  EXPECT_EQ(s.axes()[1].key, "intruder.depth");
-  EXPECT_EQ(s.axes()[2].key, "drag.speed");
-  EXPECT_EQ(s.axes()[3].key, "seed");
+  EXPECT_EQ(s.grids()[0].axes()[0].key, "intruder.shape");
+  EXPECT_EQ(s.grids()[0].axes()[1].key, "intruder.depth");
+  EXPECT_EQ(s.grids()[0].axes()[2].key, "drag.speed");
+  EXPECT_EQ(s.grids()[0].axes()[3].key, "seed");
 }
 
 TEST(ConfigSweep, TheLastAxisInSchemaOrderVariesFastest) {
@@ -77,27 +77,27 @@ TEST(ConfigSweep, AReplicaIsItsBaseWithItsOverridesAsSets) {
   // The overrides, as a user would type them, reproduce the replica.
   std::vector<std::string> sets;
   for (const auto& o : s.overrides(37)) sets.push_back(o.key + "=" + to_toml(o.value));
-  EXPECT_EQ(load(schema(), s.base(), sets), c);
+  EXPECT_EQ(load(schema(), s.grids()[0].base(), sets), c);
 }
 
 TEST(ConfigSweep, WithoutAxesThereIsOneReplica) {
   const Sweep s = sweep_of(base_line() + "[set]\nbed.grains = 7\n");
   ASSERT_EQ(s.size(), 1u);
   EXPECT_EQ(s.config(0).integer("bed.grains"), 7);
-  EXPECT_EQ(sweep_of(base_line()).config(0), s.base_config());
+  EXPECT_EQ(sweep_of(base_line()).config(0), s.grids()[0].base_config());
 }
 
 TEST(ConfigSweep, AnAbsoluteBaseIsTakenAsIs) {
   const auto base = data("sweep/default.toml");
   const Sweep s = parse_sweep(schema(), "base = \"" + base.string() + "\"\n", "/nonexistent/dir/s.toml");
-  EXPECT_EQ(s.base(), base);
-  EXPECT_EQ(s.base_config().real("drag.distance"), 0.25);
+  EXPECT_EQ(s.grids()[0].base(), base);
+  EXPECT_EQ(s.grids()[0].base_config().real("drag.distance"), 0.25);
 }
 
 TEST(ConfigSweep, ARelativeBaseMayLeaveTheSweepDirectory) {
   const Sweep s = sweep_of("base = \"../partial.toml\"\n");
-  EXPECT_EQ(s.base(), data("partial.toml").lexically_normal());
-  EXPECT_EQ(s.base_config().integer("seed"), 7);
+  EXPECT_EQ(s.grids()[0].base(), data("partial.toml").lexically_normal());
+  EXPECT_EQ(s.grids()[0].base_config().integer("seed"), 7);
 }
 
 TEST(ConfigSweep, AnAxisOfAnArrayKeyIsAListOfArrays) {
@@ -151,6 +151,48 @@ TEST(ConfigSweep, ErrorsInTheBaseNameTheBaseFile) {
   EXPECT_EQ(e.source(), data("bad.toml").lexically_normal().string() + ":3");
   const Error missing = error_of([] { load_sweep(schema(), data("sweep/no-such-sweep.toml")); });
   EXPECT_NE(std::string(missing.what()).find("cannot read file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gd::cfg
+
+namespace gd::cfg {
+namespace {
+
+TEST(ConfigSweep, GridsFollowOneAnotherEachFromItsOwnBase) {
+  const Sweep s = sweep_of(
+      "[[grid]]\nbase = \"default.toml\"\n[grid.axes]\nseed = [1, 2]\n\"drag.speed\" = [1.0, 2.0, 3.0]\n"
+      "[[grid]]\nbase = \"../partial.toml\"\n[grid.axes]\n\"drag.speed\" = [4.0, 5.0]\n[grid.set]\n"
+      "\"bed.grains\" = 9\n");
+  ASSERT_EQ(s.grids().size(), 2u);
+  ASSERT_EQ(s.size(), 6u + 2u);
+  // The first grid's replicas in its own order (this schema declares seed last: it varies fastest), then
+  // the second's.
+  EXPECT_EQ(s.config(0).integer("seed"), 1);
+  EXPECT_EQ(s.config(1).integer("seed"), 2);
+  EXPECT_EQ(s.config(2).real("drag.speed"), 2.0);
+  EXPECT_EQ(s.config(4).real("drag.speed"), 3.0);
+  EXPECT_EQ(s.config(5).real("drag.distance"), 0.25);  // default.toml's
+  EXPECT_EQ(s.config(6).real("drag.speed"), 4.0);
+  EXPECT_EQ(s.config(7).real("drag.speed"), 5.0);
+  EXPECT_EQ(s.config(7).integer("bed.grains"), 9);
+  EXPECT_EQ(s.config(7).integer("seed"), 7);  // partial.toml's
+  EXPECT_EQ(&s.locate(7).first, &s.grids()[1]);
+  EXPECT_EQ(s.locate(7).second, 1u);
+  EXPECT_THROW(s.locate(8), std::out_of_range);
+  // Overrides reproduce each replica from its own grid's base.
+  std::vector<std::string> sets;
+  for (const auto& o : s.overrides(7)) sets.push_back(o.key + "=" + to_toml(o.value));
+  EXPECT_EQ(load(schema(), s.grids()[1].base(), sets), s.config(7));
+}
+
+TEST(ConfigSweep, GridErrors) {
+  const std::string grid = "[[grid]]\nbase = \"default.toml\"\n";
+  EXPECT_EQ(error_of([&] { sweep_of(base_line() + grid); }).key(), "base");               // both forms
+  EXPECT_EQ(error_of([&] { sweep_of("grid = 3\n"); }).key(), "grid");                     // not tables
+  EXPECT_EQ(error_of([&] { sweep_of(grid + "speed = 1\n"); }).key(), "speed");            // unknown in a grid
+  EXPECT_EQ(error_of([&] { sweep_of("[[grid]]\n[grid.axes]\nseed = [1]\n"); }).key(), "base");  // no base
+  EXPECT_EQ(error_of([&] { sweep_of(grid + "[grid.axes]\nseed = [1]\n[grid.set]\nseed = 2\n"); }).key(), "seed");
 }
 
 }  // namespace

@@ -238,3 +238,32 @@ TEST(SweepJournal, ReadsBackWhatWasRecorded) {
 
 }  // namespace
 }  // namespace gd::test
+
+namespace gd::test {
+namespace {
+
+// The shipped presets plan as their comments say, every replica valid.
+TEST(SweepPlan, ShippedPresets) {
+  struct Preset {
+    const char* file;
+    std::size_t replicas, beds, cells;
+  };
+  for (const Preset& p : {Preset{"config/sweep-demo.toml", 36, 12, 18},
+                          Preset{"config/sweep-paper-full.toml", 2400, 150, 480},
+                          Preset{"config/sweep-paper-figures.toml", 720 + 450, 45 + 150, 144 + 90}}) {
+    const cfg::Sweep s = cfg::load_sweep(replica_schema(), source_path(p.file));
+    const Plan plan = sweep::make_plan(s, p.file);
+    EXPECT_EQ(plan.table.replicas.size(), p.replicas) << p.file;
+    EXPECT_EQ(plan.table.beds.size(), p.beds) << p.file;
+    EXPECT_EQ(plan.table.cells, p.cells) << p.file;
+  }
+  // The figures' two beds stay apart in the table: the same shape, speed and depth on the 31276-grain and
+  // on the 46900-grain bed are two rows, told apart by the bed.grains column.
+  const Plan figures =
+      sweep::make_plan(cfg::load_sweep(replica_schema(), source_path("config/sweep-paper-figures.toml")), "f");
+  EXPECT_NE(std::find(figures.table.extra_keys.begin(), figures.table.extra_keys.end(), "bed.grains"),
+            figures.table.extra_keys.end());
+}
+
+}  // namespace
+}  // namespace gd::test
