@@ -26,6 +26,7 @@ find_package(fmt REQUIRED)
 enable_testing()
 
 add_subdirectory(engine)
+add_subdirectory(parallel)
 add_subdirectory(config)
 add_subdirectory(io)
 add_subdirectory(replica)

@@ -3,11 +3,14 @@ add_library(graindrag_engine STATIC
   bed.cpp
   cell_list.cpp
   forces_reference.cpp
+  forces_simd.cpp
   integrator.cpp
+  integrator_simd.cpp
+  lane_list.cpp
   neighbour_list.cpp
   particles.cpp
   shape.cpp
   system.cpp
 )
 target_include_directories(graindrag_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(graindrag_engine PUBLIC Eigen3::Eigen)
+target_link_libraries(graindrag_engine PUBLIC Eigen3::Eigen PRIVATE hwy::hwy)

@@ -2,25 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 namespace gd {
 
-int CellList::cell_x(double x) const {
-  const double c = std::floor((x - x0_) * inv_size_);
-  return c < 0.0 ? 0 : c >= nx_ ? nx_ - 1 : static_cast<int>(c);
+namespace {
+// Smallest and largest of v[0 .. n), n > 0, in four independent running extremes (no loop-carried chain
+// through one comparison, unlike std::minmax_element).
+std::pair<double, double> extremes(const double* v, std::size_t n) {
+  double lo[4] = {v[0], v[0], v[0], v[0]}, hi[4] = {v[0], v[0], v[0], v[0]};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t k = 0; k < 4; ++k) lo[k] = std::min(lo[k], v[i + k]), hi[k] = std::max(hi[k], v[i + k]);
+  for (; i < n; ++i) lo[0] = std::min(lo[0], v[i]), hi[0] = std::max(hi[0], v[i]);
+  return {std::min(std::min(lo[0], lo[1]), std::min(lo[2], lo[3])), std::max(std::max(hi[0], hi[1]), std::max(hi[2], hi[3]))};
 }
+}  // namespace
 
-int CellList::cell_y(double y) const {
-  const double c = std::floor((y - y0_) * inv_size_);
-  return c < 0.0 ? 0 : c >= ny_ ? ny_ - 1 : static_cast<int>(c);
-}
-
-void CellList::build(const double* x, const double* y, std::size_t n, double min_size) {
+void CellList::build(const double* x, const double* y, std::size_t n, double min_size, const std::uint32_t* order) {
   double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;
   if (n > 0) {
-    const auto [xlo, xhi] = std::minmax_element(x, x + n);
-    const auto [ylo, yhi] = std::minmax_element(y, y + n);
-    xmin = *xlo, xmax = *xhi, ymin = *ylo, ymax = *yhi;
+    std::tie(xmin, xmax) = extremes(x, n);
+    std::tie(ymin, ymax) = extremes(y, n);
   }
   // A cell count bound keeps a runaway grain (a blow-up in progress) from asking for a huge grid.
   constexpr double max_cells_per_side = 1 << 14;
@@ -33,15 +37,29 @@ void CellList::build(const double* x, const double* y, std::size_t n, double min
   const std::size_t ncells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   start_.assign(ncells + 1, 0);
   cell_of_.resize(n);
+  descents_ = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t c = static_cast<std::uint32_t>(cell_y(y[i]) * nx_ + cell_x(x[i]));
     cell_of_[i] = c;
     ++start_[c + 1];
+    descents_ += i > 0 && c < cell_of_[i - 1];
   }
   for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
   items_.resize(n);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order ? order[k] : static_cast<std::uint32_t>(k);
+    items_[fill[cell_of_[i]]++] = i;
+  }
+}
+
+void CellList::renumber(const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& new_slot) {
+  for (std::uint32_t& i : items_) i = new_slot[i];
+  std::vector<std::uint32_t> cell(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) cell[k] = cell_of_[order[k]];
+  cell_of_.swap(cell);
+  descents_ = 0;
+  for (std::size_t k = 1; k < cell_of_.size(); ++k) descents_ += cell_of_[k] < cell_of_[k - 1];
 }
 
 }  // namespace gd

@@ -1,5 +1,6 @@
 #pragma once
-// Grains binned into square cells (counting sort); cells listed row by row, grains in a cell in slot order.
+// Grains binned into square cells (counting sort); cells listed row by row, the grains of a cell in the order
+// given (by slot unless told otherwise).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -9,20 +10,37 @@ namespace gd {
 class CellList {
  public:
   // Bins the points; cells are at least min_size wide. Points outside the grid's box land in the edge cells.
-  void build(const double* x, const double* y, std::size_t n, double min_size);
+  // Within a cell, points come in the order of `order` (a permutation of the n slots), or by slot.
+  void build(const double* x, const double* y, std::size_t n, double min_size,
+             const std::uint32_t* order = nullptr);
 
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
-  int cell_x(double x) const;
-  int cell_y(double y) const;
+  // Truncation is the floor for c >= 1; below, the cell is 0 either way (no call to floor()).
+  int cell_x(double x) const {
+    const double c = (x - x0_) * inv_size_;
+    return c < 1.0 ? 0 : c >= nx_ ? nx_ - 1 : static_cast<int>(c);
+  }
+  int cell_y(double y) const {
+    const double c = (y - y0_) * inv_size_;
+    return c < 1.0 ? 0 : c >= ny_ ? ny_ - 1 : static_cast<int>(c);
+  }
   // Slots of the grains in cell (cx, cy).
   const std::uint32_t* begin(int cx, int cy) const { return items_.data() + start_[cy * nx_ + cx]; }
   const std::uint32_t* end(int cx, int cy) const { return items_.data() + start_[cy * nx_ + cx + 1]; }
+  // Every slot, cell after cell.
+  const std::vector<std::uint32_t>& items() const { return items_; }
+  // How far the slots are from cell order: the number of slots whose cell comes before the previous slot's.
+  std::size_t descents() const { return descents_; }
+  // The grains were reordered, new slot k = old slot order[k] (new_slot[old] its inverse): same cells.
+  void renumber(const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& new_slot);
+  std::size_t bytes() const { return (start_.capacity() + items_.capacity() + cell_of_.capacity()) * 4; }
 
  private:
   double x0_ = 0.0, y0_ = 0.0, inv_size_ = 1.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_, items_, cell_of_;
+  std::size_t descents_ = 0;
 };
 
 }  // namespace gd

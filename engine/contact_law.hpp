@@ -12,6 +12,8 @@
 // With these levers friction never does positive work: its power is ft v_t <= 0.
 //
 // See docs/model.md for every choice (clamp, friction regularisation, walls, levers).
+#include <array>
+#include <concepts>
 #include <type_traits>
 
 #include "scalar_ops.hpp"
@@ -77,66 +79,30 @@ struct ContactForce {
   R ft;  // along t, opposing the slip
 };
 
-// Normal and tangential force of one contact from its overlap delta, normal approach speed vn = n . v_ij,
-// slip v_t and inverse tangential mass w (how fast a tangential force changes the slip: dv_t/dt = w ft).
-// Zero when not touching.
-template <FrictionModel FM, class R, class M>
-inline ContactForce<R> contact_force(const LawTerms<R>& k, M touching, R delta, R vn, R vt, R mu, R w) {
-  const R sqrt_delta = Sqrt(Max(delta, k.zero));
-  const R fn = IfThenElseZero(touching, Max((k.kappa * delta - k.sigma * vn) * sqrt_delta, k.fn_floor));
-  const R coulomb = mu * Abs(fn);  // mu F_N with F_N = |F^N|, as the paper writes it
-  R magnitude;
-  if constexpr (FM == FrictionModel::Sign) {
-    magnitude = IfThenElseZero(Abs(vt) > k.zero, coulomb);
-  } else if constexpr (FM == FrictionModel::SlipCap) {
-    // The force that would remove the fraction eta of the slip in one step, for this contact alone.
-    magnitude = Min(coulomb, k.cap_per_dt * Abs(vt) / w);
-  } else {
-    magnitude = coulomb * Min(Abs(vt) * k.inv_slip_speed, k.one);
-  }
-  return {fn, Neg(CopySign(magnitude, vt))};
-}
-
 template <class R>
 struct BodyForce {
   R fx, fy, torque;
 };
 
-// Grain i against grain j. r_ij = (dx, dy) = r_i - r_j, v_ij = (dvx, dvy) = v_i - v_j; radii a, angular
-// velocities w, inverse masses and moments of inertia. Returns the force and torque on i; the same call
-// with i and j exchanged returns exactly (bit for bit) minus the force, and the torque on j.
-template <FrictionModel FM, class R>
-inline BodyForce<R> grain_grain(const LawTerms<R>& k, R mu, R dx, R dy, R dvx, R dvy, R ai, R aj, R wi, R wj,
-                                R inv_mi, R inv_mj, R inv_Ii, R inv_Ij) {
-  const R r2 = dx * dx + dy * dy;
-  const R a_sum = ai + aj;
-  const auto touching = r2 < a_sum * a_sum;
-  const R r = Sqrt(r2);
-  const R nx = dx / r, ny = dy / r;
-  const R delta = a_sum - r;
-  const R vn = nx * dvx + ny * dvy;
-  const R Omega = (ai * wi + aj * wj) / a_sum;
-  const R vt = (nx * dvy - ny * dvx) - Omega * r;
-  const R li = ai * r / a_sum, lj = aj * r / a_sum;
-  const R w = (inv_mi + inv_mj) + (li * li * inv_Ii + lj * lj * inv_Ij);
-  const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
-  return {c.fn * nx - c.ft * ny, c.fn * ny + c.ft * nx, Neg(li * c.ft)};
-}
+// The container's walls, flat surfaces at rest: floor y = 0, left x = 0, right x = width; a grain touches one
+// when its distance to it is below its radius, and its lever is the radius (docs/model.md). `walls` is the
+// order in which a grain adds their forces (after its grain-grain sum, before the intruder).
+enum class Wall { Floor, Left, Right };
+inline constexpr std::array<Wall, 3> walls = {Wall::Floor, Wall::Left, Wall::Right};
 
-// Grain against a rigid surface that does not rotate (wall, intruder): n points from the surface into the
-// grain, s is the distance from the grain centre to the closest surface point, lever the grain's lever arm
-// (docs/model.md: a for a flat surface, a r/(a + rho) for an arc of radius rho, s for a corner),
-// (dvx, dvy) = v_i - V_surface.
-template <FrictionModel FM, class R>
-inline BodyForce<R> grain_surface(const LawTerms<R>& k, R mu, R nx, R ny, R s, R lever, R dvx, R dvy, R a, R w_i,
-                                  R inv_m, R inv_I) {
-  const R delta = a - s;
-  const auto touching = delta > k.zero;
-  const R vn = nx * dvx + ny * dvy;
-  const R vt = (nx * dvy - ny * dvx) - lever * w_i;
-  const R w = inv_m + lever * lever * inv_I;
-  const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
-  return {c.fn * nx - c.ft * ny, c.fn * ny + c.ft * nx, Neg(lever * c.ft)};
-}
+// Unit normal from a wall into the container, and the distance of a grain centre from it (wall_gap).
+template <class R>
+struct WallGap {
+  double nx, ny;
+  R dist;
+};
 
+}  // namespace gd
+
+// The evaluators themselves: one source, included here for double (the operations of scalar_ops.hpp) and
+// by simd-inl.h inside each Highway target's namespace, whose code carries that target's instruction set.
+namespace gd {
+template <class R>
+concept LawNumber = std::floating_point<R>;
+#include "contact_law.inl"
 }  // namespace gd

@@ -23,11 +23,20 @@ struct Vec2 {
 
 struct ForceResult {
   IntruderLoad intruder;
-  std::vector<IntruderContact> contacts;  // in candidate (slot) order
+  std::vector<IntruderContact> contacts;  // in candidate order (by Particles::id)
   Vec2 floor, left, right;                // force each wall exerts on the grains
   double worst_overlap = 0.0;             // largest overlap / (sum of the two radii; twice the radius at a surface)
   std::uint32_t worst_slot = 0;           // a grain in that contact
 };
+
+// Keeps the first largest overlap, as a kernel walks the contacts in the reference's order.
+inline void note_overlap(ForceResult& out, double overlap, std::uint32_t slot) {
+  if (overlap > out.worst_overlap) out.worst_overlap = overlap, out.worst_slot = slot;
+}
+
+inline Vec2& wall_load(ForceResult& out, Wall w) {
+  return w == Wall::Floor ? out.floor : w == Wall::Left ? out.left : out.right;
+}
 
 struct ForceSetup {
   ContactLaw law;
@@ -43,5 +52,15 @@ void forces_reference(const ForceSetup& setup, Particles& p, const NeighbourList
 // Shared by every kernel: these loops touch few grains.
 void add_boundary_forces(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                          ForceResult& out);
+
+// Pieces of add_boundary_forces for kernels that do the walls themselves. The intruder's contacts: forces
+// added to the grains, out.intruder, out.contacts, overlaps noted (scalar everywhere: few grains, and each
+// contact is recorded).
+void add_intruder_forces(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
+                         ForceResult& out);
+// What the walls carry of grains [begin, end), in slot order (added to out.floor, out.left, out.right); the
+// grains' forces untouched.
+void add_wall_loads(const ForceSetup& setup, const Particles& p, std::size_t begin, std::size_t end,
+                    ForceResult& out);
 
 }  // namespace gd

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <optional>
 
 #include "forces.hpp"
 #include "shape.hpp"
@@ -16,16 +17,15 @@ void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, c
     double fx = 0.0, fy = 0.0, tau = 0.0;
     for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
       const std::uint32_t j = nb[e];
-      const BodyForce<double> f = grain_grain<FM>(k, mu, p.x[i] - p.x[j], p.y[i] - p.y[j], p.vx[i] - p.vx[j],
-                                                  p.vy[i] - p.vy[j], p.radius[i], p.radius[j], p.omega[i],
-                                                  p.omega[j], p.inv_mass[i], p.inv_mass[j], p.inv_inertia[i],
-                                                  p.inv_inertia[j]);
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      const BodyForce<double> f = grain_grain<FM>(k, mu, dx, dy, p.vx[i] - p.vx[j], p.vy[i] - p.vy[j],
+                                                  p.radius[i], p.radius[j], p.omega[i], p.omega[j],
+                                                  p.inv_mass[i], p.inv_mass[j], p.inv_inertia[i], p.inv_inertia[j]);
       fx = fx + f.fx;
       fy = fy + f.fy;
       tau = tau + f.torque;
-      const double overlap = (p.radius[i] + p.radius[j] - std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j])) /
-                             (p.radius[i] + p.radius[j]);
-      if (overlap > out.worst_overlap) out.worst_overlap = overlap, out.worst_slot = static_cast<std::uint32_t>(i);
+      const double a_sum = p.radius[i] + p.radius[j];
+      note_overlap(out, (a_sum - std::sqrt(dx * dx + dy * dy)) / a_sum, static_cast<std::uint32_t>(i));
     }
     p.fx[i] = fx;
     p.fy[i] = fy;
@@ -33,31 +33,39 @@ void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, c
   }
 }
 
+// Grain i against wall w, if they touch.
 template <FrictionModel FM>
-void boundaries(const LawTerms<double>& k, const ForceSetup& s, Particles& p, const NeighbourList& nl,
-                const Intruder* intruder, ForceResult& out) {
-  const double W = s.box.width;
-  out.floor = out.left = out.right = Vec2{};
-  // The walls: the same law, with a flat surface (lever a) at rest.
-  auto wall = [&](std::size_t i, double nx, double ny, double dist, Vec2& load) {
-    const double a = p.radius[i];
-    if (dist >= a) return;
-    const BodyForce<double> f = grain_surface<FM>(k, s.law.mu_pw, nx, ny, dist, a, p.vx[i], p.vy[i], a, p.omega[i],
-                                                  p.inv_mass[i], p.inv_inertia[i]);
-    p.fx[i] += f.fx;
-    p.fy[i] += f.fy;
-    p.torque[i] += f.torque;
-    load.x += f.fx;
-    load.y += f.fy;
-    const double overlap = (a - dist) / (2.0 * a);
-    if (overlap > out.worst_overlap) out.worst_overlap = overlap, out.worst_slot = static_cast<std::uint32_t>(i);
-  };
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    wall(i, 0.0, 1.0, p.y[i], out.floor);
-    wall(i, 1.0, 0.0, p.x[i], out.left);
-    wall(i, -1.0, 0.0, W - p.x[i], out.right);
-  }
+std::optional<BodyForce<double>> wall_contact(const LawTerms<double>& k, const ForceSetup& s, const Particles& p,
+                                              std::size_t i, Wall w, double* overlap) {
+  const WallGap<double> g = wall_gap(w, p.x[i], p.y[i], s.box.width);
+  const double a = p.radius[i];
+  if (g.dist >= a) return std::nullopt;
+  *overlap = (a - g.dist) / (2.0 * a);
+  return grain_surface<FM>(k, s.law.mu_pw, g.nx, g.ny, g.dist, a, p.vx[i], p.vy[i], a, p.omega[i], p.inv_mass[i],
+                           p.inv_inertia[i]);
+}
 
+template <FrictionModel FM>
+void walls_reference(const LawTerms<double>& k, const ForceSetup& s, Particles& p, ForceResult& out) {
+  out.floor = out.left = out.right = Vec2{};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (const Wall w : walls) {
+      double overlap;
+      const auto f = wall_contact<FM>(k, s, p, i, w, &overlap);
+      if (!f) continue;
+      p.fx[i] += f->fx;
+      p.fy[i] += f->fy;
+      p.torque[i] += f->torque;
+      Vec2& load = wall_load(out, w);
+      load.x += f->fx;
+      load.y += f->fy;
+      note_overlap(out, overlap, static_cast<std::uint32_t>(i));
+    }
+}
+
+template <FrictionModel FM>
+void intruder_contacts(const LawTerms<double>& k, const ForceSetup& s, Particles& p, const NeighbourList& nl,
+                       const Intruder* intruder, ForceResult& out) {
   out.intruder = IntruderLoad{};
   out.contacts.clear();
   if (!intruder) return;
@@ -87,17 +95,38 @@ void boundaries(const LawTerms<double>& k, const ForceSetup& s, Particles& p, co
     out.intruder.fx += c.fx;
     out.intruder.fy += c.fy;
     out.intruder.torque += sp.px * c.fy - sp.py * c.fx;
-    const double overlap = c.delta / (2.0 * a);
-    if (overlap > out.worst_overlap) out.worst_overlap = overlap, out.worst_slot = i;
+    note_overlap(out, c.delta / (2.0 * a), i);
   }
 }
 
 }  // namespace
 
+void add_intruder_forces(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
+                         ForceResult& out) {
+  const LawTerms<double> k = make_terms(setup.law, setup.dt);
+  with_friction(setup.law.friction, [&](auto fm) { intruder_contacts<fm.value>(k, setup, p, nl, intruder, out); });
+}
+
+void add_wall_loads(const ForceSetup& setup, const Particles& p, std::size_t begin, std::size_t end,
+                    ForceResult& out) {
+  const LawTerms<double> k = make_terms(setup.law, setup.dt);
+  with_friction(setup.law.friction, [&](auto fm) {
+    for (std::size_t i = begin; i < end; ++i)
+      for (const Wall w : walls) {
+        double overlap;
+        if (const auto f = wall_contact<fm.value>(k, setup, p, i, w, &overlap)) {
+          wall_load(out, w).x += f->fx;
+          wall_load(out, w).y += f->fy;
+        }
+      }
+  });
+}
+
 void add_boundary_forces(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                          ForceResult& out) {
   const LawTerms<double> k = make_terms(setup.law, setup.dt);
-  with_friction(setup.law.friction, [&](auto fm) { boundaries<fm.value>(k, setup, p, nl, intruder, out); });
+  with_friction(setup.law.friction, [&](auto fm) { walls_reference<fm.value>(k, setup, p, out); });
+  add_intruder_forces(setup, p, nl, intruder, out);
 }
 
 void forces_reference(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,

@@ -2,9 +2,10 @@
 
 namespace gd {
 
-void half_kick(Particles& p, double dt, double g) {
+void half_kick(Particles& p, double dt, double g) { half_kick(p, dt, g, 0, p.size()); }
+
+void half_kick(Particles& p, double dt, double g, std::size_t begin, std::size_t end) {
   const double h = 0.5 * dt;
-  const std::size_t n = p.size();
   double* __restrict vx = p.vx.data();
   double* __restrict vy = p.vy.data();
   double* __restrict w = p.omega.data();
@@ -13,7 +14,7 @@ void half_kick(Particles& p, double dt, double g) {
   const double* __restrict tau = p.torque.data();
   const double* __restrict im = p.inv_mass.data();
   const double* __restrict iI = p.inv_inertia.data();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     vx[i] += h * (fx[i] * im[i]);
     vy[i] += h * (fy[i] * im[i] - g);
     w[i] += h * (tau[i] * iI[i]);

@@ -2,13 +2,25 @@
 // Leapfrog in kick-drift-kick form (velocity Verlet). Forces are evaluated after the drift, with the
 // velocities of the half step; the two half kicks around an evaluation add up to one full kick, so a
 // velocity-dependent force acts for exactly one dt on the velocity it was computed from.
+#include <cstddef>
+
+#include "grain_record.hpp"
+#include "neighbour_list.hpp"
 #include "particles.hpp"
 
 namespace gd {
 
-// v += dt/2 (f/m + g), omega += dt/2 torque/I; gravity (0, -g).
+// v += dt/2 (f/m + g), omega += dt/2 torque/I; gravity (0, -g). On all grains, or on [begin, end).
 void half_kick(Particles& p, double dt, double g);
+void half_kick(Particles& p, double dt, double g, std::size_t begin, std::size_t end);
 // x += dt v.
 void drift(Particles& p, double dt);
+
+// The start of a step for grains [begin, end), in one pass over memory and in SIMD vectors
+// (integrator_simd.cpp): half_kick, drift (the same operations, the same bits), the packed records of the
+// SIMD kernel, and the grains' displacements since the list was built (from (x0, y0); Motion::intruder_d2
+// is left 0; sum_d2 is summed in another order than NeighbourList::motion's, only its finiteness counts).
+Motion kick_drift_pack(Particles& p, double dt, double g, const double* x0, const double* y0, GrainRecord* records,
+                       std::size_t begin, std::size_t end);
 
 }  // namespace gd

@@ -2,30 +2,61 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace gd {
 
-void NeighbourList::build(const Particles& p, const Intruder* intruder) {
+void NeighbourList::search(const Particles& p, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
+                           std::uint32_t* counts) const {
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict a = p.radius.data();
+  std::size_t size = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const int cx = cells_.cell_x(x[i]), cy = cells_.cell_y(y[i]);
+    const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, cells_.cells_x() - 1);
+    const std::size_t before = size;
+    // The three cells of a row of the stencil are consecutive in the cell list: one range per row.
+    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, cells_.cells_y() - 1); ++gy) {
+      const std::uint32_t* it = cells_.begin(gx0, gy);
+      const std::uint32_t* last = cells_.end(gx1, gy);
+      if (out.size() < size + static_cast<std::size_t>(last - it)) out.resize(2 * (size + (last - it)));
+      std::uint32_t* dst = out.data();
+      for (; it != last; ++it) {  // branch-free: write every candidate, keep those within reach
+        const std::uint32_t j = *it;
+        const double dx = x[i] - x[j], dy = y[i] - y[j];
+        const double cut = a[i] + a[j] + skin_;
+        dst[size] = j;
+        size += (dx * dx + dy * dy < cut * cut) & (j != i);
+      }
+    }
+    counts[i] = static_cast<std::uint32_t>(size - before);
+  }
+  out.resize(size);
+}
+
+void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec) {
   const std::size_t n = p.size();
   const double a_max = n ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   const double reach = 2.0 * a_max + skin_;
-  cells_.build(p.x.data(), p.y.data(), n, reach);
+  slot_of_id_.assign(n, static_cast<std::uint32_t>(n));
+  for (std::size_t s = 0; s < n; ++s) {
+    if (p.id[s] >= n || slot_of_id_[p.id[s]] != n)
+      throw std::invalid_argument("grain ids must be 0 .. n-1, each once (grain " + std::to_string(p.id[s]) + ")");
+    slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
+  }
+  cells_.build(p.x.data(), p.y.data(), n, reach, slot_of_id_.data());
 
   offsets_.assign(n + 1, 0);
-  neighbours_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    const int cx = cells_.cell_x(p.x[i]), cy = cells_.cell_y(p.y[i]);
-    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, cells_.cells_y() - 1); ++gy)
-      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, cells_.cells_x() - 1); ++gx)
-        for (const std::uint32_t* it = cells_.begin(gx, gy); it != cells_.end(gx, gy); ++it) {
-          const std::uint32_t j = *it;
-          if (j == i) continue;
-          const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-          const double cut = p.radius[i] + p.radius[j] + skin_;
-          if (dx * dx + dy * dy < cut * cut) neighbours_.push_back(j);
-        }
-    offsets_[i + 1] = static_cast<std::uint32_t>(neighbours_.size());
-  }
+  const Split split = split_for(n, exec);
+  pieces_.resize(split.pieces);
+  exec.run(split.pieces, [&](std::size_t t) { search(p, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1); });
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  neighbours_.resize(offsets_[n]);
+  exec.run(split.pieces, [&](std::size_t t) {
+    std::copy(pieces_[t].begin(), pieces_[t].end(), neighbours_.begin() + offsets_[split.begin(t)]);
+  });
 
   intruder_candidates_.clear();
   if (intruder) {
@@ -39,14 +70,37 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder) {
           const double c = intruder->radius + p.radius[*it] + skin_;
           if (dx * dx + dy * dy < c * c) intruder_candidates_.push_back(*it);
         }
-    // Slot order, so that the intruder's force is summed in an order that does not depend on the grid.
-    std::sort(intruder_candidates_.begin(), intruder_candidates_.end());
+    // By id, so that the intruder's force is summed in an order that depends neither on the grid nor on
+    // the order of the grains in memory.
+    std::sort(intruder_candidates_.begin(), intruder_candidates_.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
     ix0_ = intruder->x;
     iy0_ = intruder->y;
   }
   x0_.assign(p.x.begin(), p.x.end());
   y0_.assign(p.y.begin(), p.y.end());
   ++builds_;
+}
+
+void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  std::vector<std::uint32_t> new_slot(n);
+  for (std::size_t k = 0; k < n; ++k) new_slot[order[k]] = static_cast<std::uint32_t>(k);
+  std::vector<std::uint32_t> offsets(n + 1, 0), neighbours(neighbours_.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    offsets[k + 1] = offsets[k] + (offsets_[i + 1] - offsets_[i]);
+    for (std::uint32_t e = offsets_[i]; e < offsets_[i + 1]; ++e) neighbours[offsets[k] + (e - offsets_[i])] = new_slot[neighbours_[e]];
+  }
+  offsets_.swap(offsets);
+  neighbours_.swap(neighbours);
+  for (std::uint32_t& i : intruder_candidates_) i = new_slot[i];
+  for (std::size_t k = 0; k < n; ++k) slot_of_id_[k] = new_slot[slot_of_id_[k]];
+  AlignedVector<double> x0(n), y0(n);
+  for (std::size_t k = 0; k < n; ++k) x0[k] = x0_[order[k]], y0[k] = y0_[order[k]];
+  x0_.swap(x0);
+  y0_.swap(y0);
+  cells_.renumber(order, new_slot);
 }
 
 Motion NeighbourList::motion(const Particles& p, const Intruder* intruder) const {
@@ -61,11 +115,14 @@ Motion NeighbourList::motion(const Particles& p, const Intruder* intruder) const
     m.max_d2 = std::max(m.max_d2, d2);
     m.sum_d2 += d2;
   }
-  if (intruder) {
-    const double dx = intruder->x - ix0_, dy = intruder->y - iy0_;
-    m.intruder_d2 = dx * dx + dy * dy;
-  }
+  m.intruder_d2 = intruder_d2(intruder);
   return m;
+}
+
+double NeighbourList::intruder_d2(const Intruder* intruder) const {
+  if (!intruder) return 0.0;
+  const double dx = intruder->x - ix0_, dy = intruder->y - iy0_;
+  return dx * dx + dy * dy;
 }
 
 }  // namespace gd

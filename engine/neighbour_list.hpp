@@ -8,6 +8,7 @@
 
 #include "aligned.hpp"
 #include "cell_list.hpp"
+#include "executor.hpp"
 #include "intruder.hpp"
 #include "particles.hpp"
 
@@ -23,8 +24,20 @@ class NeighbourList {
  public:
   explicit NeighbourList(double skin = 0.0) : skin_(skin) {}
 
-  void build(const Particles& p, const Intruder* intruder);
+  // Each grain's neighbours in the order of the cells (row by row) and, within a cell, by Particles::id;
+  // the intruder's candidates by id. So the lists, hence the order in which every force is summed, do not
+  // depend on the order of the grains in memory: reordering them (System's sort) leaves every trajectory
+  // bit for bit unchanged. The ids must be a permutation of 0 .. n-1 (as Particles::add makes them). The
+  // grains' searches are independent: exec runs them in pieces (the list does not depend on how many).
+  void build(const Particles& p, const Intruder* intruder, Executor& exec);
+  void build(const Particles& p, const Intruder* intruder) {
+    SerialExecutor serial;
+    build(p, intruder, serial);
+  }
   Motion motion(const Particles& p, const Intruder* intruder) const;
+  // The grains were reordered (Particles::permute(order)): the same lists, in the new slots, exactly as a
+  // build would make them (they are ordered by id), at the cost of a copy.
+  void renumber(const std::vector<std::uint32_t>& order);
   bool stale(const Motion& m) const {
     const double h = 0.5 * skin_;
     return m.max_d2 > h * h || m.intruder_d2 > h * h;
@@ -35,14 +48,23 @@ class NeighbourList {
   // Neighbours of grain i: neighbours()[offsets()[i] .. offsets()[i+1]).
   const std::vector<std::uint32_t>& offsets() const { return offsets_; }
   const std::vector<std::uint32_t>& neighbours() const { return neighbours_; }
-  const std::vector<std::uint32_t>& intruder_candidates() const { return intruder_candidates_; }
+  const std::vector<std::uint32_t>& intruder_candidates() const { return intruder_candidates_; }  // slots
   const CellList& cells() const { return cells_; }
+  // Positions at the last build, to measure motion from.
+  const AlignedVector<double>& built_x() const { return x0_; }
+  const AlignedVector<double>& built_y() const { return y0_; }
+  double intruder_d2(const Intruder* intruder) const;
 
  private:
   double skin_;
   std::size_t builds_ = 0;
   CellList cells_;
-  std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
+  // The neighbours of grains [begin, end) into out, grain i's count into counts[i].
+  void search(const Particles& p, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
+              std::uint32_t* counts) const;
+
+  std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_, slot_of_id_;
+  std::vector<std::vector<std::uint32_t>> pieces_;  // per piece of the search, concatenated into neighbours_
   AlignedVector<double> x0_, y0_;
   double ix0_ = 0.0, iy0_ = 0.0;
 };

@@ -1,5 +1,7 @@
 #include "particles.hpp"
 
+#include <array>
+
 namespace gd {
 
 void Particles::add(double px, double py, double r, double m, double moment) {
@@ -21,17 +23,30 @@ void Particles::add(double px, double py, double r, double m, double moment) {
 
 namespace {
 template <class V>
-void apply(V& v, const std::vector<std::uint32_t>& order) {
-  V out(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-  v.swap(out);
+void apply(V& v, const std::vector<std::uint32_t>& order, V& scratch) {
+  scratch.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
+  v.swap(scratch);
 }
 }  // namespace
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
-  for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &inv_mass, &inv_inertia, &mass, &inertia})
-    apply(*v, order);
-  apply(id, order);
+  SerialExecutor serial;
+  permute(order, serial);
+}
+
+// One task per array: each is gathered into a fresh buffer that then takes its place.
+void Particles::permute(const std::vector<std::uint32_t>& order, Executor& exec) {
+  const std::array arrays{&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &inv_mass, &inv_inertia, &mass, &inertia};
+  exec.run(arrays.size() + 1, [&](std::size_t t) {
+    if (t == arrays.size()) {
+      std::vector<std::uint32_t> scratch;
+      apply(id, order, scratch);
+    } else {
+      AlignedVector<double> scratch;
+      apply(*arrays[t], order, scratch);
+    }
+  });
 }
 
 double Particles::kinetic_energy() const {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "aligned.hpp"
+#include "executor.hpp"
 
 namespace gd {
 
@@ -19,8 +20,9 @@ struct Particles {
   // Appends a grain at rest.
   void add(double px, double py, double r, double m, double moment);
 
-  // Reorders every array so that new slot k holds old grain order[k].
+  // Reorders every array so that new slot k holds old grain order[k] (the arrays in pieces by exec).
   void permute(const std::vector<std::uint32_t>& order);
+  void permute(const std::vector<std::uint32_t>& order, Executor& exec);
 
   double kinetic_energy() const;  // translational + rotational, J
 };

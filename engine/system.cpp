@@ -1,9 +1,21 @@
 #include "system.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace gd {
+
+namespace {
+// Per-grain passes go to the executor in pieces of whole blocks of LaneList::lanes grains (no two threads
+// write one cache line), a few per thread.
+Split grain_pieces(std::size_t n, const Executor& exec) {
+  return split_for((n + LaneList::lanes - 1) / LaneList::lanes, exec);
+}
+std::size_t grain_at(std::size_t block_index, std::size_t n) {
+  return std::min(n, block_index * LaneList::lanes);
+}
+}  // namespace
 
 System::System(Particles grains, std::optional<Intruder> intruder, const SystemParams& params, Start start)
     : p_(std::move(grains)), intruder_(intruder), params_(params), nl_(params.skin) {
@@ -13,17 +25,53 @@ System::System(Particles grains, std::optional<Intruder> intruder, const SystemP
   if (start == Start::Evaluate) {
     refresh();
   } else {
-    nl_.build(p_, this->intruder());
+    build_lists(false);
     rebuild_requested_ = true;  // as the run that wrote the checkpoint did at this step
   }
 }
 
+Executor& System::executor() {
+  static SerialExecutor serial;
+  return exec_ ? *exec_ : serial;
+}
+
 void System::refresh() {
-  nl_.build(p_, intruder());
+  build_lists(false);
   evaluate_forces();
 }
 
-void System::evaluate_forces() { forces_reference(setup_, p_, nl_, intruder(), result_); }
+// Grains in the order of the cells of the neighbour grid (row by row; within a cell by id), so that a grain's
+// neighbours sit close to it in memory, once the slots have drifted from that order (a slot in 64 out of
+// order). The lists are ordered by id, so this changes no result, and it is decided by the state alone.
+void System::build_lists(bool sort) {
+  Executor& exec = executor();
+  nl_.build(p_, intruder(), exec);
+  if (sort && nl_.cells().descents() * 64 > p_.size()) {
+    const std::vector<std::uint32_t> order = nl_.cells().items();
+    p_.permute(order, exec);
+    nl_.renumber(order);
+  }
+  if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec);
+}
+
+void System::evaluate_forces() {
+  if (params_.kernel == Kernel::Reference)
+    forces_reference(setup_, p_, nl_, intruder(), result_);
+  else
+    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor());
+}
+
+// The forces and the half kick that ends the step; the SIMD kernel kicks while it holds the forces.
+void System::evaluate_forces_and_kick() {
+  const double dt = params_.dt;
+  if (params_.kernel == Kernel::Reference) {
+    forces_reference(setup_, p_, nl_, intruder(), result_);
+    half_kick(p_, dt, params_.g);
+  } else {
+    const SimdForces::HalfKick kick{dt, params_.g};
+    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), &kick);
+  }
+}
 
 void System::check_overlap() const {
   if (result_.worst_overlap <= params_.max_overlap) return;
@@ -34,10 +82,35 @@ void System::check_overlap() const {
   throw BlowUp(m.str(), steps_, p_.id[result_.worst_slot]);
 }
 
+// Half kick and drift of the grains, and their displacement since the last build. The SIMD kernel does it
+// in one pass per piece that also packs its records; the pieces' largest displacements combine by max (any
+// order), their sums serve only to detect a non-finite position.
+void System::kick_and_drift() {
+  const double dt = params_.dt;
+  const std::size_t n = p_.size();
+  if (params_.kernel == Kernel::Reference || nl_.built_x().size() != n) {
+    half_kick(p_, dt, params_.g);
+    drift(p_, dt);
+    grain_motion_ = nl_.motion(p_, nullptr);
+    return;
+  }
+  Executor& exec = executor();
+  const Split split = grain_pieces(n, exec);
+  std::vector<Motion> part(split.pieces);
+  exec.run(split.pieces, [&](std::size_t t) {
+    part[t] = kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), simd_.records().data(),
+                              grain_at(split.begin(t), n), grain_at(split.end(t), n));
+  });
+  grain_motion_ = Motion{};
+  for (const Motion& m : part) {
+    grain_motion_.max_d2 = std::max(grain_motion_.max_d2, m.max_d2);
+    grain_motion_.sum_d2 += m.sum_d2;
+  }
+}
+
 void System::step() {
   const double dt = params_.dt;
-  half_kick(p_, dt, params_.g);
-  drift(p_, dt);
+  kick_and_drift();
   if (intruder_) {
     intruder_->x += dt * intruder_->vx;
     intruder_->y += dt * intruder_->vy;
@@ -45,7 +118,8 @@ void System::step() {
   time_ += dt;
   ++steps_;
 
-  const Motion m = nl_.motion(p_, intruder());
+  Motion m = grain_motion_;
+  m.intruder_d2 = nl_.intruder_d2(intruder());
   if (!std::isfinite(m.sum_d2)) {
     std::size_t bad = 0;
     while (bad < p_.size() && std::isfinite(p_.x[bad]) && std::isfinite(p_.y[bad])) ++bad;
@@ -56,12 +130,17 @@ void System::step() {
     throw BlowUp(msg.str(), steps_, id);
   }
   if (rebuild_requested_ || nl_.stale(m)) {
-    nl_.build(p_, intruder());
+    build_lists(params_.sort_grains);
     rebuild_requested_ = false;
   }
-  evaluate_forces();
+  evaluate_forces_and_kick();
   check_overlap();
-  half_kick(p_, dt, params_.g);
+}
+
+std::size_t System::buffer_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(nl_.offsets()) + bytes(nl_.neighbours()) + bytes(nl_.intruder_candidates()) + bytes(nl_.built_x()) +
+         bytes(nl_.built_y()) + nl_.cells().bytes() + simd_.bytes() + bytes(result_.contacts);
 }
 
 }  // namespace gd

@@ -6,13 +6,21 @@
 #include <stdexcept>
 #include <string>
 
+#include "executor.hpp"
 #include "forces.hpp"
+#include "forces_simd.hpp"
 #include "integrator.hpp"
 #include "intruder.hpp"
 #include "neighbour_list.hpp"
 #include "particles.hpp"
 
 namespace gd {
+
+// Which force kernel evaluates the step. Both give the same bits (docs/performance.md, "Determinism").
+enum class Kernel {
+  Reference,  // forces_reference: plain scalar loops, the one to read and to test against
+  Simd,       // SimdForces: vectorised, dispatched to the CPU's widest SIMD, threads through an Executor
+};
 
 struct SystemParams {
   ContactLaw law;
@@ -21,6 +29,10 @@ struct SystemParams {
   double g = 9.81;           // m/s^2
   double skin = 0.6e-3;      // m
   double max_overlap = 0.3;  // blow-up: overlap / (sum of radii) beyond this stops the run
+  Kernel kernel = Kernel::Simd;
+  // Reorder the grains by cell of the neighbour grid at every list build during step() (not at construction
+  // or refresh()), so that neighbours sit close in memory. Grains keep their Particles::id.
+  bool sort_grains = true;
 };
 
 // A numerical blow-up: a position that is not finite, or an overlap beyond SystemParams::max_overlap.
@@ -55,6 +67,13 @@ class System {
   const ForceResult& forces() const { return result_; }
   const NeighbourList& neighbours() const { return nl_; }
   const SystemParams& params() const { return params_; }
+  // Runs the pieces of a step (Kernel::Simd) through exec, e.g. a oneTBB arena (parallel/); nullptr: in
+  // order on the calling thread. Results do not depend on it. exec must outlive its use by the System.
+  void set_executor(Executor* exec) { exec_ = exec; }
+  // The SIMD kernel's lists and records (empty with Kernel::Reference).
+  const SimdForces& simd() const { return simd_; }
+  // Bytes held by the System beyond the grains' own arrays: neighbour lists, kernel buffers, results.
+  std::size_t buffer_bytes() const;
 
   // Lists built so far; part of the state a checkpoint keeps.
   std::size_t list_builds() const { return nl_.builds(); }
@@ -65,13 +84,20 @@ class System {
 
  private:
   void evaluate_forces();
+  void evaluate_forces_and_kick();
   void check_overlap() const;
+  void kick_and_drift();
+  void build_lists(bool sort);
+  Executor& executor();
 
   Particles p_;
   std::optional<Intruder> intruder_;
   SystemParams params_;
   ForceSetup setup_;
   NeighbourList nl_;
+  SimdForces simd_;
+  Executor* exec_ = nullptr;  // nullptr: serial
+  Motion grain_motion_;  // of the grains in the last kick_and_drift (the fused pass measures it)
   ForceResult result_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

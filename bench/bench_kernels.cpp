@@ -1,0 +1,162 @@
+// Micro benchmarks on the settled 31276-grain bed with the intruder moving through it: the force kernel
+// (pairs/s) scalar reference against every SIMD target, the boundary contacts, the neighbour-list build and
+// its lane layout, the sort, and the integrator passes.
+#include <benchmark/benchmark.h>
+
+#include "forces_simd.hpp"
+#include "integrator.hpp"
+#include "scene.hpp"
+
+namespace gd::bench {
+namespace {
+
+constexpr std::size_t grains = 31276;
+
+// The drag scene after the warm-up, grains sorted as the stepping leaves them.
+const System& scene() {
+  static const System sys = [] {
+    SystemParams p = settled_bed(grains).params;
+    p.sort_grains = true;
+    return drag_system(grains, p, 3000);
+  }();
+  return sys;
+}
+
+ForceSetup setup_of(const System& sys) {
+  ForceSetup s;
+  s.law = sys.params().law;
+  s.dt = sys.params().dt;
+  s.box = sys.params().box;
+  return s;
+}
+
+void pairs_counter(benchmark::State& state, const System& sys) {
+  state.counters["pairs_per_s"] = benchmark::Counter(
+      static_cast<double>(sys.neighbours().neighbours().size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+  state.counters["grains_per_s"] = benchmark::Counter(
+      static_cast<double>(sys.grains().size()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_ForcesReference(benchmark::State& state) {
+  const System& sys = scene();
+  Particles p = sys.grains();
+  const ForceSetup s = setup_of(sys);
+  ForceResult out;
+  for (auto _ : state) forces_reference(s, p, sys.neighbours(), sys.intruder(), out);
+  pairs_counter(state, sys);
+}
+BENCHMARK(BM_ForcesReference)->Unit(benchmark::kMicrosecond);
+
+// arg: index into simd_targets() (widest first).
+void BM_ForcesSimd(benchmark::State& state) {
+  const auto targets = simd_targets();
+  const auto t = static_cast<std::size_t>(state.range(0));
+  if (t >= targets.size()) return state.SkipWithError("target not supported here");
+  force_simd_target(targets[t]);
+  state.SetLabel(simd_target());
+  const System& sys = scene();
+  Particles p = sys.grains();
+  const ForceSetup s = setup_of(sys);
+  SimdForces kernel;
+  SerialExecutor serial;
+  kernel.rebuild(p, sys.neighbours(), serial);
+  ForceResult out;
+  for (auto _ : state) kernel.evaluate(s, p, sys.neighbours(), sys.intruder(), out, serial);
+  pairs_counter(state, sys);
+  state.counters["padded_slots_per_pair"] =
+      static_cast<double>(kernel.lanes().padded_slots()) / static_cast<double>(sys.neighbours().neighbours().size());
+  force_simd_target(0);
+}
+BENCHMARK(BM_ForcesSimd)->ArgName("target")->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+
+// Walls and intruder as the reference does them (a pass over all grains for the walls), and the intruder
+// alone (scalar in every kernel): the walls cost the difference.
+void BM_BoundariesReference(benchmark::State& state) {
+  const System& sys = scene();
+  Particles p = sys.grains();
+  const ForceSetup s = setup_of(sys);
+  ForceResult out;
+  for (auto _ : state) add_boundary_forces(s, p, sys.neighbours(), sys.intruder(), out);
+  state.counters["intruder_candidates"] = static_cast<double>(sys.neighbours().intruder_candidates().size());
+}
+BENCHMARK(BM_BoundariesReference)->Unit(benchmark::kMicrosecond);
+
+void BM_IntruderContacts(benchmark::State& state) {
+  const System& sys = scene();
+  Particles p = sys.grains();
+  const ForceSetup s = setup_of(sys);
+  ForceResult out;
+  for (auto _ : state) add_intruder_forces(s, p, sys.neighbours(), sys.intruder(), out);
+  state.counters["contacts"] = static_cast<double>(out.contacts.size());
+}
+BENCHMARK(BM_IntruderContacts)->Unit(benchmark::kMicrosecond);
+
+void BM_NeighbourBuild(benchmark::State& state) {
+  const System& sys = scene();
+  NeighbourList nl(sys.params().skin);
+  for (auto _ : state) nl.build(sys.grains(), sys.intruder());
+  state.counters["neighbours_per_grain"] =
+      static_cast<double>(nl.neighbours().size()) / static_cast<double>(sys.grains().size());
+}
+BENCHMARK(BM_NeighbourBuild)->Unit(benchmark::kMicrosecond);
+
+void BM_CellBuild(benchmark::State& state) {
+  const System& sys = scene();
+  CellList cells;
+  for (auto _ : state) cells.build(sys.grains().x.data(), sys.grains().y.data(), sys.grains().size(), 4e-3);
+}
+BENCHMARK(BM_CellBuild)->Unit(benchmark::kMicrosecond);
+
+void BM_LaneBuild(benchmark::State& state) {
+  const System& sys = scene();
+  LaneList lanes;
+  for (auto _ : state) lanes.build(sys.neighbours(), static_cast<std::uint32_t>(sys.grains().size()));
+}
+BENCHMARK(BM_LaneBuild)->Unit(benchmark::kMicrosecond);
+
+// The sort at a rebuild: bin by cell, permute every array.
+void BM_Sort(benchmark::State& state) {
+  const System& sys = scene();
+  Particles p = sys.grains();
+  CellList cells;
+  const double reach = 2.0 * 0.5 * 0.34e-2 + sys.params().skin;
+  for (auto _ : state) {
+    cells.build(p.x.data(), p.y.data(), p.size(), reach);
+    p.permute(cells.items());
+  }
+}
+BENCHMARK(BM_Sort)->Unit(benchmark::kMicrosecond);
+
+// The integrator: separate passes (reference) against the fused kick-drift-pack (SIMD kernel).
+void BM_IntegrateReference(benchmark::State& state) {
+  Particles p = scene().grains();
+  for (auto _ : state) {
+    half_kick(p, 1e-9, 0.0);
+    drift(p, 1e-9);
+    half_kick(p, 1e-9, 0.0);
+  }
+  state.counters["grains_per_s"] =
+      benchmark::Counter(static_cast<double>(p.size() * state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_IntegrateReference)->Unit(benchmark::kMicrosecond);
+
+void BM_IntegrateFused(benchmark::State& state) {
+  Particles p = scene().grains();
+  GrainRecords records;
+  SerialExecutor serial;
+  pack_records(p, records, serial);
+  const AlignedVector<double> x0 = p.x, y0 = p.y;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kick_drift_pack(p, 1e-9, 0.0, x0.data(), y0.data(), records.data(), 0, p.size()));
+    half_kick(p, 1e-9, 0.0);
+  }
+  state.counters["grains_per_s"] =
+      benchmark::Counter(static_cast<double>(p.size() * state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_IntegrateFused)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace gd::bench
+
+BENCHMARK_MAIN();

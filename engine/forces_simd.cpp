@@ -1,0 +1,231 @@
+// The SIMD force kernel, compiled once per target by Highway (foreach_target re-includes this file).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "forces_simd.cpp"
+#include <hwy/foreach_target.h>  // must precede highway.h
+
+#include <algorithm>
+
+#include "forces_simd.hpp"
+#include "integrator.hpp"
+#include "simd-inl.h"
+
+#ifndef GRAINDRAG_FORCES_SIMD_SHARED_
+#define GRAINDRAG_FORCES_SIMD_SHARED_
+namespace gd {
+namespace {
+// What one task of the kernel hands back: its worst overlaps, pairs and walls apart, so that they can be
+// combined in the reference's order (all pairs, then all walls).
+struct Worst {
+  double overlap = 0.0;
+  std::uint32_t slot = 0;
+  void note(double o, std::uint32_t s) {
+    if (o > overlap) overlap = o, slot = s;
+  }
+};
+struct TaskWorst {
+  Worst pairs, walls;
+};
+struct KernelArgs {
+  const ForceSetup* setup;
+  Particles* p;
+  const GrainRecord* records;
+  const LaneList* lanes;
+  std::uint8_t* wall_flags;
+  const std::uint8_t* intruder_block;
+  const SimdForces::HalfKick* kick;  // nullptr: forces only
+  std::uint8_t* kick_later;          // per block: bit l set if grain l of the block is to be kicked last
+};
+}  // namespace
+}  // namespace gd
+#endif
+
+HWY_BEFORE_NAMESPACE();
+namespace gd {
+namespace HWY_NAMESPACE {
+namespace {
+
+using namespace simd;
+
+// The constants of one evaluation, broadcast once.
+struct Broadcast {
+  LawTerms<V> k;
+  V mu_pp, mu_pw, width, two, half_dt, g;
+};
+
+// Grains i against their neighbours j, lane by lane: the force on i and the overlap / (sum of radii).
+struct PairForce {
+  BodyForce<V> force;
+  V overlap;
+};
+template <FrictionModel FM>
+HWY_INLINE PairForce pair_force(const LawTerms<V>& k, V mu, const Records& i, const Records& j) {
+  const V dx = i.x - j.x, dy = i.y - j.y;
+  const V a_sum = i.radius + j.radius;
+  return {grain_grain<FM>(k, mu, dx, dy, i.vx - j.vx, i.vy - j.vy, i.radius, j.radius, i.omega, j.omega,
+                          i.inv_mass, j.inv_mass, i.inv_inertia, j.inv_inertia),
+          (a_sum - Sqrt(dx * dx + dy * dy)) / a_sum};
+}
+
+// A grain's sums over its neighbours, in list order, as the reference adds them.
+struct Sums {
+  V fx, fy, torque, worst;
+  void add(V f_x, V f_y, V tau, V overlap) {
+    fx = fx + f_x;
+    fy = fy + f_y;
+    torque = torque + tau;
+    worst = Max(worst, overlap);
+  }
+};
+
+// Grains [base, base + lanes) of block b (part `part` of it): their grain-grain sums, in list order, then
+// the walls, in wall order; exactly the reference's operations, lane by lane.
+template <FrictionModel FM>
+void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std::size_t part, TaskWorst& worst) {
+  Particles& p = *a.p;
+  const std::size_t base = b * LaneList::lanes + part * lanes;
+  if (base >= p.size()) return;
+  const std::size_t count = std::min(lanes, p.size() - base);
+  // The grains' own records (they are consecutive); in the last, partly filled vector, lanes past the last
+  // grain hold a unit disk at the origin (finite arithmetic, never stored).
+  auto field = [&](const AlignedVector<double>& f, double fill) { return load_first(f.data() + base, count, fill); };
+  HWY_ALIGN std::int32_t own[lanes];
+  for (std::size_t l = 0; l < lanes; ++l) own[l] = static_cast<std::int32_t>(base + l);
+  const Records i = count == lanes ? load_records(a.records, own)
+                                   : Records{field(p.x, 0.0),     field(p.y, 0.0),      field(p.vx, 0.0),
+                                             field(p.vy, 0.0),    field(p.omega, 0.0),  field(p.radius, 1.0),
+                                             field(p.inv_mass, 0.0), field(p.inv_inertia, 0.0)};
+
+  Sums s{zero(), zero(), zero(), zero()};
+  const std::int32_t* slot = a.lanes->row(b) + part * lanes;
+  const std::uint32_t rows = a.lanes->rows(b);
+  for (std::uint32_t row = 0; row < rows; ++row, slot += LaneList::lanes) {
+    const PairForce f = pair_force<FM>(c.k, c.mu_pp, i, load_records(a.records, slot));
+    s.add(f.force.fx, f.force.fy, f.force.torque, f.overlap);
+  }
+  V fx = s.fx, fy = s.fy, tau = s.torque, pair_worst = s.worst;
+
+  // Only lanes that touch a wall change (the others add +-0), so a block far from the walls skips them.
+  const M valid = hn::FirstN(D(), count);
+  V wall_worst = zero();
+  std::uint8_t flags = 0;
+  for (const Wall w : walls) {
+    const WallGap<V> g = wall_gap(w, i.x, i.y, c.width);
+    const M touching = hn::And(g.dist < i.radius, valid);
+    if (!any(touching)) continue;
+    flags |= static_cast<std::uint8_t>(1u << static_cast<unsigned>(w));
+    const BodyForce<V> f =
+        grain_surface<FM>(c.k, c.mu_pw, set(g.nx), set(g.ny), g.dist, i.radius, i.vx, i.vy, i.radius, i.omega,
+                          i.inv_mass, i.inv_inertia);
+    fx = fx + f.fx;
+    fy = fy + f.fy;
+    tau = tau + f.torque;
+    wall_worst = Max(wall_worst, IfThenElseZero(touching, (i.radius - g.dist) / (c.two * i.radius)));
+  }
+  a.wall_flags[b] |= flags;
+
+  auto put = [&](V v, AlignedVector<double>& f) {
+    count == lanes ? store(v, f.data() + base) : store_first(v, f.data() + base, count);
+  };
+  put(fx, p.fx), put(fy, p.fy), put(tau, p.torque);
+  // The end of the step, half_kick's operations, unless the walls' loads (from these velocities) or the
+  // intruder's forces are still to come for these grains: those few are kicked after them.
+  if (a.kick && !a.intruder_block[b] && !flags) {
+    put(i.vx + c.half_dt * (fx * i.inv_mass), p.vx);
+    put(i.vy + c.half_dt * (fy * i.inv_mass - c.g), p.vy);
+    put(i.omega + c.half_dt * (tau * i.inv_inertia), p.omega);
+  } else if (a.kick) {
+    a.kick_later[b] |= static_cast<std::uint8_t>(((1u << count) - 1u) << (part * lanes));
+  }
+  HWY_ALIGN double pw[lanes], ww[lanes];
+  store(pair_worst, pw);
+  store(wall_worst, ww);
+  for (std::size_t l = 0; l < count; ++l) {
+    worst.pairs.note(pw[l], static_cast<std::uint32_t>(base + l));
+    worst.walls.note(ww[l], static_cast<std::uint32_t>(base + l));
+  }
+}
+
+void evaluate_blocks(const KernelArgs& a, std::size_t b0, std::size_t b1, TaskWorst& worst) {
+  const ForceSetup& s = *a.setup;
+  const Broadcast c{terms(s.law, s.dt),
+                    set(s.law.mu_pp),
+                    set(s.law.mu_pw),
+                    set(s.box.width),
+                    set(2.0),
+                    set(a.kick ? 0.5 * a.kick->dt : 0.0),
+                    set(a.kick ? a.kick->g : 0.0)};
+  with_friction(s.law.friction, [&](auto fm) {
+    for (std::size_t b = b0; b < b1; ++b)
+      for (std::size_t part = 0; part < LaneList::lanes / lanes; ++part)
+        grains_in_lanes<fm.value>(a, c, b, part, worst);
+  });
+}
+
+const char* target_name() { return hwy::TargetName(HWY_TARGET); }
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace gd
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace gd {
+
+HWY_EXPORT(evaluate_blocks);
+HWY_EXPORT(target_name);
+
+void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& exec) {
+  lanes_.build(nl, static_cast<std::uint32_t>(p.size()), exec);
+  pack_records(p, records_, exec);
+  intruder_block_.assign(lanes_.blocks(), 0);
+  for (const std::uint32_t i : nl.intruder_candidates()) intruder_block_[i / LaneList::lanes] = 1;
+}
+
+void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
+                          ForceResult& out, Executor& exec, const HalfKick* then_kick) {
+  const std::size_t blocks = lanes_.blocks();
+  wall_flags_.assign(blocks, 0);
+  kick_later_.assign(blocks, 0);
+  const Split split = split_for(blocks, exec, 8);
+  std::vector<TaskWorst> worst(split.pieces);
+  const KernelArgs args{&setup, &p, records_.data(), &lanes_, wall_flags_.data(), intruder_block_.data(), then_kick,
+                        kick_later_.data()};
+  exec.run(split.pieces, [&](std::size_t t) {
+    HWY_DYNAMIC_DISPATCH(evaluate_blocks)(args, split.begin(t), split.end(t), worst[t]);
+  });
+
+  // Combined as the reference finds them: every pair in slot order, then every wall contact.
+  out.worst_overlap = 0.0;
+  out.worst_slot = 0;
+  for (const TaskWorst& w : worst) note_overlap(out, w.pairs.overlap, w.pairs.slot);
+  for (const TaskWorst& w : worst) note_overlap(out, w.walls.overlap, w.walls.slot);
+  // The walls' loads, summed in slot order as the reference does, from the few blocks at a wall.
+  out.floor = out.left = out.right = Vec2{};
+  for (std::size_t b = 0; b < blocks; ++b)
+    if (wall_flags_[b])
+      add_wall_loads(setup, p, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes), out);
+  add_intruder_forces(setup, p, nl, intruder, out);
+  if (then_kick)
+    for (std::size_t b = 0; b < blocks; ++b)
+      for (std::size_t l = 0; l < LaneList::lanes; ++l)
+        if (kick_later_[b] >> l & 1u) half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes + l, b * LaneList::lanes + l + 1);
+}
+
+std::size_t SimdForces::bytes() const {
+  return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_flags_.capacity() +
+         intruder_block_.capacity() + kick_later_.capacity();
+}
+
+std::string simd_target() { return HWY_DYNAMIC_DISPATCH(target_name)(); }
+
+std::vector<std::int64_t> simd_targets() { return hwy::SupportedAndGeneratedTargets(); }
+
+void force_simd_target(std::int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  hwy::GetChosenTarget().Update(hwy::SupportedTargets());
+}
+
+std::string simd_target_name(std::int64_t target) { return hwy::TargetName(target); }
+
+}  // namespace gd
+#endif

@@ -1,0 +1,53 @@
+#pragma once
+// The vectorised force evaluation: i-vectorised over a full list in lanes (lane_list.hpp), reading
+// neighbours from packed records (grain_record.hpp), compiled for every SIMD target Highway knows and
+// dispatched at run time to the best one the CPU has. It performs exactly the reference's IEEE operations
+// in the reference's order for every grain, so it gives the reference's bits on every target.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "executor.hpp"
+#include "forces.hpp"
+#include "grain_record.hpp"
+#include "lane_list.hpp"
+
+namespace gd {
+
+class SimdForces {
+ public:
+  // After every neighbour-list build (the lanes follow the list; the records must then be repacked).
+  void rebuild(const Particles& p, const NeighbourList& nl, Executor& exec);
+  // The per-step copy of the grains the kernel reads; the drift fills it (pack_records fills it whole).
+  GrainRecords& records() { return records_; }
+  const LaneList& lanes() const { return lanes_; }
+
+  // Overwrites p.fx, p.fy, p.torque and out, as forces_reference does, from the records. With then_kick,
+  // also applies half_kick(p, then_kick->dt, then_kick->g) (the end of a step) while the forces are in
+  // registers: the same bits as calling half_kick afterwards, one pass over memory fewer.
+  struct HalfKick {
+    double dt, g;
+  };
+  void evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
+                ForceResult& out, Executor& exec, const HalfKick* then_kick = nullptr);
+
+  std::size_t bytes() const;
+
+ private:
+  LaneList lanes_;
+  GrainRecords records_;
+  std::vector<std::uint8_t> wall_flags_;      // per block: bit w set if a grain of the block touches wall w
+  std::vector<std::uint8_t> intruder_block_;  // per block: holds an intruder candidate
+  std::vector<std::uint8_t> kick_later_;      // per block: bit l set if grain l is kicked after the walls' loads
+                                              // and the intruder (they read the velocities of the half step)
+};
+
+// SIMD targets: the one the dispatch uses now, and all compiled ones the CPU supports (Highway's bits).
+std::string simd_target();
+std::vector<std::int64_t> simd_targets();
+// Restricts the dispatch to one target (tests and benchmarks: every compiled width against the reference);
+// 0 restores the CPU's best.
+void force_simd_target(std::int64_t target);
+std::string simd_target_name(std::int64_t target);
+
+}  // namespace gd

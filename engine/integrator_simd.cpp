@@ -1,0 +1,79 @@
+// The start of a step (kick_drift_pack, integrator.hpp) in vectors, compiled per SIMD target by Highway.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "integrator_simd.cpp"
+#include <hwy/foreach_target.h>  // must precede highway.h
+
+#include "integrator.hpp"
+#include "simd-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace gd {
+namespace HWY_NAMESPACE {
+namespace {
+
+using namespace simd;
+
+// half_kick then drift of the grains [i, i + lanes of dd), the same operations as integrator.cpp's loops.
+template <class V>
+struct Drifted {
+  V x, y, vx, vy, omega, d2;  // d2: squared displacement from (x0, y0)
+};
+template <class DD>
+HWY_INLINE Drifted<hn::Vec<DD>> kick_drift(DD dd, Particles& p, double dt, double g, const double* x0,
+                                           const double* y0, std::size_t i) {
+  const auto h = hn::Set(dd, 0.5 * dt), step = hn::Set(dd, dt), gravity = hn::Set(dd, g);
+  const auto im = hn::LoadU(dd, p.inv_mass.data() + i);
+  const auto vx = hn::LoadU(dd, p.vx.data() + i) + h * (hn::LoadU(dd, p.fx.data() + i) * im);
+  const auto vy = hn::LoadU(dd, p.vy.data() + i) + h * (hn::LoadU(dd, p.fy.data() + i) * im - gravity);
+  const auto w = hn::LoadU(dd, p.omega.data() + i) +
+                 h * (hn::LoadU(dd, p.torque.data() + i) * hn::LoadU(dd, p.inv_inertia.data() + i));
+  const auto x = hn::LoadU(dd, p.x.data() + i) + step * vx, y = hn::LoadU(dd, p.y.data() + i) + step * vy;
+  hn::StoreU(vx, dd, p.vx.data() + i);
+  hn::StoreU(vy, dd, p.vy.data() + i);
+  hn::StoreU(w, dd, p.omega.data() + i);
+  hn::StoreU(x, dd, p.x.data() + i);
+  hn::StoreU(y, dd, p.y.data() + i);
+  const auto dx = x - hn::LoadU(dd, x0 + i), dy = y - hn::LoadU(dd, y0 + i);
+  return {x, y, vx, vy, w, dx * dx + dy * dy};
+}
+
+Motion kick_drift_pack_range(Particles& p, double dt, double g, const double* x0, const double* y0,
+                             GrainRecord* records, std::size_t begin, std::size_t end) {
+  const D d;
+  V max_d2 = zero(), sum_d2 = zero();
+  std::size_t i = begin;
+  for (; i + lanes <= end; i += lanes) {
+    const Drifted<V> m = kick_drift(d, p, dt, g, x0, y0, i);
+    max_d2 = hn::Max(max_d2, m.d2);
+    sum_d2 = sum_d2 + m.d2;
+    store_records({m.x, m.y, m.vx, m.vy, m.omega, hn::LoadU(d, p.radius.data() + i),
+                   hn::LoadU(d, p.inv_mass.data() + i), hn::LoadU(d, p.inv_inertia.data() + i)},
+                  records + i);
+  }
+  Motion m{hn::GetLane(hn::MaxOfLanes(d, max_d2)), hn::GetLane(hn::SumOfLanes(d, sum_d2)), 0.0};
+  for (const hn::CappedTag<double, 1> one; i < end; ++i) {  // the last few grains, one at a time
+    const double d2 = hn::GetLane(kick_drift(one, p, dt, g, x0, y0, i).d2);
+    m.max_d2 = std::max(m.max_d2, d2);
+    m.sum_d2 += d2;
+    records[i] = record_of(p, i);
+  }
+  return m;
+}
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace gd
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace gd {
+
+HWY_EXPORT(kick_drift_pack_range);
+
+Motion kick_drift_pack(Particles& p, double dt, double g, const double* x0, const double* y0, GrainRecord* records,
+                       std::size_t begin, std::size_t end) {
+  return HWY_DYNAMIC_DISPATCH(kick_drift_pack_range)(p, dt, g, x0, y0, records, begin, end);
+}
+
+}  // namespace gd
+#endif

@@ -1,0 +1,35 @@
+#include "lane_list.hpp"
+
+#include <algorithm>
+
+namespace gd {
+
+void LaneList::build(const NeighbourList& nl, std::uint32_t sentinel, Executor& exec) {
+  const auto& off = nl.offsets();
+  const auto& nb = nl.neighbours();
+  const std::size_t n = off.empty() ? 0 : off.size() - 1;
+  const std::size_t nblocks = (n + lanes - 1) / lanes;
+  // A block has as many rows as its grain with the most neighbours.
+  row_begin_.assign(nblocks + 1, 0);
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    std::uint32_t rows = 0;
+    for (std::size_t i = b * lanes; i < std::min(n, (b + 1) * lanes); ++i) rows = std::max(rows, off[i + 1] - off[i]);
+    row_begin_[b + 1] = row_begin_[b] + rows;
+  }
+  slots_.resize(std::size_t{row_begin_[nblocks]} * lanes);
+  const Split split = split_for(nblocks, exec);
+  exec.run(split.pieces, [&](std::size_t t) {
+    for (std::size_t b = split.begin(t); b < split.end(t); ++b) {
+      std::int32_t* table = slots_.data() + std::size_t{row_begin_[b]} * lanes;
+      const std::uint32_t rows = row_begin_[b + 1] - row_begin_[b];
+      for (std::size_t l = 0; l < lanes; ++l) {
+        const std::size_t i = b * lanes + l;
+        const std::uint32_t count = i < n ? off[i + 1] - off[i] : 0;
+        for (std::uint32_t k = 0; k < rows; ++k)
+          table[k * lanes + l] = static_cast<std::int32_t>(k < count ? nb[off[i] + k] : sentinel);
+      }
+    }
+  });
+}
+
+}  // namespace gd

@@ -1,0 +1,30 @@
+#pragma once
+// A gd::Executor on oneTBB: the tasks of a step run on a task arena of a fixed number of threads, so a
+// replica uses exactly the threads it was given (graindrag run --threads N; the sweep manager hands spare
+// cores to the replicas still running). The engine combines the tasks' results in task order, so the
+// results are the same bits for any number of threads.
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+#include "executor.hpp"
+
+namespace gd {
+
+class TbbExecutor final : public Executor {
+ public:
+  explicit TbbExecutor(std::size_t threads);
+  ~TbbExecutor() override;
+  TbbExecutor(const TbbExecutor&) = delete;
+  TbbExecutor& operator=(const TbbExecutor&) = delete;
+
+  void run(std::size_t tasks, const std::function<void(std::size_t)>& task) override;
+  std::size_t concurrency() const override { return threads_; }
+
+ private:
+  std::size_t threads_;
+  struct Arena;  // a tbb::task_arena; TBB's headers stay out of the users' builds
+  std::unique_ptr<Arena> arena_;
+};
+
+}  // namespace gd

@@ -1,0 +1,222 @@
+// Every SIMD kernel against the scalar reference, bit for bit: forces, torques, wall loads, intruder load
+// and per-contact data, on dense random configurations with grains at every wall and around every intruder
+// shape, on a settled bed, under every friction model, on every SIMD target compiled in and supported here
+// (AVX-512, AVX2, SSE4, ..., forced one after the other); and whole runs with list rebuilds and sorting.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "forces_simd.hpp"
+#include "integrator.hpp"
+#include "kernel_scenes.hpp"
+
+namespace gd::test {
+namespace {
+
+// Restores the CPU's own best target when a test ends.
+struct EachTarget {
+  ~EachTarget() { force_simd_target(0); }
+  std::vector<std::int64_t> targets = simd_targets();
+};
+
+ForceResult reference(const ForceSetup& s, Particles& p, const NeighbourList& nl, const Intruder* in) {
+  ForceResult r;
+  forces_reference(s, p, nl, in, r);
+  return r;
+}
+
+ForceResult simd(const ForceSetup& s, Particles& p, const NeighbourList& nl, const Intruder* in) {
+  SimdForces kernel;
+  SerialExecutor serial;
+  kernel.rebuild(p, nl, serial);
+  ForceResult r;
+  kernel.evaluate(s, p, nl, in, r, serial);
+  return r;
+}
+
+void expect_kernels_agree(Particles p, const Intruder* in, double width) {
+  ForceSetup setup;
+  setup.dt = 1.749e-5;
+  setup.box.width = width;
+  NeighbourList nl(0.2 * d1);
+  nl.build(p, in);
+  EachTarget each;
+  ASSERT_GE(each.targets.size(), 2u);
+  for (const FrictionModel fm : {FrictionModel::Sign, FrictionModel::SlipCap, FrictionModel::Viscous}) {
+    setup.law.friction = fm;
+    Particles by_reference = p;
+    const ForceResult want = reference(setup, by_reference, nl, in);
+    for (const std::int64_t target : each.targets) {
+      SCOPED_TRACE(simd_target_name(target) + " friction " + std::to_string(static_cast<int>(fm)));
+      force_simd_target(target);
+      ASSERT_EQ(simd_target(), simd_target_name(target));
+      Particles by_simd = p;
+      const ForceResult got = simd(setup, by_simd, nl, in);
+      expect_same_grains(by_simd, by_reference);
+      expect_same_result(got, want);
+    }
+  }
+}
+
+// Grains packed around the intruder's parent circle, and a row along the flat side of the half-circles.
+void surround(Particles& p, const Intruder& in) {
+  if (in.shape == Shape::Circle) return;
+  const double side = in.shape == Shape::InvertedHalfCircle ? 1.0 : -1.0;
+  for (int k = -3; k <= 3; ++k) add_grain(p, in.x + k * 1.05 * d1, in.y + side * 0.49 * d1, d1, m1);
+}
+
+TEST(Kernels, DenseRandomGrainsAtTheWallsAndEveryIntruderShape) {
+  for (const Shape shape : {Shape::Circle, Shape::HalfCircle, Shape::InvertedHalfCircle}) {
+    SCOPED_TRACE(std::string(shape_name(shape)));
+    Intruder in = moving_intruder(shape);
+    Particles p = random_dense(static_cast<std::uint64_t>(shape) + 11, 700, 0.12, 0.10,
+                               Exclusion{in.x, in.y, in.radius});
+    surround(p, in);
+    p.vx[p.size() - 1] = in.vx, p.vy[p.size() - 1] = in.vy;  // one grain without slip against the intruder
+    expect_kernels_agree(std::move(p), &in, 0.12);
+  }
+}
+
+TEST(Kernels, WithoutIntruderAndWithALastBlockPartlyFilled) {
+  for (const int n : {1, 7, 9, 203}) {
+    SCOPED_TRACE(n);
+    expect_kernels_agree(random_dense(n, n, 0.05, 0.05, std::nullopt), nullptr, 0.05);
+  }
+}
+
+TEST(Kernels, SettledBedAroundAnIntruder) {
+  BedSpec spec;
+  spec.grains = 500;
+  spec.width = 0.08;
+  Intruder in;
+  in.x = 0.04;
+  in.y = 0.02;
+  Particles bed = generate_bed(spec, 3, Exclusion{in.x, in.y, in.radius});
+  System sys(std::move(bed), in, box_params(spec.width));
+  for (int s = 0; s < 15000; ++s) sys.step();
+  ASSERT_GT(sys.forces().contacts.size(), 5u);
+  ASSERT_GT(sys.forces().floor.y, 0.0);
+  Intruder moving = in;
+  moving.vx = 1.03;
+  expect_kernels_agree(sys.grains(), &moving, spec.width);
+}
+
+// A whole run: the SIMD System (rebuilding its lists, sorting grains, packing records in the fused drift)
+// against the reference System, step after step.
+TEST(Kernels, WholeRunsGiveTheReferenceBits) {
+  EachTarget each;
+  for (const Shape shape : {Shape::Circle, Shape::InvertedHalfCircle}) {
+    const Intruder in = moving_intruder(shape);
+    const Particles start = random_dense(21, 500, 0.12, 0.09, Exclusion{in.x, in.y, in.radius});
+    SystemParams ref_params = box_params(0.12);
+    ref_params.kernel = Kernel::Reference;
+    System ref(start, in, ref_params);
+    for (int s = 0; s < 1200; ++s) ref.step();
+    ASSERT_GT(ref.list_builds(), 5u);
+    for (const std::int64_t target : each.targets) {
+      SCOPED_TRACE(simd_target_name(target) + " " + std::string(shape_name(shape)));
+      force_simd_target(target);
+      SystemParams params = box_params(0.12);
+      params.kernel = Kernel::Simd;
+      System sys(start, in, params);
+      for (int s = 0; s < 1200; ++s) sys.step();
+      EXPECT_EQ(sys.list_builds(), ref.list_builds());
+      expect_same_grains(sys.grains(), ref.grains());
+      expect_same_result(sys.forces(), ref.forces());
+    }
+  }
+}
+
+// The lists are ordered by grain id, so reordering the grains in memory at every rebuild changes no
+// trajectory: grain by grain (by id) the same bits, and the same intruder load and contacts.
+TEST(Kernels, SortingTheGrainsChangesNoResult) {
+  const Intruder in = moving_intruder(Shape::Circle);
+  const Particles start = random_dense(41, 600, 0.12, 0.09, Exclusion{in.x, in.y, in.radius});
+  auto run = [&](bool sort) {
+    SystemParams params = box_params(0.12);
+    params.sort_grains = sort;
+    System sys(start, in, params);
+    for (int s = 0; s < 1500; ++s) sys.step();
+    return sys;
+  };
+  const System sorted = run(true), unsorted = run(false);
+  ASSERT_GT(sorted.list_builds(), 5u);
+  const Particles &a = sorted.grains(), &b = unsorted.grains();
+  std::vector<std::uint32_t> slot_of_id(a.size());
+  for (std::uint32_t s = 0; s < a.size(); ++s) slot_of_id[a.id[s]] = s;
+  std::size_t moved = 0;
+  for (std::uint32_t s = 0; s < b.size(); ++s) {
+    ASSERT_EQ(b.id[s], s);  // never sorted
+    const std::uint32_t t = slot_of_id[s];
+    moved += t != s;
+    for (auto f : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::omega, &Particles::fx,
+                   &Particles::fy, &Particles::torque})
+      ASSERT_PRED2(same_bits, (a.*f)[t], (b.*f)[s]) << "grain " << s;
+  }
+  EXPECT_GT(moved, a.size() / 2);
+  EXPECT_SAME_BITS(sorted.forces().intruder.fx, unsorted.forces().intruder.fx);
+  EXPECT_SAME_BITS(sorted.forces().intruder.fy, unsorted.forces().intruder.fy);
+  EXPECT_SAME_BITS(sorted.forces().intruder.torque, unsorted.forces().intruder.torque);
+  ASSERT_EQ(sorted.forces().contacts.size(), unsorted.forces().contacts.size());
+  for (std::size_t k = 0; k < sorted.forces().contacts.size(); ++k)
+    EXPECT_EQ(a.id[sorted.forces().contacts[k].slot], unsorted.forces().contacts[k].slot);
+  // The walls' loads are summed in slot order: equal to rounding.
+  EXPECT_NEAR(sorted.forces().floor.y, unsorted.forces().floor.y, 1e-12 * std::fabs(unsorted.forces().floor.y));
+}
+
+TEST(Kernels, LanesHoldEveryGrainsNeighboursInListOrder) {
+  const Particles p = random_dense(5, 333, 0.08, 0.08, std::nullopt);
+  NeighbourList nl(0.2 * d1);
+  nl.build(p, nullptr);
+  LaneList lanes;
+  const std::uint32_t sentinel = static_cast<std::uint32_t>(p.size());
+  lanes.build(nl, sentinel);
+  ASSERT_EQ(lanes.blocks(), (p.size() + LaneList::lanes - 1) / LaneList::lanes);
+  std::size_t listed = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t b = i / LaneList::lanes, l = i % LaneList::lanes;
+    const std::uint32_t count = nl.offsets()[i + 1] - nl.offsets()[i];
+    ASSERT_LE(count, lanes.rows(b));
+    for (std::uint32_t k = 0; k < lanes.rows(b); ++k) {
+      const std::int32_t slot = lanes.row(b)[k * LaneList::lanes + l];
+      if (k < count)
+        ASSERT_EQ(static_cast<std::uint32_t>(slot), nl.neighbours()[nl.offsets()[i] + k]);
+      else
+        ASSERT_EQ(static_cast<std::uint32_t>(slot), sentinel);
+    }
+    listed += count;
+  }
+  EXPECT_EQ(listed, nl.neighbours().size());
+  EXPECT_GE(lanes.padded_slots(), listed);
+}
+
+// The fused start of a step, on every target and on ranges that do not fill whole vectors.
+TEST(Kernels, FusedKickDriftIsHalfKickThenDrift) {
+  Particles p = random_dense(8, 100, 0.05, 0.05, std::nullopt);
+  for (std::size_t i = 0; i < p.size(); ++i) p.fx[i] = 1e-3 * i, p.fy[i] = -2e-3 * i, p.torque[i] = 1e-7 * i;
+  const AlignedVector<double> x0 = p.x, y0 = p.y;
+  Particles want = p;
+  half_kick(want, 1e-5, 9.81);
+  drift(want, 1e-5);
+  EachTarget each;
+  for (const std::int64_t target : each.targets) {
+    SCOPED_TRACE(simd_target_name(target));
+    force_simd_target(target);
+    Particles q = p;
+    GrainRecords records(q.size() + 1);
+    const Motion head = kick_drift_pack(q, 1e-5, 9.81, x0.data(), y0.data(), records.data(), 0, 37);
+    const Motion tail = kick_drift_pack(q, 1e-5, 9.81, x0.data(), y0.data(), records.data(), 37, q.size());
+    expect_same_grains(q, want);
+    double max_d2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const GrainRecord r = record_of(want, i);
+      EXPECT_EQ(std::memcmp(&records[i], &r, sizeof r), 0) << i;
+      const double dx = want.x[i] - x0[i], dy = want.y[i] - y0[i];
+      max_d2 = std::max(max_d2, dx * dx + dy * dy);
+    }
+    EXPECT_SAME_BITS(std::max(head.max_d2, tail.max_d2), max_d2);
+  }
+}
+
+}  // namespace
+}  // namespace gd::test
