@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   CLI::App* settle = app.add_subcommand("settle", "generate and settle a bed, write it for later runs");
   add_config(settle);
   settle->add_option("--out", ra.out, "settled bed (HDF5)")->required();
+  settle->add_option("--threads", ra.threads, "threads for this replica")->check(CLI::PositiveNumber);
 
   CLI::App* run = app.add_subcommand("run", "one replica: settle (or reuse a bed), drag, measure");
   add_config(run);

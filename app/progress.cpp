@@ -20,9 +20,11 @@ void ProgressPrinter::operator()(const Progress& p) {
   last_ = now;
   std::string line;
   if (p.phase == Phase::Settle)
-    line = fmt::format("{} settle  t = {:.3f} s  KE {:.2g} J/grain  median {:.2g} m/s  max {:.2g} m/s  "
-                       "{:.1f} M particle-steps/s",
-                       label_, p.time, p.ke_per_grain, p.median_speed, p.max_speed, p.particle_steps_per_second * 1e-6);
+    line = fmt::format("{} settle  t = {:.3f} s  {}{:.1f} M particle-steps/s", label_, p.time,
+                       p.checked ? fmt::format("KE {:.2g} J/grain  median {:.2g} m/s  max {:.2g} m/s  ", p.ke_per_grain,
+                                               p.median_speed, p.max_speed)
+                                 : "",
+                       p.particle_steps_per_second * 1e-6);
   else
     line = fmt::format("{} drag  t = {:.3f} s  x = {:.1f} cm  {:.1f} M particle-steps/s  ETA {}", label_, p.time,
                        p.displacement * 100, p.particle_steps_per_second * 1e-6, sweep::duration_text(p.eta_seconds));

@@ -12,6 +12,7 @@
 #include "progress.hpp"
 #include "replica_file.hpp"
 #include "schema.hpp"
+#include "tbb_executor.hpp"
 
 namespace gd::app {
 
@@ -64,20 +65,20 @@ void print_summary(const Replica& r) {
 // Runs a replica to its end (or, with stop_at_settled, to the end of settling), writing checkpoints.
 template <class OnSettled>
 void drive(Replica& r, const ReplicaArgs& a, const cfg::Config& c, OnSettled on_settled) {
+  TbbExecutor threads(static_cast<std::size_t>(a.threads));
+  r.set_executor(&threads);
   ProgressPrinter progress(a.config.filename().string());
-  for (;;) {
+  for (bool running = true; running;) {
     const Replica::Stop stop = r.advance(std::ref(progress));
     if (stop == Replica::Stop::Checkpoint) {
       if (a.checkpoint) store::write_checkpoint(*a.checkpoint, r.state(), c);
-    } else if (stop == Replica::Stop::Settled) {
-      progress.finish();
-      print_settle(r.settle_report());
-      if (on_settled(r)) return;
-    } else {
-      progress.finish();
-      return;
+      continue;
     }
+    progress.finish();
+    if (stop == Replica::Stop::Settled) print_settle(r.settle_report());
+    running = stop == Replica::Stop::Settled && !on_settled(r);
   }
+  r.set_executor(nullptr);
 }
 
 }  // namespace

@@ -37,12 +37,15 @@ inline BodyForce<R> grain_grain(const LawTerms<R>& k, R mu, R dx, R dy, R dvx, R
   const R a_sum = ai + aj;
   const auto touching = r2 < a_sum * a_sum;
   const R r = Sqrt(r2);
-  const R nx = dx / r, ny = dy / r;
+  // Two divisions serve the whole pair (they dominate its cost): 1/r for the normal, r/(a_i + a_j) for the
+  // levers l = a r/(a_i + a_j) and for Omega r = (a_i w_i + a_j w_j) r/(a_i + a_j).
+  const R inv_r = k.one / r;
+  const R r_over_a_sum = r / a_sum;
+  const R nx = dx * inv_r, ny = dy * inv_r;
   const R delta = a_sum - r;
   const R vn = nx * dvx + ny * dvy;
-  const R Omega = (ai * wi + aj * wj) / a_sum;
-  const R vt = (nx * dvy - ny * dvx) - Omega * r;
-  const R li = ai * r / a_sum, lj = aj * r / a_sum;
+  const R vt = (nx * dvy - ny * dvx) - (ai * wi + aj * wj) * r_over_a_sum;
+  const R li = ai * r_over_a_sum, lj = aj * r_over_a_sum;
   const R w = (inv_mi + inv_mj) + (li * li * inv_Ii + lj * lj * inv_Ij);
   const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
   return {c.fn * nx - c.ft * ny, c.fn * ny + c.ft * nx, Neg(li * c.ft)};

@@ -23,8 +23,8 @@ class TbbExecutor final : public Executor {
 
  private:
   std::size_t threads_;
-  struct Arena;  // a tbb::task_arena; TBB's headers stay out of the users' builds
-  std::unique_ptr<Arena> arena_;
+  struct Pool;  // a tbb::task_arena and its resident workers; TBB's headers stay out of the users' builds
+  std::unique_ptr<Pool> pool_;
 };
 
 }  // namespace gd

@@ -93,6 +93,11 @@ Bed Replica::bed() const {
   return b;
 }
 
+void Replica::set_executor(Executor* exec) {
+  exec_ = exec;
+  sys_->set_executor(exec);
+}
+
 void Replica::start_drag(Bed bed) {
   Intruder in = bed.intruder;
   in.vx = spec_.drag.speed;
@@ -100,6 +105,7 @@ void Replica::start_drag(Bed bed) {
   // The drag starts from the settled state with the intruder already moving: forces are evaluated afresh
   // (the bed's were computed with the intruder at rest), at drag time 0.
   sys_.emplace(std::move(bed.grains), in, spec_.system, Start::Evaluate);
+  sys_->set_executor(exec_);
   phase_ = Phase::Drag;
   series_ = TimeSeries{};
   profiles_.reset(spec_.measure.phi_bins);
@@ -142,6 +148,7 @@ void Replica::report(const ProgressFn& progress, Clock::time_point t0, std::uint
   p.ke_per_grain = last_check_.ke_per_grain;
   p.median_speed = last_check_.median_speed;
   p.max_speed = last_check_.max_speed;
+  p.checked = last_check_.steps > 0;
   progress(p);
 }
 
@@ -161,6 +168,7 @@ Replica::Stop Replica::settle_until_event(const ProgressFn& progress) {
       last_check_.ke_per_grain = v.ke_per_grain;
       last_check_.median_speed = v.median;
       last_check_.max_speed = v.max;
+      last_check_.steps = n;
       if (sys.time() >= s.min_time && v.ke_per_grain < s.ke_per_grain && v.median < s.median_speed &&
           v.max < s.max_speed) {
         settle_.time = sys.time();

@@ -61,7 +61,8 @@ struct Progress {
   std::uint64_t steps, total_steps;  // total 0 while settling (unknown)
   double particle_steps_per_second;
   double eta_seconds;   // < 0 when unknown
-  double ke_per_grain, median_speed, max_speed;  // settling: at the last check of the rest criterion
+  double ke_per_grain, median_speed, max_speed;  // settling: at the last check of the rest criterion,
+  bool checked;                                  // if there was one
 };
 using ProgressFn = std::function<void(const Progress&)>;
 
@@ -86,6 +87,10 @@ class Replica {
 
   // Runs to the next event. Throws BlowUp (engine) or SettleTimeout.
   Stop advance(const ProgressFn& progress = {});
+
+  // Steps in pieces on exec (e.g. parallel/TbbExecutor), which must outlive its use; nullptr: serially.
+  // The results are the same bits either way.
+  void set_executor(Executor* exec);
 
   Phase phase() const { return phase_; }
   ReplicaState state() const;
@@ -118,6 +123,7 @@ class Replica {
   std::vector<Frame> frames_;
   double wall_seconds_ = 0.0;
   SettleReport last_check_;  // the rest criterion's quantities when last tested
+  Executor* exec_ = nullptr;
 };
 
 }  // namespace gd

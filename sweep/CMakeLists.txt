@@ -12,4 +12,4 @@ add_library(graindrag_sweep STATIC
   scheduler.cpp
   status.cpp
 )
-target_link_libraries(graindrag_sweep PUBLIC graindrag_store PRIVATE TBB::tbb fmt::fmt)
+target_link_libraries(graindrag_sweep PUBLIC graindrag_store PRIVATE graindrag_parallel TBB::tbb fmt::fmt)

@@ -17,16 +17,12 @@ namespace gd::sweep {
 namespace {
 
 // THE THREAD BUDGET, the one place that decides how many threads a replica starting now may use, out of
-// `threads`, with `remaining` replicas (this one included) not yet started. Today the engine steps each
-// replica on the thread that runs it, so the budget is spent on `threads` concurrent replicas and this is
-// 1. Once the engine's Executor is wired (SystemParams / System::set_executor, parallel/TbbExecutor), count
-// the replicas running here and return max(1, (threads - running) / remaining), so that the tail of a sweep
-// keeps every core busy, and give the replica that many threads in run_replica (jobs.cpp). Results do not
-// change: the engine's are the same bits for any thread count.
-std::size_t threads_per_replica(std::size_t threads, std::size_t remaining) {
-  (void)threads;
-  (void)remaining;
-  return 1;
+// `threads`, with `remaining` replicas (this one included) not yet started and `running` running: while
+// replicas are plenty, one each (they fill the cores better than threads inside one); in the tail of a
+// sweep, the idle threads shared among those left. The results are the same bits for any count.
+std::size_t threads_per_replica(std::size_t threads, std::size_t remaining, std::size_t running) {
+  const std::size_t idle = threads > running ? threads - running : 0;
+  return std::max<std::size_t>(1, remaining ? idle / remaining : 1);
 }
 
 // How long to wait before looking again at beds another process is settling.
@@ -42,7 +38,7 @@ RunReport run_replicas(const Context& ctx, const std::vector<std::size_t>& repli
   std::vector<std::size_t> beds;
   for (const auto& [b, _] : todo) beds.push_back(b);
 
-  std::atomic<std::size_t> unstarted = replicas.size();
+  std::atomic<std::size_t> unstarted = replicas.size(), running = 0;
   std::mutex mutex;
   RunReport report;
   // Exactly `threads` at once, even beyond the cores (TBB alone would cap the arena at their number).
@@ -75,8 +71,10 @@ RunReport run_replicas(const Context& ctx, const std::vector<std::size_t>& repli
           }
           for (std::size_t r : mine)
             tasks.run([&, r] {
-              const std::size_t share = threads_per_replica(threads, unstarted--);
-              if (run_replica(ctx, r, share) == Outcome::Busy) {
+              const std::size_t share = threads_per_replica(threads, unstarted--, running++);
+              const Outcome outcome = run_replica(ctx, r, share);
+              --running;
+              if (outcome == Outcome::Busy) {
                 ctx.monitor.elsewhere(1, static_cast<double>(t.replicas[r].drag_particle_steps()));
                 const std::lock_guard<std::mutex> hold(mutex);
                 ++report.elsewhere;

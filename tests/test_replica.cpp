@@ -13,6 +13,7 @@
 #include "h5.hpp"
 #include "replica_file.hpp"
 #include "replica_support.hpp"
+#include "tbb_executor.hpp"
 
 namespace gd::test {
 namespace {
@@ -169,6 +170,24 @@ TEST(Replica, BedOfAnotherRunIsRefusedNamingTheKey) {
   }
   // The drag's own keys may differ: that is what sharing a bed across speeds means.
   EXPECT_NO_THROW(store::read_bed(bed, small_config({"drag.speed=2.0"})));
+}
+
+}  // namespace
+}  // namespace gd::test
+
+namespace gd::test {
+namespace {
+
+TEST(Replica, TwoThreadsGiveTheSameBits) {
+  const Inline& in = inline_run();
+  TbbExecutor exec(2);
+  Replica r = Replica::fresh(in.spec);
+  r.set_executor(&exec);
+  run_to_end(r);
+  r.set_executor(nullptr);
+  store::write_replica(in.dir / "threads.h5", r, in.config);
+  std::string diff;
+  EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "threads.h5", store::kTimingAttributes, &diff)) << diff;
 }
 
 }  // namespace
