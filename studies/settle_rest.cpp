@@ -2,7 +2,8 @@
 // the measurement behind the choice of friction.cap_fraction in docs/model.md.
 //   study_settle_rest GRAINS WIDTH MODEL ETA SECONDS   (MODEL: slip-cap | viscous | sign)
 // Prints, every 0.175 s: time, kinetic energy per grain, median and max speed, the median displacement
-// since the previous line, the floor load over the weight, and how many grains spin at > 1e-4 m/s.
+// since the previous line, the floor load over the weight, how many grains spin at > 1e-4 m/s, and the
+// packing fraction below the free surface (replica/surface.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "bed.hpp"
+#include "surface.hpp"
 #include "system.hpp"
 
 int main(int argc, char** argv) {
@@ -33,7 +35,9 @@ int main(int argc, char** argv) {
   double weight = 0;
   for (double m : sys.grains().mass) weight += m * params.g;
   std::vector<double> x0, y0;
-  std::printf("# %s grains=%zu width=%g eta=%g dt=%g\n# t ke/grain median max moved floor/W spinning\n",
+  double area = 0;
+  for (double a : sys.grains().radius) area += 3.141592653589793 * a * a;
+  std::printf("# %s grains=%zu width=%g eta=%g dt=%g\n# t ke/grain median max moved floor/W spinning phi\n",
               model.c_str(), spec.grains, spec.width, params.law.cap_fraction, params.dt);
   const long every = 10000;
   for (long s = 1; s * params.dt <= seconds; ++s) {
@@ -51,8 +55,10 @@ int main(int argc, char** argv) {
     std::sort(moved.begin(), moved.end());
     x0.assign(g.x.begin(), g.x.end());
     y0.assign(g.y.begin(), g.y.end());
-    std::printf("%.3f %.3e %.3e %.3e %.3e %.6f %d\n", sys.time(), g.kinetic_energy() / g.size(), v[v.size() / 2],
-                v.back(), moved.empty() ? 0.0 : moved[moved.size() / 2], sys.forces().floor.y / weight, spinning);
+    const double surface = free_surface_height(g, spec.width, spec.d_large);
+    std::printf("%.3f %.3e %.3e %.3e %.3e %.6f %d %.4f\n", sys.time(), g.kinetic_energy() / g.size(),
+                v[v.size() / 2], v.back(), moved.empty() ? 0.0 : moved[moved.size() / 2],
+                sys.forces().floor.y / weight, spinning, area / (surface * spec.width));
     std::fflush(stdout);
   }
 }
