@@ -22,13 +22,13 @@ const System& scene() {
   return sys;
 }
 
-ForceSetup setup_of(const System& sys) {
-  ForceSetup s;
-  s.law = sys.params().law;
-  s.dt = sys.params().dt;
-  s.box = sys.params().box;
-  return s;
-}
+// What every force benchmark works on: the scene, a private copy of its grains and the kernel's inputs.
+struct ForceScene {
+  const System& sys = scene();
+  Particles p = sys.grains();
+  ForceSetup s{.law = sys.params().law, .dt = sys.params().dt, .box = sys.params().box};
+  ForceResult out;
+};
 
 void pairs_counter(benchmark::State& state, const System& sys) {
   state.counters["pairs_per_s"] = benchmark::Counter(
@@ -39,12 +39,9 @@ void pairs_counter(benchmark::State& state, const System& sys) {
 }
 
 void BM_ForcesReference(benchmark::State& state) {
-  const System& sys = scene();
-  Particles p = sys.grains();
-  const ForceSetup s = setup_of(sys);
-  ForceResult out;
-  for (auto _ : state) forces_reference(s, p, sys.neighbours(), sys.intruder(), out);
-  pairs_counter(state, sys);
+  ForceScene f;
+  for (auto _ : state) forces_reference(f.s, f.p, f.sys.neighbours(), f.sys.intruder(), f.out);
+  pairs_counter(state, f.sys);
 }
 BENCHMARK(BM_ForcesReference)->Unit(benchmark::kMicrosecond);
 
@@ -55,17 +52,14 @@ void BM_ForcesSimd(benchmark::State& state) {
   if (t >= targets.size()) return state.SkipWithError("target not supported here");
   force_simd_target(targets[t]);
   state.SetLabel(simd_target());
-  const System& sys = scene();
-  Particles p = sys.grains();
-  const ForceSetup s = setup_of(sys);
+  ForceScene f;
   SimdForces kernel;
   SerialExecutor serial;
-  kernel.rebuild(p, sys.neighbours(), serial);
-  ForceResult out;
-  for (auto _ : state) kernel.evaluate(s, p, sys.neighbours(), sys.intruder(), out, serial);
-  pairs_counter(state, sys);
-  state.counters["padded_slots_per_pair"] =
-      static_cast<double>(kernel.lanes().padded_slots()) / static_cast<double>(sys.neighbours().neighbours().size());
+  kernel.rebuild(f.p, f.sys.neighbours(), serial);
+  for (auto _ : state) kernel.evaluate(f.s, f.p, f.sys.neighbours(), f.sys.intruder(), f.out, serial);
+  pairs_counter(state, f.sys);
+  state.counters["padded_slots_per_pair"] = static_cast<double>(kernel.lanes().padded_slots()) /
+                                            static_cast<double>(f.sys.neighbours().neighbours().size());
   force_simd_target(0);
 }
 BENCHMARK(BM_ForcesSimd)->ArgName("target")->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
@@ -73,22 +67,16 @@ BENCHMARK(BM_ForcesSimd)->ArgName("target")->DenseRange(0, 4)->Unit(benchmark::k
 // Walls and intruder as the reference does them (a pass over all grains for the walls), and the intruder
 // alone (scalar in every kernel): the walls cost the difference.
 void BM_BoundariesReference(benchmark::State& state) {
-  const System& sys = scene();
-  Particles p = sys.grains();
-  const ForceSetup s = setup_of(sys);
-  ForceResult out;
-  for (auto _ : state) add_boundary_forces(s, p, sys.neighbours(), sys.intruder(), out);
-  state.counters["intruder_candidates"] = static_cast<double>(sys.neighbours().intruder_candidates().size());
+  ForceScene f;
+  for (auto _ : state) add_boundary_forces(f.s, f.p, f.sys.neighbours(), f.sys.intruder(), f.out);
+  state.counters["intruder_candidates"] = static_cast<double>(f.sys.neighbours().intruder_candidates().size());
 }
 BENCHMARK(BM_BoundariesReference)->Unit(benchmark::kMicrosecond);
 
 void BM_IntruderContacts(benchmark::State& state) {
-  const System& sys = scene();
-  Particles p = sys.grains();
-  const ForceSetup s = setup_of(sys);
-  ForceResult out;
-  for (auto _ : state) add_intruder_forces(s, p, sys.neighbours(), sys.intruder(), out);
-  state.counters["contacts"] = static_cast<double>(out.contacts.size());
+  ForceScene f;
+  for (auto _ : state) add_intruder_forces(f.s, f.p, f.sys.neighbours(), f.sys.intruder(), f.out);
+  state.counters["contacts"] = static_cast<double>(f.out.contacts.size());
 }
 BENCHMARK(BM_IntruderContacts)->Unit(benchmark::kMicrosecond);
 
