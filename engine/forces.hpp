@@ -53,14 +53,10 @@ void forces_reference(const ForceSetup& setup, Particles& p, const NeighbourList
 void add_boundary_forces(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                          ForceResult& out);
 
-// Pieces of add_boundary_forces for kernels that do the walls themselves. The intruder's contacts: forces
+// The piece of add_boundary_forces for kernels that do the walls themselves. The intruder's contacts: forces
 // added to the grains, out.intruder, out.contacts, overlaps noted (scalar everywhere: few grains, and each
 // contact is recorded).
 void add_intruder_forces(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                          ForceResult& out);
-// What the walls carry of grains [begin, end), in slot order (added to out.floor, out.left, out.right); the
-// grains' forces untouched.
-void add_wall_loads(const ForceSetup& setup, const Particles& p, std::size_t begin, std::size_t end,
-                    ForceResult& out);
 
 }  // namespace gd

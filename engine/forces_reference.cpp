@@ -107,21 +107,6 @@ void add_intruder_forces(const ForceSetup& setup, Particles& p, const NeighbourL
   with_friction(setup.law.friction, [&](auto fm) { intruder_contacts<fm.value>(k, setup, p, nl, intruder, out); });
 }
 
-void add_wall_loads(const ForceSetup& setup, const Particles& p, std::size_t begin, std::size_t end,
-                    ForceResult& out) {
-  const LawTerms<double> k = make_terms(setup.law, setup.dt);
-  with_friction(setup.law.friction, [&](auto fm) {
-    for (std::size_t i = begin; i < end; ++i)
-      for (const Wall w : walls) {
-        double overlap;
-        if (const auto f = wall_contact<fm.value>(k, setup, p, i, w, &overlap)) {
-          wall_load(out, w).x += f->fx;
-          wall_load(out, w).y += f->fy;
-        }
-      }
-  });
-}
-
 void add_boundary_forces(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                          ForceResult& out) {
   const LawTerms<double> k = make_terms(setup.law, setup.dt);

@@ -30,7 +30,7 @@ struct KernelArgs {
   Particles* p;
   const GrainRecord* records;
   const LaneList* lanes;
-  std::uint8_t* wall_flags;
+  WallForces* walls;
   const std::uint8_t* intruder_block;
   const SimdForces::HalfKick* kick;  // nullptr: forces only
   std::uint8_t* kick_later;          // per block: bit l set if grain l of the block is to be kicked last
@@ -105,14 +105,14 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   V fx = s.fx, fy = s.fy, tau = s.torque, pair_worst = s.worst;
 
   // Only lanes that touch a wall change (the others add +-0), so a block far from the walls skips them.
+  // Each wall's force is kept per lane for the walls' loads, which are summed later in slot order.
   const M valid = hn::FirstN(D(), count);
   V wall_worst = zero();
-  std::uint8_t flags = 0;
+  const std::size_t lane0 = b * LaneList::lanes + part * lanes;
   for (const Wall w : walls) {
     const WallGap<V> g = wall_gap(w, i.x, i.y, c.width);
     const M touching = hn::And(g.dist < i.radius, valid);
     if (!any(touching)) continue;
-    flags |= static_cast<std::uint8_t>(1u << static_cast<unsigned>(w));
     const BodyForce<V> f =
         grain_surface<FM>(c.k, c.mu_pw, set(g.nx), set(g.ny), g.dist, i.radius, i.vx, i.vy, i.radius, i.omega,
                           i.inv_mass, i.inv_inertia);
@@ -120,16 +120,19 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
     fy = fy + f.fy;
     tau = tau + f.torque;
     wall_worst = Max(wall_worst, IfThenElseZero(touching, (i.radius - g.dist) / (c.two * i.radius)));
+    const auto wi = static_cast<std::size_t>(w);
+    a.walls->touching[b * walls.size() + wi] |= static_cast<std::uint8_t>(lane_bits(touching) << (part * lanes));
+    store(f.fx, a.walls->fx[wi].data() + lane0);
+    store(f.fy, a.walls->fy[wi].data() + lane0);
   }
-  a.wall_flags[b] |= flags;
 
   auto put = [&](V v, AlignedVector<double>& f) {
     count == lanes ? store(v, f.data() + base) : store_first(v, f.data() + base, count);
   };
   put(fx, p.fx), put(fy, p.fy), put(tau, p.torque);
-  // The end of the step, half_kick's operations, unless the walls' loads (from these velocities) or the
-  // intruder's forces are still to come for these grains: those few are kicked after them.
-  if (a.kick && !a.intruder_block[b] && !flags) {
+  // The end of the step, half_kick's operations, unless the intruder's forces are still to come for these
+  // grains: those few are kicked after them.
+  if (a.kick && !a.intruder_block[b]) {
     put(i.vx + c.half_dt * (fx * i.inv_mass), p.vx);
     put(i.vy + c.half_dt * (fy * i.inv_mass - c.g), p.vy);
     put(i.omega + c.half_dt * (tau * i.inv_inertia), p.omega);
@@ -184,11 +187,15 @@ void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& 
 void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                           ForceResult& out, Executor& exec, const HalfKick* then_kick) {
   const std::size_t blocks = lanes_.blocks();
-  wall_flags_.assign(blocks, 0);
+  walls_.touching.assign(blocks * walls.size(), 0);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    walls_.fx[w].resize(blocks * LaneList::lanes);
+    walls_.fy[w].resize(blocks * LaneList::lanes);
+  }
   kick_later_.assign(blocks, 0);
   const Split split = split_for(blocks, exec, 8);
   std::vector<TaskWorst> worst(split.pieces);
-  const KernelArgs args{&setup, &p, records_.data(), &lanes_, wall_flags_.data(), intruder_block_.data(), then_kick,
+  const KernelArgs args{&setup, &p, records_.data(), &lanes_, &walls_, intruder_block_.data(), then_kick,
                         kick_later_.data()};
   exec.run(split.pieces, [&](std::size_t t) {
     HWY_DYNAMIC_DISPATCH(evaluate_blocks)(args, split.begin(t), split.end(t), worst[t]);
@@ -199,21 +206,37 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   out.worst_slot = 0;
   for (const TaskWorst& w : worst) note_overlap(out, w.pairs.overlap, w.pairs.slot);
   for (const TaskWorst& w : worst) note_overlap(out, w.walls.overlap, w.walls.slot);
-  // The walls' loads, summed in slot order as the reference does, from the few blocks at a wall.
+  // The walls' loads, summed as the reference does: grain by grain in slot order, wall by wall.
   out.floor = out.left = out.right = Vec2{};
-  for (std::size_t b = 0; b < blocks; ++b)
-    if (wall_flags_[b])
-      add_wall_loads(setup, p, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes), out);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::uint8_t* touching = &walls_.touching[b * walls.size()];
+    if (!(touching[0] | touching[1] | touching[2])) continue;
+    for (std::size_t l = 0; l < LaneList::lanes; ++l)
+      for (const Wall w : walls) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (!(touching[wi] >> l & 1u)) continue;
+        wall_load(out, w).x += walls_.fx[wi][b * LaneList::lanes + l];
+        wall_load(out, w).y += walls_.fy[wi][b * LaneList::lanes + l];
+      }
+  }
   add_intruder_forces(setup, p, nl, intruder, out);
   if (then_kick)
-    for (std::size_t b = 0; b < blocks; ++b)
+    for (std::size_t b = 0; b < blocks; ++b) {
+      if (!kick_later_[b]) continue;
       for (std::size_t l = 0; l < LaneList::lanes; ++l)
-        if (kick_later_[b] >> l & 1u) half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes + l, b * LaneList::lanes + l + 1);
+        if (kick_later_[b] >> l & 1u) {
+          const std::size_t i = b * LaneList::lanes + l;
+          half_kick(p, then_kick->dt, then_kick->g, i, i + 1);
+        }
+    }
 }
 
 std::size_t SimdForces::bytes() const {
-  return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_flags_.capacity() +
-         intruder_block_.capacity() + kick_later_.capacity();
+  std::size_t wall_bytes = walls_.touching.capacity();
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    wall_bytes += (walls_.fx[w].capacity() + walls_.fy[w].capacity()) * sizeof(double);
+  return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_bytes + intruder_block_.capacity() +
+         kick_later_.capacity();
 }
 
 std::string simd_target() { return HWY_DYNAMIC_DISPATCH(target_name)(); }

@@ -3,6 +3,7 @@
 // neighbours from packed records (grain_record.hpp), compiled for every SIMD target Highway knows and
 // dispatched at run time to the best one the CPU has. It performs exactly the reference's IEEE operations
 // in the reference's order for every grain, so it gives the reference's bits on every target.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +14,13 @@
 #include "lane_list.hpp"
 
 namespace gd {
+
+// Each wall's force on every grain that touches it, kept by the kernel so that the walls' loads can be summed
+// in slot order after the parallel pass (and the grains kicked in it).
+struct WallForces {
+  std::vector<std::uint8_t> touching;  // per block and wall (block * 3 + wall): bit l set if grain l touches
+  std::array<AlignedVector<double>, 3> fx, fy;  // per wall, per slot; valid where `touching` says so
+};
 
 class SimdForces {
  public:
@@ -36,10 +44,10 @@ class SimdForces {
  private:
   LaneList lanes_;
   GrainRecords records_;
-  std::vector<std::uint8_t> wall_flags_;      // per block: bit w set if a grain of the block touches wall w
+  WallForces walls_;
   std::vector<std::uint8_t> intruder_block_;  // per block: holds an intruder candidate
-  std::vector<std::uint8_t> kick_later_;      // per block: bit l set if grain l is kicked after the walls' loads
-                                              // and the intruder (they read the velocities of the half step)
+  std::vector<std::uint8_t> kick_later_;      // per block: bit l set if grain l is kicked after the intruder's
+                                              // forces (they read the velocities of the half step)
 };
 
 // SIMD targets: the one the dispatch uses now, and all compiled ones the CPU supports (Highway's bits).

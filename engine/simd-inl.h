@@ -51,6 +51,12 @@ inline void store_first(V v, double* p, std::size_t count) {
   for (std::size_t l = 0; l < count; ++l) p[l] = buf[l];
 }
 inline bool any(M m) { return !hn::AllFalse(D(), m); }
+// Bit l set where lane l of m is (lanes <= 8).
+inline unsigned lane_bits(M m) {
+  std::uint8_t bits[8] = {};
+  hn::StoreMaskBits(D(), m, bits);
+  return bits[0];
+}
 
 // What the law reads of `lanes` grains, one vector per field (load_records: lane l holds grain slot[l]).
 struct Records {
