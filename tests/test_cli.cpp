@@ -31,7 +31,7 @@ Outcome graindrag(const std::string& args) {
 const std::string small = source_path("tests/data/replica/small.toml").string();
 
 struct Bad {
-  std::string args, must_mention;
+  std::string name, args, must_mention;
 };
 
 class BadInput : public ::testing::TestWithParam<Bad> {};
@@ -48,20 +48,22 @@ TEST_P(BadInput, ExitsWithStatus2NamingTheKeyAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInput,
-    ::testing::Values(Bad{"run " + small + " --set drag.sped=1", "drag.sped"},              // unknown key
-                      Bad{"run " + small + " --set bed.grains=1.5", "bed.grains"},          // wrong type
-                      Bad{"run " + small + " --set bed.grains=0", "bed.grains"},            // zero grains
-                      Bad{"run " + small + " --set time.dt=-1e-5", "time.dt"},              // negative dt
-                      Bad{"run " + small + " --set drag.speed=0", "drag.speed"},            // out of range
-                      Bad{"run " + small + " --set intruder.shape=square", "inverted-half-circle"},
-                      Bad{"run " + small + " --set intruder.depth=0.2", "into the floor"},
-                      Bad{"run " + small + " --set intruder.depth=0.005", "through the surface"},
-                      Bad{"run " + small + " --set drag.distance=0.2", "right wall"},
-                      Bad{"run " + small + " --set snapshots.times=[0.5]", "snapshots.times"},
-                      Bad{"run " + small + " --set drag.speed", "--set"},                   // no '='
-                      Bad{"run " + small + " --frobnicate", "frobnicate"},                  // unknown option
-                      Bad{"run /no/such/config.toml", "config.toml"},
-                      Bad{"settle " + small + " --set settle.max_time=0.1", "settle.max_time"}));
+    ::testing::Values(Bad{"unknown_key", "run " + small + " --set drag.sped=1", "drag.sped"},
+                      Bad{"wrong_type", "run " + small + " --set bed.grains=1.5", "bed.grains"},
+                      Bad{"zero_grains", "run " + small + " --set bed.grains=0", "bed.grains"},
+                      Bad{"negative_dt", "run " + small + " --set time.dt=-1e-5", "time.dt"},
+                      Bad{"speed_out_of_range", "run " + small + " --set drag.speed=0", "drag.speed"},
+                      Bad{"unknown_shape", "run " + small + " --set intruder.shape=square", "inverted-half-circle"},
+                      Bad{"into_the_floor", "run " + small + " --set intruder.depth=0.2", "into the floor"},
+                      Bad{"through_the_surface", "run " + small + " --set intruder.depth=0.005", "through the surface"},
+                      Bad{"into_the_right_wall", "run " + small + " --set drag.distance=0.2", "right wall"},
+                      Bad{"snapshot_outside_the_run", "run " + small + " --set snapshots.times=[0.5]",
+                          "snapshots.times"},
+                      Bad{"set_without_value", "run " + small + " --set drag.speed", "--set"},
+                      Bad{"unknown_option", "run " + small + " --frobnicate", "frobnicate"},
+                      Bad{"missing_config", "run /no/such/config.toml", "config.toml"},
+                      Bad{"settle_time_out", "settle " + small + " --set settle.max_time=0.1", "settle.max_time"}),
+    [](const auto& info) { return info.param.name; });
 
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
