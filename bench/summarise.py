@@ -35,7 +35,7 @@ def main():
     a = ap.parse_args()
     m = medians(a.files)
     model = cpu_model()
-    step = lambda g, simd, th, sort=1, skin=600: m.get('BM_DragStep/grains:%d/simd:%d/threads:%d/sort:%d/skin_um:%d/min_time:2.000/real_time' % (g, simd, th, sort, skin))
+    step = lambda g, simd, th, sort=1, skin=1200: m.get('BM_DragStep/grains:%d/simd:%d/threads:%d/sort:%d/skin_um:%d/min_time:2.000/real_time' % (g, simd, th, sort, skin))
     rate = lambda r, key='seconds_real': r and r.get('particle_steps_per_s') and (r['particle_steps_per_s'] if key == 'seconds_real' else r['particle_steps_per_s'] * r['seconds_real'] / r['seconds_cpu'])
     summary = {}
     for g in (31276, 46900):

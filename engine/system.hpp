@@ -27,7 +27,7 @@ struct SystemParams {
   Container box;
   double dt = 1.749e-5;      // s
   double g = 9.81;           // m/s^2
-  double skin = 0.6e-3;      // m
+  double skin = 1.2e-3;      // m (docs/model.md, "Neighbour search")
   double max_overlap = 0.3;  // blow-up: overlap / (sum of radii) beyond this stops the run
   Kernel kernel = Kernel::Simd;
   // Reorder the grains by cell of the neighbour grid at every list build during step() (not at construction

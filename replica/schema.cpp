@@ -54,7 +54,7 @@ cfg::Schema build() {
   s.real("intruder.start_x", 0.0381, "m", "starting position of the centre (1.5 d_I)", Range::above(0));
 
   s.real("time.dt", 1.749e-5, "s", "time step: 1e-3 sqrt(d1/g) (docs/model.md)", {0.0, 1e-3, false, true});
-  s.real("neighbours.skin", 0.6e-3, "m", "Verlet skin", Range::above(0));
+  s.real("neighbours.skin", 1.2e-3, "m", "Verlet skin", Range::above(0));
   s.real("safety.max_overlap", 0.3, "", "blow-up: largest overlap / sum of radii before the run stops",
          {0.0, 1.0, false, true});
 
