@@ -1,9 +1,10 @@
 // Macro benchmarks: whole drag-phase steps on the paper's settled beds, intruder at 1.03 m/s, reported as
 // particle-steps per second; the reference kernel against the SIMD one; one replica on 1 and 2 threads; and
-// two replicas on two cores against one.
+// two replicas on two cores against one (the ratios measured turn by turn).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <thread>
@@ -92,30 +93,77 @@ BENCHMARK(BM_DragStep)
     ->UseRealTime()  // threads: wall time is what counts (bench/summarise.py also reports the CPU time)
     ->MinTime(2.0);
 
-// Two replicas, each on its own core, stepping at once (the sweep's normal mode), against one alone:
-// args: replicas. Each iteration is 50 steps of every replica.
-void BM_Replicas(benchmark::State& state) {
-  const auto replicas = static_cast<std::size_t>(state.range(0));
-  const System& warm = drag(31276, Kernel::Simd, true).warm;
-  std::vector<System> systems(replicas, warm);
-  constexpr int steps = 50;
-  for (auto _ : state) {
+// Ratios between ways of running, which separate benchmarks would blur: the host's speed drifts by 10-20 %
+// over minutes. Each iteration runs the same steps both ways, one right after the other, and the ratio is
+// that of the summed times.
+constexpr int steps_per_turn = 20;
+
+template <class F>
+double seconds_of(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Every system steps steps_per_turn times, each on its own thread, all at once (the sweep's normal mode).
+double side_by_side(std::vector<System>& systems) {
+  return seconds_of([&] {
     std::vector<std::thread> threads;
     for (System& s : systems)
       threads.emplace_back([&s] {
-        for (int k = 0; k < steps; ++k) s.step();
+        for (int k = 0; k < steps_per_turn; ++k) s.step();
       });
     for (auto& t : threads) t.join();
-    if (systems[0].intruder()->x > far_x) {
+  });
+}
+
+// One replica on 2 threads against the same replica on 1; args: grains.
+void BM_TwoThreadsOverOne(benchmark::State& state) {
+  const System& warm = drag(static_cast<std::size_t>(state.range(0)), Kernel::Simd, true).warm;
+  TbbExecutor exec(2);
+  System one = warm, two = warm;
+  two.set_executor(&exec);
+  double t1 = 0.0, t2 = 0.0;
+  for (auto _ : state) {
+    t1 += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) one.step();
+    });
+    t2 += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) two.step();
+    });
+    if (one.intruder()->x > far_x) {
       state.PauseTiming();
-      std::fill(systems.begin(), systems.end(), warm);
+      one = two = warm;
+      two.set_executor(&exec);
       state.ResumeTiming();
     }
   }
-  state.counters["particle_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * steps * replicas) * 31276.0, benchmark::Counter::kIsRate);
+  two.set_executor(nullptr);
+  state.counters["ratio"] = t1 / t2;
 }
-BENCHMARK(BM_Replicas)->ArgName("replicas")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_TwoThreadsOverOne)->ArgName("grains")->Arg(31276)->Arg(46900)->Unit(benchmark::kMillisecond)->MinTime(4.0);
+
+// Two replicas side by side on two cores against one alone (rates in particle-steps/s, and their ratio).
+void BM_TwoReplicasOverOne(benchmark::State& state) {
+  const System& warm = drag(31276, Kernel::Simd, true).warm;
+  std::vector<System> alone(1, warm), pair(2, warm);
+  double t1 = 0.0, t2 = 0.0;
+  for (auto _ : state) {
+    t1 += side_by_side(alone);
+    t2 += side_by_side(pair);
+    if (alone[0].intruder()->x > far_x) {
+      state.PauseTiming();
+      std::fill(alone.begin(), alone.end(), warm);
+      std::fill(pair.begin(), pair.end(), warm);
+      state.ResumeTiming();
+    }
+  }
+  const double particle_steps = static_cast<double>(state.iterations() * steps_per_turn) * 31276.0;
+  state.counters["one_particle_steps_per_s"] = particle_steps / t1;
+  state.counters["two_particle_steps_per_s"] = 2.0 * particle_steps / t2;
+  state.counters["ratio"] = 2.0 * t1 / t2;
+}
+BENCHMARK(BM_TwoReplicasOverOne)->Unit(benchmark::kMillisecond)->MinTime(4.0);
 
 }  // namespace
 }  // namespace gd::bench

@@ -49,10 +49,15 @@ def main():
             summary['%d grains, reference, 1 thread [M particle-steps/s]' % g] = rate(ref) / 1e6
             summary['%d grains, SIMD / reference' % g] = rate(one) / rate(ref)
         if one and two:
-            summary['%d grains, 2 threads / 1 thread' % g] = rate(two) / rate(one)
-    r1 = m.get('BM_Replicas/replicas:1/min_time:3.000/real_time'); r2 = m.get('BM_Replicas/replicas:2/min_time:3.000/real_time')
-    if r1 and r2:
-        summary['2 replicas on 2 cores / 1 replica'] = r2['particle_steps_per_s'] / r1['particle_steps_per_s']
+            summary['%d grains, 2 threads / 1 thread, separate runs' % g] = rate(two) / rate(one)
+        ratio = m.get('BM_TwoThreadsOverOne/grains:%d/min_time:4.000' % g)
+        if ratio:
+            summary['%d grains, 2 threads / 1 thread, turn by turn' % g] = ratio['ratio']
+    r = m.get('BM_TwoReplicasOverOne/min_time:4.000')
+    if r:
+        summary['1 replica alone [M particle-steps/s]'] = r['one_particle_steps_per_s'] / 1e6
+        summary['2 replicas on 2 cores [M particle-steps/s]'] = r['two_particle_steps_per_s'] / 1e6
+        summary['2 replicas on 2 cores / 1 replica, turn by turn'] = r['ratio']
     result = {'cpu_model': model, 'commit': a.commit, 'command': a.command, 'load_average_before': a.load[0],
               'load_average_after': a.load[1], 'summary': summary, 'benchmarks': m}
     os.makedirs(a.out, exist_ok=True)
@@ -67,7 +72,7 @@ def main():
         f.write('\n| benchmark | wall time | CPU time | counters |\n|---|---|---|---|\n')
         for name, r in m.items():
             counters = ', '.join('%s %.4g' % (k, v) for k, v in r.items() if k not in ('seconds_real', 'seconds_cpu', 'repetitions', 'label'))
-            f.write('| %s %s | %.4g us | %.4g us | %s |\n' % (name.replace('/min_time:2.000', '').replace('/min_time:3.000', ''), r['label'],
+            f.write('| %s %s | %.4g us | %.4g us | %s |\n' % (name.replace('/min_time:2.000', '').replace('/min_time:4.000', ''), r['label'],
                                                          r['seconds_real'] * 1e6, r['seconds_cpu'] * 1e6, counters))
     print(open(base + '.md').read())
 
