@@ -109,6 +109,12 @@ std::string census_text(const Census& c) {
 void print_table(const Layout& layout, const TableReport& r) {
   std::printf("results table: %s and %s (%zu rows, %zu complete, from %zu results)\n",
               layout.table_csv().string().c_str(), layout.table_h5().string().c_str(), r.rows, r.complete, r.results);
+  if (r.builds.size() < 2) return;
+  std::string builds;
+  for (const auto& [build, results] : r.builds)
+    builds += fmt::format("{}{} ({} results)", builds.empty() ? "" : ", ", build, results);
+  std::fprintf(stderr, "warning: the results come from %zu builds of graindrag: %s; rerun the older ones (delete their "
+               "results/*.h5) for a table of one build\n", r.builds.size(), builds.c_str());
 }
 
 }  // namespace

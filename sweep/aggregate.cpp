@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 
 #include "atomic.hpp"
 #include "h5.hpp"
@@ -44,6 +45,7 @@ struct Result {
   h5::Dims grid;
   std::array<std::vector<double>, kFields.size()> fields;
   std::vector<double> vx, vy;
+  std::string build;  // graindrag's version and commit that computed it
 };
 
 Result read_result(const fs::path& file, const PlannedReplica& planned) {
@@ -61,6 +63,8 @@ Result read_result(const fs::path& file, const PlannedReplica& planned) {
   for (std::size_t k = 0; k < kFields.size(); ++k) r.fields[k] = fields.read<double>(kFields[k].first, &r.grid);
   r.vx = fields.read<double>("vx");
   r.vy = fields.read<double>("vy");
+  const h5::Group provenance = root.open_group("provenance");
+  r.build = provenance.attr_str("version") + " " + provenance.attr_str("commit");
   return r;
 }
 
@@ -137,12 +141,14 @@ std::string csv_text(const PlanTable& t, const std::vector<Row>& rows) {
 }
 
 // One cell's results, read, summarised and written to its group /cells/c0000; only the summary stays.
-void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5::Group& cell) {
+void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5::Group& cell,
+                    std::map<std::string, std::size_t>& builds) {
   std::vector<Result> runs;
   for (std::size_t i : row.replicas) {
     const PlannedReplica& r = t.replicas[i];
     if (fs::exists(layout.result(r.id))) {
       runs.push_back(read_result(layout.result(r.id), r));
+      ++builds[runs.back().build];
       row.found.push_back(i);
     } else if (fs::exists(layout.failure(r.id))) {
       ++row.failed;
@@ -230,6 +236,7 @@ void write_table(const h5::Group& table, const PlanTable& t, const std::vector<R
 TableReport aggregate(const Layout& layout, const PlanTable& t) {
   std::vector<Row> rows(t.cells);
   for (std::size_t i = 0; i < t.replicas.size(); ++i) rows[t.replicas[i].cell].replicas.push_back(i);
+  TableReport report;
   // One cell at a time, so that memory holds one cell's results whatever the size of the sweep.
   io::write_atomically(layout.table_h5(), [&](const fs::path& tmp) {
     h5::File f = h5::File::create(tmp.string());
@@ -237,12 +244,14 @@ TableReport aggregate(const Layout& layout, const PlanTable& t) {
     root.set_attr("graindrag_version", io::project_version());
     root.write_string("manifest", file_text(layout.manifest()), "");
     for (std::size_t c = 0; c < rows.size(); ++c)
-      aggregate_cell(layout, t, rows[c], root.group(fmt::format("cells/c{:04}", c)));
+      aggregate_cell(layout, t, rows[c], root.group(fmt::format("cells/c{:04}", c)), report.builds);
     write_table(root.group("table"), t, rows);
+    std::vector<std::string> builds;
+    for (const auto& [build, results] : report.builds) builds.push_back(fmt::format("{}: {} results", build, results));
+    root.set_attr("result_builds", std::span<const std::string>(builds));
     f.close();
   });
   io::write_text_atomically(layout.table_csv(), csv_text(t, rows));
-  TableReport report;
   report.rows = rows.size();
   for (const Row& row : rows) {
     report.results += row.found.size();

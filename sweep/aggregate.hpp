@@ -10,8 +10,11 @@
 //                pure function of the result files.
 //   results.h5   the same columns under /table, and per cell /cells/c0000: the seed-averaged profiles
 //                (phi, lift, drag, contacts) and fields (x, y, number_density, packing_fraction, count, and
-//                vx, vy weighted by the grain counts), with the cell's columns and replica ids as attributes.
+//                vx, vy weighted by the grain counts), with the cell's columns and replica ids as attributes;
+//                /result_builds: each build of graindrag that computed results, with their number.
 #include <cstddef>
+#include <map>
+#include <string>
 
 #include "layout.hpp"
 #include "plan.hpp"
@@ -20,6 +23,9 @@ namespace gd::sweep {
 
 struct TableReport {
   std::size_t rows = 0, complete = 0, results = 0;
+  // How many results each build of graindrag ("version commit") computed: more than one when a sweep was
+  // resumed with another build, whose results may differ in their bits (results.h5: /result_builds).
+  std::map<std::string, std::size_t> builds;
 };
 
 // Reads every result the directory has (checking each against the manifest's config hash) and writes both

@@ -127,6 +127,29 @@ TEST(SweepRun, ResumingAFinishedSweepRunsNothing) {
     for (const auto& [id, n] : journal_count(dir, event)) EXPECT_EQ(n, 1) << event << " " << id;
 }
 
+// A sweep resumed with another build of graindrag: the table says so, and names both builds.
+TEST(SweepRun, ResultsOfTwoBuildsAreNamedByTheAggregate) {
+  const fs::path dir = scratch("sweep-two-builds");
+  fs::copy(reference(), dir, fs::copy_options::recursive);
+  const Outcome one = graindrag("aggregate " + dir.string());
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.err.find("builds"), std::string::npos) << one.err;
+
+  const fs::path result = dir / "results" / "r0001.h5";
+  const std::string script = "import h5py, sys; f = h5py.File(sys.argv[1], 'r+'); "
+                             "n = len(f['provenance'].attrs['commit']); "
+                             "f['provenance'].attrs.modify('commit', 'x' * n); f.close()";
+  ASSERT_EQ(std::system(("/usr/bin/python3 -c \"" + script + "\" " + result.string()).c_str()), 0);
+  const Outcome two = graindrag("aggregate " + dir.string());
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_NE(two.err.find("2 builds"), std::string::npos) << two.err;
+  EXPECT_NE(two.err.find("xxxxxxx (1 results)"), std::string::npos) << two.err;
+  EXPECT_NE(two.err.find("(3 results)"), std::string::npos) << two.err;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));  // the numbers are the same
+  const h5::File f = h5::File::open((dir / "results.h5").string());
+  EXPECT_EQ(f.root().attr_strs("result_builds").size(), 2u);
+}
+
 TEST(SweepRun, TwoProcessesOnOneDirectoryNeverRunTheSameReplica) {
   const fs::path dir = scratch("sweep-two") / "run";
   const std::string cmd = kGraindrag + " sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1";
