@@ -11,21 +11,14 @@ add_library(graindrag_io STATIC
 target_include_directories(graindrag_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graindrag_io PRIVATE HDF5::HDF5 fmt::fmt)
 
-# The commit is read when CMake configures, so a stale build reports the commit it was configured at.
-find_package(Git QUIET)
-set(GRAINDRAG_COMMIT unknown)
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE commit
-                  RESULT_VARIABLE failed OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(NOT failed)
-    execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
-                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE changes ERROR_QUIET)
-    set(GRAINDRAG_COMMIT ${commit})
-    if(changes)
-      string(APPEND GRAINDRAG_COMMIT -dirty)
-    endif()
-  endif()
-endif()
-set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS
-  "GRAINDRAG_VERSION=\"${PROJECT_VERSION}\";GRAINDRAG_COMMIT=\"${GRAINDRAG_COMMIT}\"")
+# The commit is read at every build (io/commit.cmake), so a result names the commit its binary was built
+# from, not the one the build directory was configured at.
+set(commit_source ${CMAKE_CURRENT_BINARY_DIR}/commit.cpp)
+add_custom_target(graindrag_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${commit_source}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/commit.cmake
+  BYPRODUCTS ${commit_source}
+  COMMENT "Reading the git commit")
+target_sources(graindrag_io PRIVATE ${commit_source})
+add_dependencies(graindrag_io graindrag_commit)
+set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS "GRAINDRAG_VERSION=\"${PROJECT_VERSION}\"")

@@ -7,6 +7,9 @@
 
 namespace gd::io {
 
+// The commit the binary is built from: the build directory's commit.cpp, written by io/commit.cmake.
+extern const char* const kCommit;
+
 namespace {
 
 std::string cpu_model() {
@@ -39,7 +42,7 @@ std::string host() {
 
 std::string_view project_version() { return GRAINDRAG_VERSION; }
 
-Provenance current_provenance() { return {GRAINDRAG_VERSION, GRAINDRAG_COMMIT, cpu_model(), now_utc(), host()}; }
+Provenance current_provenance() { return {GRAINDRAG_VERSION, kCommit, cpu_model(), now_utc(), host()}; }
 
 void write_provenance(h5::Group root, const Provenance& p, std::string_view resolved_config_toml, std::uint64_t seed) {
   const h5::Group g = root.group("/provenance");

@@ -11,7 +11,7 @@ namespace gd::io {
 
 struct Provenance {
   std::string version;    // the project's version
-  std::string commit;     // git commit at configure time, "-dirty" if the tree had changes, or "unknown"
+  std::string commit;     // git commit at build time, "-dirty" if tracked files had changes, or "unknown"
   std::string cpu_model;  // from /proc/cpuinfo, or "unknown"
   std::string date_utc;   // ISO 8601, e.g. 2024-05-01T12:00:00Z
   std::string host;
