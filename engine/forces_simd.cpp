@@ -182,16 +182,35 @@ void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& 
   pack_records(p, records_, exec);
   intruder_block_.assign(lanes_.blocks(), 0);
   for (const std::uint32_t i : nl.intruder_candidates()) intruder_block_[i / LaneList::lanes] = 1;
+  walls_.resize(lanes_.blocks());
+}
+
+void WallForces::resize(std::size_t blocks) {
+  touching.resize(blocks * walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    fx[w].resize(blocks * LaneList::lanes);
+    fy[w].resize(blocks * LaneList::lanes);
+  }
+}
+
+void WallForces::add_loads(ForceResult& out) const {
+  for (std::size_t b = 0; b * walls.size() < touching.size(); ++b) {
+    const std::uint8_t* t = &touching[b * walls.size()];
+    if (std::all_of(t, t + walls.size(), [](std::uint8_t bits) { return bits == 0; })) continue;
+    for (std::size_t l = 0; l < LaneList::lanes; ++l)
+      for (const Wall w : walls) {
+        const auto wi = static_cast<std::size_t>(w);
+        if (!(t[wi] >> l & 1u)) continue;
+        wall_load(out, w).x += fx[wi][b * LaneList::lanes + l];
+        wall_load(out, w).y += fy[wi][b * LaneList::lanes + l];
+      }
+  }
 }
 
 void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                           ForceResult& out, Executor& exec, const HalfKick* then_kick) {
   const std::size_t blocks = lanes_.blocks();
-  walls_.touching.assign(blocks * walls.size(), 0);
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    walls_.fx[w].resize(blocks * LaneList::lanes);
-    walls_.fy[w].resize(blocks * LaneList::lanes);
-  }
+  std::fill(walls_.touching.begin(), walls_.touching.end(), 0);
   kick_later_.assign(blocks, 0);
   const Split split = split_for(blocks, exec, 8);
   std::vector<TaskWorst> worst(split.pieces);
@@ -206,19 +225,8 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   out.worst_slot = 0;
   for (const TaskWorst& w : worst) note_overlap(out, w.pairs.overlap, w.pairs.slot);
   for (const TaskWorst& w : worst) note_overlap(out, w.walls.overlap, w.walls.slot);
-  // The walls' loads, summed as the reference does: grain by grain in slot order, wall by wall.
   out.floor = out.left = out.right = Vec2{};
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::uint8_t* touching = &walls_.touching[b * walls.size()];
-    if (!(touching[0] | touching[1] | touching[2])) continue;
-    for (std::size_t l = 0; l < LaneList::lanes; ++l)
-      for (const Wall w : walls) {
-        const auto wi = static_cast<std::size_t>(w);
-        if (!(touching[wi] >> l & 1u)) continue;
-        wall_load(out, w).x += walls_.fx[wi][b * LaneList::lanes + l];
-        wall_load(out, w).y += walls_.fy[wi][b * LaneList::lanes + l];
-      }
-  }
+  walls_.add_loads(out);
   add_intruder_forces(setup, p, nl, intruder, out);
   if (then_kick)
     for (std::size_t b = 0; b < blocks; ++b) {

@@ -18,8 +18,13 @@ namespace gd {
 // Each wall's force on every grain that touches it, kept by the kernel so that the walls' loads can be summed
 // in slot order after the parallel pass (and the grains kicked in it).
 struct WallForces {
-  std::vector<std::uint8_t> touching;  // per block and wall (block * 3 + wall): bit l set if grain l touches
-  std::array<AlignedVector<double>, 3> fx, fy;  // per wall, per slot; valid where `touching` says so
+  std::vector<std::uint8_t> touching;  // per block and wall (block * walls.size() + wall): bit l if grain l touches
+  std::array<AlignedVector<double>, walls.size()> fx, fy;  // per wall, per slot; valid where `touching` says so
+
+  void resize(std::size_t blocks);
+  // Adds to out.floor, out.left, out.right what they carry, as the reference sums it: grain by grain in slot
+  // order, wall by wall.
+  void add_loads(ForceResult& out) const;
 };
 
 class SimdForces {
