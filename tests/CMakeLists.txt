@@ -41,6 +41,10 @@ graindrag_test(test_io_snapshots test_io_snapshots.cpp LINK graindrag_io)
 # sweep_reference.
 graindrag_test(test_sweep_plan test_sweep_plan.cpp LINK graindrag_sweep)
 set(GRAINDRAG_SWEEP_REFERENCE ${CMAKE_CURRENT_BINARY_DIR}/sweep-reference)
+# The commit stamp of every result's provenance (io/commit.cmake), against git in a scratch repository.
+add_test(NAME commit_stamp COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/io/commit.cmake
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/commit-stamp -P ${CMAKE_CURRENT_SOURCE_DIR}/commit_stamp_test.cmake)
+
 add_test(NAME sweep_reference_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${GRAINDRAG_SWEEP_REFERENCE})
 add_test(NAME sweep_reference COMMAND graindrag sweep ${PROJECT_SOURCE_DIR}/tests/sweep/small.toml
                                       --dir ${GRAINDRAG_SWEEP_REFERENCE} --threads 1)
