@@ -87,9 +87,10 @@ double top_of(const std::vector<Frame>& frames) {
   return top;
 }
 
-// The result file alone, atomically.
-void write_result_file(const std::filesystem::path& path, const Replica& r, const cfg::Config& config,
-                       const std::vector<io::Snapshot>& snaps) {
+}  // namespace
+
+void write_replica(const std::filesystem::path& path, const Replica& r, const cfg::Config& config) {
+  const std::vector<io::Snapshot> snaps = snapshots(r.frames());
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
     h5::File f = h5::File::create(tmp.string());
     const h5::Group root = f.root();
@@ -101,25 +102,14 @@ void write_result_file(const std::filesystem::path& path, const Replica& r, cons
     write_fields(root.group("fields"), r.fields());
     io::write_h5md_snapshots(root, snaps, r.spec().bed.width, top_of(r.frames()));
     f.close();
+    // The sidecar before the result's rename, so that a result file (what marks a replica done) always has
+    // one; a sidecar left by a kill in between is rewritten by the replica's next attempt.
+    if (!snaps.empty()) {
+      std::filesystem::path xdmf = path;
+      xdmf.replace_extension(".xdmf");
+      io::write_text_atomically(xdmf, io::xdmf_for_h5md(path.filename().string(), snaps.front().x.size(), snaps));
+    }
   });
-}
-
-}  // namespace
-
-void write_replica(const std::filesystem::path& path, const Replica& r, const cfg::Config& config) {
-  const std::vector<io::Snapshot> snaps = snapshots(r.frames());
-  // The sidecar first, so that a result file (what marks a replica done) always has one, even after a kill;
-  // a sidecar left without its result (a kill or an error in between) is rewritten by the next attempt.
-  std::filesystem::path xdmf = path;
-  xdmf.replace_extension(".xdmf");
-  if (!snaps.empty())
-    io::write_text_atomically(xdmf, io::xdmf_for_h5md(path.filename().string(), snaps.front().x.size(), snaps));
-  try {
-    write_result_file(path, r, config, snaps);
-  } catch (...) {
-    if (!snaps.empty()) std::filesystem::remove(xdmf);
-    throw;
-  }
 }
 
 }  // namespace gd::store

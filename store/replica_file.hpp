@@ -11,8 +11,8 @@ namespace gd::store {
 // Attributes that change from run to run of the same inputs (timings): left out of bit-for-bit comparisons.
 inline const std::vector<std::string> kTimingAttributes{"wall_seconds"};
 
-// Writes, when the replica took snapshots, `path` with the extension .xdmf, then `path`, each atomically: a
-// result file always has its sidecar.
+// Writes `path` atomically and, when the replica took snapshots, `path` with the extension .xdmf, just before
+// the result is renamed into place: a result file always has its sidecar.
 void write_replica(const std::filesystem::path& path, const Replica& replica, const cfg::Config& config);
 
 }  // namespace gd::store
