@@ -33,7 +33,6 @@ struct KernelArgs {
   WallForces* walls;
   const std::uint8_t* intruder_block;
   const SimdForces::HalfKick* kick;  // nullptr: forces only
-  std::uint8_t* kick_later;          // per block: bit l set if grain l of the block is to be kicked last
 };
 }  // namespace
 }  // namespace gd
@@ -108,7 +107,6 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   // Each wall's force is kept per lane for the walls' loads, which are summed later in slot order.
   const M valid = hn::FirstN(D(), count);
   V wall_worst = zero();
-  const std::size_t lane0 = b * LaneList::lanes + part * lanes;
   for (const Wall w : walls) {
     const WallGap<V> g = wall_gap(w, i.x, i.y, c.width);
     const M touching = hn::And(g.dist < i.radius, valid);
@@ -122,8 +120,8 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
     wall_worst = Max(wall_worst, IfThenElseZero(touching, (i.radius - g.dist) / (c.two * i.radius)));
     const auto wi = static_cast<std::size_t>(w);
     a.walls->touching[b * walls.size() + wi] |= static_cast<std::uint8_t>(lane_bits(touching) << (part * lanes));
-    store(f.fx, a.walls->fx[wi].data() + lane0);
-    store(f.fy, a.walls->fy[wi].data() + lane0);
+    store(f.fx, a.walls->fx[wi].data() + base);
+    store(f.fy, a.walls->fy[wi].data() + base);
   }
 
   auto put = [&](V v, AlignedVector<double>& f) {
@@ -131,13 +129,11 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   };
   put(fx, p.fx), put(fy, p.fy), put(tau, p.torque);
   // The end of the step, half_kick's operations, unless the intruder's forces are still to come for these
-  // grains: those few are kicked after them.
+  // grains: the blocks of its candidates are kicked after them (SimdForces::evaluate).
   if (a.kick && !a.intruder_block[b]) {
     put(i.vx + c.half_dt * (fx * i.inv_mass), p.vx);
     put(i.vy + c.half_dt * (fy * i.inv_mass - c.g), p.vy);
     put(i.omega + c.half_dt * (tau * i.inv_inertia), p.omega);
-  } else if (a.kick) {
-    a.kick_later[b] |= static_cast<std::uint8_t>(((1u << count) - 1u) << (part * lanes));
   }
   HWY_ALIGN double pw[lanes], ww[lanes];
   store(pair_worst, pw);
@@ -211,11 +207,9 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
                           ForceResult& out, Executor& exec, const HalfKick* then_kick) {
   const std::size_t blocks = lanes_.blocks();
   std::fill(walls_.touching.begin(), walls_.touching.end(), 0);
-  kick_later_.assign(blocks, 0);
   const Split split = split_for(blocks, exec, 8);
   std::vector<TaskWorst> worst(split.pieces);
-  const KernelArgs args{&setup, &p, records_.data(), &lanes_, &walls_, intruder_block_.data(), then_kick,
-                        kick_later_.data()};
+  const KernelArgs args{&setup, &p, records_.data(), &lanes_, &walls_, intruder_block_.data(), then_kick};
   exec.run(split.pieces, [&](std::size_t t) {
     HWY_DYNAMIC_DISPATCH(evaluate_blocks)(args, split.begin(t), split.end(t), worst[t]);
   });
@@ -229,22 +223,16 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   walls_.add_loads(out);
   add_intruder_forces(setup, p, nl, intruder, out);
   if (then_kick)
-    for (std::size_t b = 0; b < blocks; ++b) {
-      if (!kick_later_[b]) continue;
-      for (std::size_t l = 0; l < LaneList::lanes; ++l)
-        if (kick_later_[b] >> l & 1u) {
-          const std::size_t i = b * LaneList::lanes + l;
-          half_kick(p, then_kick->dt, then_kick->g, i, i + 1);
-        }
-    }
+    for (std::size_t b = 0; b < blocks; ++b)
+      if (intruder_block_[b])
+        half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes));
 }
 
 std::size_t SimdForces::bytes() const {
   std::size_t wall_bytes = walls_.touching.capacity();
   for (std::size_t w = 0; w < walls.size(); ++w)
     wall_bytes += (walls_.fx[w].capacity() + walls_.fy[w].capacity()) * sizeof(double);
-  return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_bytes + intruder_block_.capacity() +
-         kick_later_.capacity();
+  return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_bytes + intruder_block_.capacity();
 }
 
 std::string simd_target() { return HWY_DYNAMIC_DISPATCH(target_name)(); }

@@ -50,9 +50,7 @@ class SimdForces {
   LaneList lanes_;
   GrainRecords records_;
   WallForces walls_;
-  std::vector<std::uint8_t> intruder_block_;  // per block: holds an intruder candidate
-  std::vector<std::uint8_t> kick_later_;      // per block: bit l set if grain l is kicked after the intruder's
-                                              // forces (they read the velocities of the half step)
+  std::vector<std::uint8_t> intruder_block_;  // per block: holds an intruder candidate (kicked after its forces)
 };
 
 // SIMD targets: the one the dispatch uses now, and all compiled ones the CPU supports (Highway's bits).
