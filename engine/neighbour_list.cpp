@@ -95,7 +95,6 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   offsets_.swap(offsets);
   neighbours_.swap(neighbours);
   for (std::uint32_t& i : intruder_candidates_) i = new_slot[i];
-  for (std::size_t k = 0; k < n; ++k) slot_of_id_[k] = new_slot[slot_of_id_[k]];
   AlignedVector<double> x0(n), y0(n);
   for (std::size_t k = 0; k < n; ++k) x0[k] = x0_[order[k]], y0[k] = y0_[order[k]];
   x0_.swap(x0);

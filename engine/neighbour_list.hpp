@@ -63,7 +63,8 @@ class NeighbourList {
   void search(const Particles& p, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
               std::uint32_t* counts) const;
 
-  std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_, slot_of_id_;
+  std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
+  std::vector<std::uint32_t> slot_of_id_;  // scratch of build(): stale after renumber()
   std::vector<std::vector<std::uint32_t>> pieces_;  // per piece of the search, concatenated into neighbours_
   AlignedVector<double> x0_, y0_;
   double ix0_ = 0.0, iy0_ = 0.0;

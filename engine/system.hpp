@@ -71,7 +71,6 @@ class System {
   // order on the calling thread. Results do not depend on it. exec must outlive its use by the System.
   void set_executor(Executor* exec) { exec_ = exec; }
   // The SIMD kernel's lists and records (empty with Kernel::Reference).
-  const SimdForces& simd() const { return simd_; }
   // Bytes held by the System beyond the grains' own arrays: neighbour lists, kernel buffers, results.
   std::size_t buffer_bytes() const;
 

@@ -36,7 +36,7 @@ Monitor::~Monitor() {
 int Monitor::begin(const std::string& id, Phase phase, std::uint64_t grains, std::uint64_t first,
                    std::uint64_t expected) {
   const std::lock_guard<std::mutex> hold(mutex_);
-  jobs_[next_job_] = {id, phase, grains, first, std::max(expected, first), first};
+  jobs_[next_job_] = {id, phase, grains, std::max(expected, first), first};
   return next_job_++;
 }
 

@@ -44,7 +44,7 @@ class Monitor {
   struct Job {
     std::string id;
     Phase phase;
-    std::uint64_t grains, first, expected, steps;
+    std::uint64_t grains, expected, steps;
   };
   std::string status_line() const;  // mutex_ held
   void draw();                      // mutex_ held
