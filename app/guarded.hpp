@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "bed_file.hpp"
+#include "mismatch.hpp"
 #include "config/error.hpp"
 #include "exit_codes.hpp"
 #include "replica.hpp"
@@ -18,7 +18,7 @@ int guarded(F&& body) {
   } catch (const cfg::Error& e) {
     std::fprintf(stderr, "graindrag: %s\n", e.what());
     return kBadInput;
-  } catch (const store::BedMismatch& e) {
+  } catch (const store::Mismatch& e) {
     std::fprintf(stderr, "graindrag: %s\n", e.what());
     return kBadInput;
   } catch (const BlowUp& e) {

@@ -25,21 +25,23 @@ void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Con
 }
 
 Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
-  const h5::File f = h5::File::open(path.string());
-  const h5::Group root = f.root();
-  if (!root.exists("bed/grains") || !root.exists("config"))
-    throw BedMismatch(path.string() + " is not a bed written by graindrag settle");
-  const cfg::Config made = cfg::parse(replica_schema(), root.read_string("config"), path.string() + ":/config");
-  const std::string key = first_bed_difference(made, run_config);
-  if (!key.empty())
-    throw BedMismatch(path.string() + " was settled with " + key + " = " + cfg::to_toml(made.value(key)) +
-                      ", but this run has " + key + " = " + cfg::to_toml(run_config.value(key)) +
-                      ": settle a bed for this run (graindrag settle CONFIG --out BED)");
-  Bed b;
-  b.grains = read_particles(root.open_group("bed/grains"));
-  b.intruder = read_intruder(root.open_group("bed/intruder"));
-  b.settle = read_settle(root.open_group("settle"));
-  return b;
+  return read_input(path, "a bed written by graindrag settle", [&] {
+    const h5::File f = h5::File::open(path.string());
+    const h5::Group root = f.root();
+    if (!root.exists("bed/grains") || !root.exists("config"))
+      throw Mismatch(path.string() + " is not a bed written by graindrag settle");
+    const cfg::Config made = cfg::parse(replica_schema(), root.read_string("config"), path.string() + ":/config");
+    const std::string key = first_bed_difference(made, run_config);
+    if (!key.empty())
+      throw Mismatch(path.string() + " was settled with " + key + " = " + cfg::to_toml(made.value(key)) +
+                     ", but this run has " + key + " = " + cfg::to_toml(run_config.value(key)) +
+                     ": settle a bed for this run (graindrag settle CONFIG --out BED)");
+    Bed b;
+    b.grains = read_particles(root.open_group("bed/grains"));
+    b.intruder = read_intruder(root.open_group("bed/intruder"));
+    b.settle = read_settle(root.open_group("settle"));
+    return b;
+  });
 }
 
 }  // namespace gd::store

@@ -99,37 +99,41 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
 }
 
 ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config) {
-  const h5::File f = h5::File::open(path.string());
-  const h5::Group root = f.root();
-  if (root.read_string("config") != config.to_toml())
-    throw std::runtime_error(path.string() + " was written by a run with a different configuration");
-  const h5::Group c = root.open_group("checkpoint");
-  ReplicaState st;
-  st.phase = static_cast<Phase>(c.attr_i64("phase"));
-  st.time = c.attr_f64("time");
-  st.steps = c.attr_u64("steps");
-  st.list_builds = c.attr_u64("list_builds");
-  st.wall_seconds = c.attr_f64("wall_seconds");
-  st.grains = read_particles(c.open_group("grains"));
-  st.intruder = read_intruder(c.open_group("intruder"));
-  st.settle = read_settle(c.open_group("settle"));
-  st.series = read_series(c.open_group("series"));
-  const h5::Group pr = c.open_group("profiles");
-  st.profiles.bins = static_cast<int>(pr.attr_i64("bins"));
-  st.profiles.steps = pr.attr_u64("steps");
-  st.profiles.lift = pr.read<double>("lift");
-  st.profiles.drag = pr.read<double>("drag");
-  st.profiles.contacts = pr.read<double>("contacts");
-  const h5::Group fi = c.open_group("fields");
-  st.fields.cells = static_cast<int>(fi.attr_i64("cells"));
-  st.fields.window = fi.attr_f64("window");
-  st.fields.frames = fi.attr_u64("frames");
-  st.fields.count = fi.read<double>("count");
-  st.fields.vx = fi.read<double>("vx");
-  st.fields.vy = fi.read<double>("vy");
-  st.fields.area = fi.read<double>("area");
-  st.frames = read_frames(c.open_group("frames"));
-  return st;
+  return read_input(path, "a checkpoint written by graindrag", [&] {
+    const h5::File f = h5::File::open(path.string());
+    const h5::Group root = f.root();
+    if (!root.exists("checkpoint") || !root.exists("config"))
+      throw Mismatch(path.string() + " is not a checkpoint written by graindrag");
+    if (root.read_string("config") != config.to_toml())
+      throw Mismatch(path.string() + " is the checkpoint of a run with another configuration: remove it to start over");
+    const h5::Group c = root.open_group("checkpoint");
+    ReplicaState st;
+    st.phase = static_cast<Phase>(c.attr_i64("phase"));
+    st.time = c.attr_f64("time");
+    st.steps = c.attr_u64("steps");
+    st.list_builds = c.attr_u64("list_builds");
+    st.wall_seconds = c.attr_f64("wall_seconds");
+    st.grains = read_particles(c.open_group("grains"));
+    st.intruder = read_intruder(c.open_group("intruder"));
+    st.settle = read_settle(c.open_group("settle"));
+    st.series = read_series(c.open_group("series"));
+    const h5::Group pr = c.open_group("profiles");
+    st.profiles.bins = static_cast<int>(pr.attr_i64("bins"));
+    st.profiles.steps = pr.attr_u64("steps");
+    st.profiles.lift = pr.read<double>("lift");
+    st.profiles.drag = pr.read<double>("drag");
+    st.profiles.contacts = pr.read<double>("contacts");
+    const h5::Group fi = c.open_group("fields");
+    st.fields.cells = static_cast<int>(fi.attr_i64("cells"));
+    st.fields.window = fi.attr_f64("window");
+    st.fields.frames = fi.attr_u64("frames");
+    st.fields.count = fi.read<double>("count");
+    st.fields.vx = fi.read<double>("vx");
+    st.fields.vy = fi.read<double>("vy");
+    st.fields.area = fi.read<double>("area");
+    st.frames = read_frames(c.open_group("frames"));
+    return st;
+  });
 }
 
 }  // namespace gd::store

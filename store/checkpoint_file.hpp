@@ -4,12 +4,13 @@
 #include <filesystem>
 
 #include "config/config.hpp"
+#include "mismatch.hpp"
 #include "replica.hpp"
 
 namespace gd::store {
 
 void write_checkpoint(const std::filesystem::path& path, const ReplicaState& state, const cfg::Config& config);
-// Refuses (std::runtime_error) a checkpoint written by a run with a different resolved config.
+// Refuses (Mismatch) a file that is not a checkpoint, or one written by a run with a different resolved config.
 ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config);
 
 }  // namespace gd::store

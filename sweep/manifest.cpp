@@ -148,6 +148,8 @@ PlanTable read_manifest(const Layout& layout) {
 }
 
 void create_or_check(const Layout& layout, const Plan& plan, const fs::path& source) {
+  if (fs::exists(layout.dir()) && !fs::is_directory(layout.dir()))
+    throw cfg::Error(layout.dir().string(), "", "is not a directory: choose a new or empty --dir");
   if (fs::exists(layout.manifest())) return check_manifest(layout, plan, source);
   if (fs::exists(layout.dir()) && layout.has_foreign_entries())
     throw cfg::Error(layout.dir().string(), "",

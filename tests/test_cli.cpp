@@ -88,6 +88,22 @@ TEST(Cli, MismatchedBedIsRefused) {
   EXPECT_EQ(missing.status, 2) << missing.err;
 }
 
+// Input files of the wrong kind, or of another run, are bad input: exit 2 naming the file, nothing written.
+TEST(Cli, ForeignBedsAndCheckpointsAreRefused) {
+  const auto dir = scratch("cli-foreign");
+  const std::string bed = (dir / "bed.h5").string(), text = (dir / "notes.h5").string();
+  ASSERT_EQ(graindrag("settle " + small + " --out " + bed).status, 0);
+  std::ofstream(text) << "not HDF5\n";
+  const std::string out = " --out " + (dir / "o.h5").string();
+  for (const std::string& args : {"--bed " + text, "--checkpoint " + text, "--checkpoint " + bed}) {
+    const Outcome o = graindrag("run " + small + " " + args + out);
+    EXPECT_EQ(o.status, 2) << args << ": " << o.err;
+    EXPECT_NE(o.err.find(args.substr(args.rfind(' ') + 1)), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.h5")) << args;
+  }
+}
+
 TEST(Cli, BlowUpStopsWithStatus3NamingStepAndRemedy) {
   const auto dir = scratch("cli-blowup");
   const Outcome o = graindrag("run " + small + " --set time.dt=4e-4 --out " + (dir / "o.h5").string());

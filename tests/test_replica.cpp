@@ -164,7 +164,7 @@ TEST(Replica, BedOfAnotherRunIsRefusedNamingTheKey) {
     try {
       store::read_bed(bed, small_config({set}));
       ADD_FAILURE() << "accepted a bed for " << set;
-    } catch (const store::BedMismatch& e) {
+    } catch (const store::Mismatch& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }

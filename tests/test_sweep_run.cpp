@@ -247,6 +247,12 @@ TEST(SweepCli, BadInputExitsWith2InOneLineAndMakesNothing) {
     EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
     EXPECT_FALSE(fs::exists(work / "run")) << b.file;
   }
+  std::ofstream(work / "s.toml") << base;
+  std::ofstream(work / "a-file") << "x\n";
+  const Outcome file = graindrag("sweep " + (work / "s.toml").string() + " --dir " + (work / "a-file").string());
+  EXPECT_EQ(file.status, 2) << file.err;
+  EXPECT_NE(file.err.find("not a directory"), std::string::npos) << file.err;
+  EXPECT_EQ(text_of(work / "a-file"), "x\n");
   const Outcome o = graindrag("status " + work.string());
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_NE(o.err.find("no manifest.tsv"), std::string::npos) << o.err;
