@@ -54,22 +54,13 @@ void System::build_lists(bool sort) {
   if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec);
 }
 
-void System::evaluate_forces() {
-  if (params_.kernel == Kernel::Reference)
-    forces_reference(setup_, p_, nl_, intruder(), result_);
-  else
-    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor());
-}
-
-// The forces and the half kick that ends the step; the SIMD kernel kicks while it holds the forces.
-void System::evaluate_forces_and_kick() {
-  const double dt = params_.dt;
+// The forces, and with `kick` the half kick that ends a step: the SIMD kernel kicks while it holds the forces.
+void System::evaluate_forces(const SimdForces::HalfKick* kick) {
   if (params_.kernel == Kernel::Reference) {
     forces_reference(setup_, p_, nl_, intruder(), result_);
-    half_kick(p_, dt, params_.g);
+    if (kick) half_kick(p_, kick->dt, kick->g);
   } else {
-    const SimdForces::HalfKick kick{dt, params_.g};
-    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), &kick);
+    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), kick);
   }
 }
 
@@ -85,14 +76,13 @@ void System::check_overlap() const {
 // Half kick and drift of the grains, and their displacement since the last build. The SIMD kernel does it
 // in one pass per piece that also packs its records; the pieces' largest displacements combine by max (any
 // order), their sums serve only to detect a non-finite position.
-void System::kick_and_drift() {
+Motion System::kick_and_drift() {
   const double dt = params_.dt;
   const std::size_t n = p_.size();
   if (params_.kernel == Kernel::Reference || nl_.built_x().size() != n) {
     half_kick(p_, dt, params_.g);
     drift(p_, dt);
-    grain_motion_ = nl_.motion(p_, nullptr);
-    return;
+    return nl_.motion(p_, nullptr);
   }
   Executor& exec = executor();
   const Split split = grain_pieces(n, exec);
@@ -101,16 +91,17 @@ void System::kick_and_drift() {
     part[t] = kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), simd_.records().data(),
                               grain_at(split.begin(t), n), grain_at(split.end(t), n));
   });
-  grain_motion_ = Motion{};
+  Motion motion;
   for (const Motion& m : part) {
-    grain_motion_.max_d2 = std::max(grain_motion_.max_d2, m.max_d2);
-    grain_motion_.sum_d2 += m.sum_d2;
+    motion.max_d2 = std::max(motion.max_d2, m.max_d2);
+    motion.sum_d2 += m.sum_d2;
   }
+  return motion;
 }
 
 void System::step() {
   const double dt = params_.dt;
-  kick_and_drift();
+  Motion m = kick_and_drift();
   if (intruder_) {
     intruder_->x += dt * intruder_->vx;
     intruder_->y += dt * intruder_->vy;
@@ -118,7 +109,6 @@ void System::step() {
   time_ += dt;
   ++steps_;
 
-  Motion m = grain_motion_;
   m.intruder_d2 = nl_.intruder_d2(intruder());
   if (!std::isfinite(m.sum_d2)) {
     std::size_t bad = 0;
@@ -133,7 +123,8 @@ void System::step() {
     build_lists(params_.sort_grains);
     rebuild_requested_ = false;
   }
-  evaluate_forces_and_kick();
+  const SimdForces::HalfKick kick{dt, params_.g};
+  evaluate_forces(&kick);
   check_overlap();
 }
 

@@ -82,10 +82,9 @@ class System {
   void set_clock(double time, std::uint64_t steps) { time_ = time, steps_ = steps; }
 
  private:
-  void evaluate_forces();
-  void evaluate_forces_and_kick();
+  void evaluate_forces(const SimdForces::HalfKick* kick = nullptr);
   void check_overlap() const;
-  void kick_and_drift();
+  Motion kick_and_drift();  // of the grains since the last build (the fused pass measures it)
   void build_lists(bool sort);
   Executor& executor();
 
@@ -96,7 +95,6 @@ class System {
   NeighbourList nl_;
   SimdForces simd_;
   Executor* exec_ = nullptr;  // nullptr: serial
-  Motion grain_motion_;  // of the grains in the last kick_and_drift (the fused pass measures it)
   ForceResult result_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

@@ -75,7 +75,6 @@ ReplicaState Replica::state() const {
   st.intruder = *sys_->intruder();
   st.time = sys_->time();
   st.steps = sys_->steps();
-  st.list_builds = sys_->list_builds();
   st.settle = settle_;
   st.series = series_;
   st.profiles = profiles_;

@@ -45,7 +45,6 @@ struct ReplicaState {
   Intruder intruder;
   double time = 0.0;  // of the phase
   std::uint64_t steps = 0;
-  std::size_t list_builds = 0;
   SettleReport settle;
   TimeSeries series;
   Profiles profiles;

@@ -35,7 +35,7 @@ MeanSem block_average(std::span<const double> samples) {
     level.swap(next);
   }
   if (sems.empty()) {
-    out.sem = naive_sem(std::vector<double>(samples.begin(), samples.end()));
+    out.sem = naive_sem(level);  // still the samples themselves
     return out;
   }
   for (std::size_t k = 0; k + 1 < sems.size(); ++k) {

@@ -74,7 +74,6 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     c.set_attr("phase", static_cast<std::int64_t>(st.phase));
     c.set_attr("time", st.time);
     c.set_attr("steps", static_cast<std::uint64_t>(st.steps));
-    c.set_attr("list_builds", static_cast<std::uint64_t>(st.list_builds));
     c.set_attr("wall_seconds", st.wall_seconds);
     write_particles(c.group("grains"), st.grains);
     write_intruder(c.group("intruder"), st.intruder);
@@ -111,7 +110,6 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     st.phase = static_cast<Phase>(c.attr_i64("phase"));
     st.time = c.attr_f64("time");
     st.steps = c.attr_u64("steps");
-    st.list_builds = c.attr_u64("list_builds");
     st.wall_seconds = c.attr_f64("wall_seconds");
     st.grains = read_particles(c.open_group("grains"));
     st.intruder = read_intruder(c.open_group("intruder"));
