@@ -42,24 +42,19 @@ void print_settle(const SettleReport& s) {
               s.max_speed, s.surface_height);
 }
 
-double entry(const std::vector<SummaryEntry>& es, const std::string& name) {
-  for (const SummaryEntry& e : es)
-    if (e.name == name) return e.value;
-  return 0.0;
-}
-
 void print_summary(const Replica& r) {
   const auto s = r.summary();
+  const auto v = [&](std::string_view name) { return summary_value(s, name); };
   std::printf("drag R = %.6g +- %.2g N, lift L = %.6g +- %.2g N (top %.6g, bottom %.6g, flat %.6g N), contacts %.3g\n",
-              entry(s, "drag_mean"), entry(s, "drag_sem"), entry(s, "lift_mean"), entry(s, "lift_sem"),
-              entry(s, "lift_top_mean"), entry(s, "lift_bottom_mean"), entry(s, "lift_flat_mean"),
-              entry(s, "contacts_mean"));
-  std::printf("depth %.4f m below the surface at %.4f m; speed %.4g m/s (Fr = %.3g)\n", entry(s, "depth"),
-              entry(s, "surface_height"), entry(s, "speed"), entry(s, "froude"));
-  const double wall = entry(s, "wall_seconds"), ps = entry(s, "particle_steps");
+              v("drag_mean"), v("drag_sem"), v("lift_mean"), v("lift_sem"),
+              v("lift_top_mean"), v("lift_bottom_mean"), v("lift_flat_mean"),
+              v("contacts_mean"));
+  std::printf("depth %.4f m below the surface at %.4f m; speed %.4g m/s (Fr = %.3g)\n", v("depth"),
+              v("surface_height"), v("speed"), v("froude"));
+  const double wall = v("wall_seconds"), ps = v("particle_steps");
   // One greppable performance line (miniMD style).
   std::printf("PERF phase=drag grains=%.0f steps=%.0f particle_steps=%.6g wall_s=%.3f Mps_per_s=%.2f\n",
-              entry(s, "grains"), entry(s, "steps"), ps, wall, wall > 0 ? ps / wall * 1e-6 : 0.0);
+              v("grains"), v("steps"), ps, wall, wall > 0 ? ps / wall * 1e-6 : 0.0);
 }
 
 // Runs a replica to its end (or, with stop_at_settled, to the end of settling), writing checkpoints.

@@ -31,12 +31,18 @@ void sync(const fs::path& path, int flags) {
   ::close(fd);
 }
 
+std::string temporary_prefix(const fs::path& target) { return fmt::format(".{}.tmp.", target.filename().string()); }
+
 fs::path temporary_beside(const fs::path& target) {
   static std::atomic<unsigned long> counter{0};
-  return target.parent_path() / fmt::format(".{}.tmp.{}.{}", target.filename().string(), ::getpid(), counter++);
+  return target.parent_path() / fmt::format("{}{}.{}", temporary_prefix(target), ::getpid(), counter++);
 }
 
 }  // namespace
+
+bool is_temporary_of(const fs::path& target, std::string_view name) {
+  return name.starts_with(temporary_prefix(target));
+}
 
 void write_atomically(const fs::path& target, const std::function<void(const fs::path& tmp)>& write) {
   if (target.filename().empty()) fail("write_atomically: not a file name:", target, EINVAL);

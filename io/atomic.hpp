@@ -2,6 +2,7 @@
 // Files appear whole or not at all: a reader, or a run that was killed, never leaves or sees half a file.
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <string_view>
 
 namespace gd::io {
@@ -14,5 +15,8 @@ void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
 
 void write_text_atomically(const std::filesystem::path& target, std::string_view text);
+
+// Whether `name` (a file name in target's directory) is one of write_atomically's temporaries for `target`.
+bool is_temporary_of(const std::filesystem::path& target, std::string_view name);
 
 }  // namespace gd::io

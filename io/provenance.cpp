@@ -33,16 +33,16 @@ std::string now_utc() {
   return text;
 }
 
-std::string host() {
+}  // namespace
+
+std::string host_name() {
   utsname u{};
   return uname(&u) == 0 ? u.nodename : "unknown";
 }
 
-}  // namespace
-
 std::string_view project_version() { return GRAINDRAG_VERSION; }
 
-Provenance current_provenance() { return {GRAINDRAG_VERSION, kCommit, cpu_model(), now_utc(), host()}; }
+Provenance current_provenance() { return {GRAINDRAG_VERSION, kCommit, cpu_model(), now_utc(), host_name()}; }
 
 void write_provenance(h5::Group root, const Provenance& p, std::string_view resolved_config_toml, std::uint64_t seed) {
   const h5::Group g = root.group("/provenance");

@@ -19,6 +19,7 @@ struct Provenance {
 
 std::string_view project_version();
 Provenance current_provenance();
+std::string host_name();  // this machine's node name, or "unknown"
 
 // Writes the group /provenance (the fields above and the seed as attributes) and the dataset /config
 // holding the resolved configuration text; /config is part of the result, the rest is not.

@@ -235,6 +235,12 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
   return Stop::Done;
 }
 
+double summary_value(const std::vector<SummaryEntry>& summary, std::string_view name) {
+  for (const SummaryEntry& e : summary)
+    if (e.name == name) return e.value;
+  throw std::logic_error("the replica summary has no entry " + std::string(name));
+}
+
 std::vector<SummaryEntry> Replica::summary() const {
   std::vector<SummaryEntry> out;
   // Rows whose interval lies in the window (by the intruder's displacement at the row's end).

@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "observables.hpp"
@@ -75,6 +76,8 @@ struct SummaryEntry {
   double value;
   std::string units;
 };
+// The value of the entry `name` (std::logic_error if the summary has none).
+double summary_value(const std::vector<SummaryEntry>& summary, std::string_view name);
 
 class Replica {
  public:

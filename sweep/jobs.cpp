@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double entry(const std::vector<SummaryEntry>& es, std::string_view name) {
-  for (const SummaryEntry& e : es)
-    if (e.name == name) return e.value;
-  return 0.0;
-}
-
 // A checkpoint left behind by a process killed after it wrote the finished file, removed by whoever gets the
 // lock (nobody else can be using it: the work it belongs to is done).
 void remove_leftover_checkpoint(const Layout& layout, const std::string& id) {
@@ -118,11 +112,12 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
     advance_checkpointed(r, checkpoint, config, ctx.monitor.progress(*job));  // to Stop::Done
     store::write_replica(result, r, config);
     const std::vector<SummaryEntry> s = r.summary();
-    ctx.journal.record("completed", id, entry(s, "particle_steps"), entry(s, "wall_seconds"));
+    const auto v = [&](std::string_view name) { return summary_value(s, name); };
+    ctx.journal.record("completed", id, v("particle_steps"), v("wall_seconds"));
     fs::remove(checkpoint);
     ctx.monitor.end(*job, Monitor::End::Completed,
-                    fmt::format("{} done: drag {:.4g} N, lift {:.4g} N ({:.1f} s wall{})", who, entry(s, "drag_mean"),
-                                entry(s, "lift_mean"), entry(s, "wall_seconds"), resumed ? ", resumed" : ""));
+                    fmt::format("{} done: drag {:.4g} N, lift {:.4g} N ({:.1f} s wall{})", who, v("drag_mean"),
+                                v("lift_mean"), v("wall_seconds"), resumed ? ", resumed" : ""));
     return Outcome::Done;
   } catch (const std::exception& e) {
     record_failure(ctx, i, e.what());

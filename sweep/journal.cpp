@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/utsname.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "provenance.hpp"
 #include "text.hpp"
 
 namespace gd::sweep {
@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string host_name() {
-  struct utsname u {};
-  return ::uname(&u) == 0 ? std::string(u.nodename) : std::string("unknown");
-}
-
 double unix_time() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -31,7 +26,7 @@ double unix_time() {
 }  // namespace
 
 Journal::Journal(const fs::path& dir, std::string_view command) {
-  const fs::path file = dir / fmt::format("{}.{}.log", host_name(), ::getpid());
+  const fs::path file = dir / fmt::format("{}.{}.log", io::host_name(), ::getpid());
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "cannot open the journal " + file.string());
   record("start", "-", 0, 0, command);

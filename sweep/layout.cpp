@@ -1,10 +1,10 @@
 #include "layout.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <array>
 #include <string_view>
+
+#include "atomic.hpp"
 
 namespace gd::sweep {
 
@@ -20,22 +20,22 @@ void Layout::create_directories() const {
 }
 
 bool Layout::has_foreign_entries() const {
+  const std::array<fs::path, 4> files{manifest(), base(), table_csv(), table_h5()};
   for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
     const std::string name = e.path().filename().string();
-    const bool ours = name == "manifest.tsv" || name == "base.toml" || name == "results.csv" || name == "results.h5" ||
-                      name.starts_with(".manifest.tsv.tmp.") || name.starts_with(".base.toml.tmp.") ||
-                      name.starts_with(".results.csv.tmp.") || name.starts_with(".results.h5.tmp.") ||
-                      std::find(kSubdirectories.begin(), kSubdirectories.end(), name) != kSubdirectories.end();
+    const bool ours =
+        std::any_of(files.begin(), files.end(),
+                    [&](const fs::path& f) { return name == f.filename() || io::is_temporary_of(f, name); }) ||
+        std::find(kSubdirectories.begin(), kSubdirectories.end(), name) != kSubdirectories.end();
     if (!ours) return true;
   }
   return false;
 }
 
 void remove_stale_temporaries(const fs::path& target) {
-  const std::string prefix = fmt::format(".{}.tmp.", target.filename().string());
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(target.parent_path(), ec))
-    if (e.path().filename().string().starts_with(prefix)) fs::remove(e.path(), ec);
+    if (io::is_temporary_of(target, e.path().filename().string())) fs::remove(e.path(), ec);
 }
 
 }  // namespace gd::sweep
