@@ -1,5 +1,8 @@
 #include "load.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include "error.hpp"
 #include "toml_input.hpp"
 
@@ -51,8 +54,18 @@ Config parse(const Schema& schema, std::string_view toml, std::string_view sourc
   return config;
 }
 
+std::string read_text(const std::filesystem::path& file) {
+  std::error_code ec;
+  std::ifstream in(file, std::ios::binary);
+  // A directory opens as an empty stream, which would read as an empty, valid config.
+  if (!in || !std::filesystem::is_regular_file(file, ec)) throw Error(file.string(), "", "cannot read file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 Config load(const Schema& schema, const std::filesystem::path& file, const std::vector<std::string>& sets) {
-  return parse(schema, detail::read_text(file), file.string(), sets);
+  return parse(schema, read_text(file), file.string(), sets);
 }
 
 }  // namespace gd::cfg

@@ -23,4 +23,7 @@ Config parse(const Schema& schema, std::string_view toml, std::string_view sourc
 
 Config load(const Schema& schema, const std::filesystem::path& file, const std::vector<std::string>& sets = {});
 
+// The whole of a regular file, or an Error naming it "cannot read file" (bad input, like any other).
+std::string read_text(const std::filesystem::path& file);
+
 }  // namespace gd::cfg

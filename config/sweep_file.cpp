@@ -156,7 +156,7 @@ Sweep parse_sweep(const Schema& schema, std::string_view toml, const std::filesy
 }
 
 Sweep load_sweep(const Schema& schema, const std::filesystem::path& file) {
-  return parse_sweep(schema, detail::read_text(file), file);
+  return parse_sweep(schema, read_text(file), file);
 }
 
 }  // namespace gd::cfg

@@ -1,7 +1,6 @@
 #include "toml_input.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -51,16 +50,6 @@ std::string shown(const toml::node& node) {
 }
 
 }  // namespace
-
-std::string read_text(const std::filesystem::path& file) {
-  std::error_code ec;
-  std::ifstream in(file, std::ios::binary);
-  // A directory opens as an empty stream, which would read as an empty, valid config.
-  if (!in || !std::filesystem::is_regular_file(file, ec)) throw Error(file.string(), "", "cannot read file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 toml::table parse_document(std::string_view text, std::string_view name) {
   try {

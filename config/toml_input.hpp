@@ -13,9 +13,6 @@
 
 namespace gd::cfg::detail {
 
-// The whole file, or an Error "cannot read".
-std::string read_text(const std::filesystem::path& file);
-
 // The parsed document, or an Error at "name:line:column" for malformed TOML.
 toml::table parse_document(std::string_view text, std::string_view name);
 

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "atomic.hpp"
+#include "config/load.hpp"
 #include "h5.hpp"
 #include "provenance.hpp"  // project_version
 #include "text.hpp"
@@ -242,7 +243,7 @@ TableReport aggregate(const Layout& layout, const PlanTable& t) {
     h5::File f = h5::File::create(tmp.string());
     const h5::Group root = f.root();
     root.set_attr("graindrag_version", io::project_version());
-    root.write_string("manifest", file_text(layout.manifest()), "");
+    root.write_string("manifest", cfg::read_text(layout.manifest()), "");
     for (std::size_t c = 0; c < rows.size(); ++c)
       aggregate_cell(layout, t, rows[c], root.group(fmt::format("cells/c{:04}", c)), report.builds);
     write_table(root.group("table"), t, rows);

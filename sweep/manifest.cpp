@@ -35,7 +35,7 @@ bool is_source(const std::string& line) { return line.starts_with("source\t"); }
 std::string base_difference(const Layout& layout, const cfg::Config& common) {
   std::error_code ec;
   if (!fs::exists(layout.base(), ec)) return "";
-  const cfg::Config made = cfg::parse(replica_schema(), file_text(layout.base()), layout.base().string());
+  const cfg::Config made = cfg::parse(replica_schema(), cfg::read_text(layout.base()), layout.base().string());
   for (const cfg::KeySpec& k : made.schema().keys())
     if (!(made.value(k.key) == common.value(k.key)))
       return fmt::format("it was made with {} = {}, this sweep has {} = {}", k.key, cfg::to_toml(made.value(k.key)),
@@ -61,7 +61,7 @@ std::string first_difference(const Layout& layout, const Plan& plan, const std::
 }  // namespace
 
 void check_manifest(const Layout& layout, const Plan& plan, const fs::path& source) {
-  const std::string existing = file_text(layout.manifest());
+  const std::string existing = cfg::read_text(layout.manifest());
   std::vector<std::string> a = lines_of(existing), b = lines_of(manifest_text(plan.table, source));
   std::erase_if(a, is_source);
   std::erase_if(b, is_source);
@@ -144,7 +144,7 @@ PlanTable parse_manifest(std::string_view text, const std::string& name) {
 PlanTable read_manifest(const Layout& layout) {
   if (!fs::exists(layout.manifest()))
     throw cfg::Error(layout.dir().string(), "", "not a sweep directory: it has no manifest.tsv");
-  return parse_manifest(file_text(layout.manifest()), layout.manifest().string());
+  return parse_manifest(cfg::read_text(layout.manifest()), layout.manifest().string());
 }
 
 void create_or_check(const Layout& layout, const Plan& plan, const fs::path& source) {
