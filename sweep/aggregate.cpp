@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string_view>
 
 #include "atomic.hpp"
 #include "config/load.hpp"
@@ -37,6 +38,8 @@ constexpr std::array<std::pair<const char*, const char*>, 4> kProfiles{
     {{"phi", "rad"}, {"lift", "N"}, {"drag", "N"}, {"contacts", "1"}}};
 constexpr std::array<std::pair<const char*, const char*>, 3> kFields{
     {{"number_density", "1/m^2"}, {"packing_fraction", "1"}, {"count", "1"}}};
+constexpr std::size_t kCount = 2;  // the grain counts, which weight the velocities
+static_assert(std::string_view(kFields[kCount].first) == "count");
 
 // What the table takes from one result file.
 struct Result {
@@ -96,12 +99,11 @@ std::vector<double> mean_over(const std::vector<Result>& runs, Get get) {
 
 // A velocity field averaged over every grain seen in each cell, whichever run saw it.
 std::vector<double> count_weighted(const std::vector<Result>& runs, std::vector<double> Result::*v) {
-  const std::size_t count = 2;  // in kFields
   std::vector<double> sum((runs.front().*v).size(), 0.0), weight(sum.size(), 0.0);
   for (const Result& r : runs)
     for (std::size_t k = 0; k < sum.size(); ++k) {
-      sum[k] += r.fields[count][k] * (r.*v)[k];
-      weight[k] += r.fields[count][k];
+      sum[k] += r.fields[kCount][k] * (r.*v)[k];
+      weight[k] += r.fields[kCount][k];
     }
   for (std::size_t k = 0; k < sum.size(); ++k) sum[k] = weight[k] > 0 ? sum[k] / weight[k] : 0.0;
   return sum;
