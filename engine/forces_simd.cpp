@@ -84,15 +84,14 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   const std::size_t base = b * LaneList::lanes + part * lanes;
   if (base >= p.size()) return;
   const std::size_t count = std::min(lanes, p.size() - base);
-  // The grains' own records (they are consecutive); in the last, partly filled vector, lanes past the last
-  // grain hold a unit disk at the origin (finite arithmetic, never stored).
-  auto field = [&](const AlignedVector<double>& f, double fill) { return load_first(f.data() + base, count, fill); };
-  HWY_ALIGN std::int32_t own[lanes];
-  for (std::size_t l = 0; l < lanes; ++l) own[l] = static_cast<std::int32_t>(base + l);
-  const Records i = count == lanes ? load_records(a.records, own)
-                                   : Records{field(p.x, 0.0),     field(p.y, 0.0),      field(p.vx, 0.0),
-                                             field(p.vy, 0.0),    field(p.omega, 0.0),  field(p.radius, 1.0),
-                                             field(p.inv_mass, 0.0), field(p.inv_inertia, 0.0)};
+  // The grains' own state, straight from the arrays (they are consecutive and equal to their records); in the
+  // last, partly filled vector, lanes past the last grain hold a unit disk at the origin (finite arithmetic,
+  // never stored).
+  auto field = [&](const AlignedVector<double>& f, double fill) {
+    return count == lanes ? load(f.data() + base) : load_first(f.data() + base, count, fill);
+  };
+  const Records i{field(p.x, 0.0),     field(p.y, 0.0),      field(p.vx, 0.0),       field(p.vy, 0.0),
+                  field(p.omega, 0.0), field(p.radius, 1.0), field(p.inv_mass, 0.0), field(p.inv_inertia, 0.0)};
 
   Sums s{zero(), zero(), zero(), zero()};
   const std::int32_t* slot = a.lanes->row(b) + part * lanes;

@@ -44,6 +44,7 @@ inline V load_first(const double* p, std::size_t count, double fill) {
   for (std::size_t l = 0; l < lanes; ++l) buf[l] = l < count ? p[l] : fill;
   return hn::Load(D(), buf);
 }
+inline V load(const double* p) { return hn::Load(D(), p); }  // aligned
 inline void store(V v, double* p) { hn::Store(v, D(), p); }
 inline void store_first(V v, double* p, std::size_t count) {
   HWY_ALIGN double buf[lanes];
