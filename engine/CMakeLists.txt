@@ -10,6 +10,7 @@ add_library(graindrag_engine STATIC
   neighbour_list.cpp
   particles.cpp
   shape.cpp
+  sleep.cpp
   system.cpp
 )
 target_include_directories(graindrag_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

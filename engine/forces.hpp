@@ -27,6 +27,7 @@ struct ForceResult {
   Vec2 floor, left, right;                // force each wall exerts on the grains
   double worst_overlap = 0.0;             // largest overlap / (sum of the two radii; twice the radius at a surface)
   std::uint32_t worst_slot = 0;           // a grain in that contact
+  double awake_fraction = 1.0;            // of the grains, after the step (engine/sleep.hpp)
 };
 
 // Keeps the first largest overlap, as a kernel walks the contacts in the reference's order.

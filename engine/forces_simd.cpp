@@ -33,6 +33,8 @@ struct KernelArgs {
   WallForces* walls;
   const std::uint8_t* intruder_block;
   const SimdForces::HalfKick* kick;  // nullptr: forces only
+  const double* mobile;              // sleeping grains: 0 keeps a sleeper still at the kick; nullptr: none sleep
+  const std::uint8_t* active;        // sleeping grains: per block, evaluate it; nullptr: every block
 };
 }  // namespace
 }  // namespace gd
@@ -87,11 +89,12 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   // The grains' own state, straight from the arrays (they are consecutive and equal to their records); in the
   // last, partly filled vector, lanes past the last grain hold a unit disk at the origin (finite arithmetic,
   // never stored).
-  auto field = [&](const AlignedVector<double>& f, double fill) {
-    return count == lanes ? load(f.data() + base) : load_first(f.data() + base, count, fill);
+  auto field = [&](const double* f, double fill) {
+    return count == lanes ? load(f + base) : load_first(f + base, count, fill);
   };
-  const Records i{field(p.x, 0.0),     field(p.y, 0.0),      field(p.vx, 0.0),       field(p.vy, 0.0),
-                  field(p.omega, 0.0), field(p.radius, 1.0), field(p.inv_mass, 0.0), field(p.inv_inertia, 0.0)};
+  const Records i{field(p.x.data(), 0.0),      field(p.y.data(), 0.0),        field(p.vx.data(), 0.0),
+                  field(p.vy.data(), 0.0),     field(p.omega.data(), 0.0),    field(p.radius.data(), 1.0),
+                  field(p.inv_mass.data(), 0.0), field(p.inv_inertia.data(), 0.0)};
 
   Sums s{zero(), zero(), zero(), zero()};
   const std::int32_t* slot = a.lanes->row(b) + part * lanes;
@@ -130,9 +133,14 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   // The end of the step, half_kick's operations, unless the intruder's forces are still to come for these
   // grains: the blocks of its candidates are kicked after them (SimdForces::evaluate).
   if (a.kick && !a.intruder_block[b]) {
-    put(i.vx + c.half_dt * (fx * i.inv_mass), p.vx);
-    put(i.vy + c.half_dt * (fy * i.inv_mass - c.g), p.vy);
-    put(i.omega + c.half_dt * (tau * i.inv_inertia), p.omega);
+    V vx = i.vx + c.half_dt * (fx * i.inv_mass);
+    V vy = i.vy + c.half_dt * (fy * i.inv_mass - c.g);
+    V w = i.omega + c.half_dt * (tau * i.inv_inertia);
+    if (a.mobile) {
+      const V m = field(a.mobile, 0.0);
+      vx = m * vx, vy = m * vy, w = m * w;
+    }
+    put(vx, p.vx), put(vy, p.vy), put(w, p.omega);
   }
   HWY_ALIGN double pw[lanes], ww[lanes];
   store(pair_worst, pw);
@@ -153,9 +161,14 @@ void evaluate_blocks(const KernelArgs& a, std::size_t b0, std::size_t b1, TaskWo
                     set(a.kick ? 0.5 * a.kick->dt : 0.0),
                     set(a.kick ? a.kick->g : 0.0)};
   with_friction(s.law.friction, [&](auto fm) {
-    for (std::size_t b = b0; b < b1; ++b)
+    for (std::size_t b = b0; b < b1; ++b) {
+      // A block of sleepers with sleeping neighbours is skipped: its forces, and its walls' share of the loads,
+      // stand as last evaluated (nothing around it has moved).
+      if (a.active && !a.active[b]) continue;
+      std::fill_n(a.walls->touching.begin() + b * walls.size(), walls.size(), 0);
       for (std::size_t part = 0; part < LaneList::lanes / lanes; ++part)
         grains_in_lanes<fm.value>(a, c, b, part, worst);
+    }
   });
 }
 
@@ -203,12 +216,13 @@ void WallForces::add_loads(ForceResult& out) const {
 }
 
 void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
-                          ForceResult& out, Executor& exec, const HalfKick* then_kick) {
+                          ForceResult& out, Executor& exec, const HalfKick* then_kick, const Sleep* sleep) {
   const std::size_t blocks = lanes_.blocks();
-  std::fill(walls_.touching.begin(), walls_.touching.end(), 0);
   const Split split = split_for(blocks, exec, 8);
   std::vector<TaskWorst> worst(split.pieces);
-  const KernelArgs args{&setup, &p, records_.data(), &lanes_, &walls_, intruder_block_.data(), then_kick};
+  const double* mobile = sleep ? sleep->state.mobile.data() : nullptr;
+  const KernelArgs args{&setup,           &p,        records_.data(), &lanes_, &walls_, intruder_block_.data(),
+                        then_kick,        mobile,    sleep ? sleep->active_blocks() : nullptr};
   exec.run(split.pieces, [&](std::size_t t) {
     HWY_DYNAMIC_DISPATCH(evaluate_blocks)(args, split.begin(t), split.end(t), worst[t]);
   });
@@ -224,7 +238,8 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   if (then_kick)
     for (std::size_t b = 0; b < blocks; ++b)
       if (intruder_block_[b])
-        half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes));
+        half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes),
+                  mobile);
 }
 
 std::size_t SimdForces::bytes() const {

@@ -12,6 +12,7 @@
 #include "forces.hpp"
 #include "grain_record.hpp"
 #include "lane_list.hpp"
+#include "sleep.hpp"
 
 namespace gd {
 
@@ -37,12 +38,13 @@ class SimdForces {
 
   // Overwrites p.fx, p.fy, p.torque and out, as forces_reference does, from the records. With then_kick,
   // also applies half_kick(p, then_kick->dt, then_kick->g) (the end of a step) while the forces are in
-  // registers: the same bits as calling half_kick afterwards, one pass over memory fewer.
+  // registers: the same bits as calling half_kick afterwards, one pass over memory fewer. With `sleep`, only its
+  // active blocks are evaluated and the kick keeps sleepers still.
   struct HalfKick {
     double dt, g;
   };
   void evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
-                ForceResult& out, Executor& exec, const HalfKick* then_kick = nullptr);
+                ForceResult& out, Executor& exec, const HalfKick* then_kick = nullptr, const Sleep* sleep = nullptr);
 
   std::size_t bytes() const;
 

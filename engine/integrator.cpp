@@ -2,9 +2,9 @@
 
 namespace gd {
 
-void half_kick(Particles& p, double dt, double g) { half_kick(p, dt, g, 0, p.size()); }
+void half_kick(Particles& p, double dt, double g, const double* mobile) { half_kick(p, dt, g, 0, p.size(), mobile); }
 
-void half_kick(Particles& p, double dt, double g, std::size_t begin, std::size_t end) {
+void half_kick(Particles& p, double dt, double g, std::size_t begin, std::size_t end, const double* mobile) {
   const double h = 0.5 * dt;
   double* __restrict vx = p.vx.data();
   double* __restrict vy = p.vy.data();
@@ -14,6 +14,14 @@ void half_kick(Particles& p, double dt, double g, std::size_t begin, std::size_t
   const double* __restrict tau = p.torque.data();
   const double* __restrict im = p.inv_mass.data();
   const double* __restrict iI = p.inv_inertia.data();
+  if (mobile) {
+    for (std::size_t i = begin; i < end; ++i) {
+      vx[i] = mobile[i] * (vx[i] + h * (fx[i] * im[i]));
+      vy[i] = mobile[i] * (vy[i] + h * (fy[i] * im[i] - g));
+      w[i] = mobile[i] * (w[i] + h * (tau[i] * iI[i]));
+    }
+    return;
+  }
   for (std::size_t i = begin; i < end; ++i) {
     vx[i] += h * (fx[i] * im[i]);
     vy[i] += h * (fy[i] * im[i] - g);

@@ -4,6 +4,7 @@
 #include <hwy/foreach_target.h>  // must precede highway.h
 
 #include "integrator.hpp"
+#include "lane_list.hpp"
 #include "simd-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -13,20 +14,25 @@ namespace {
 
 using namespace simd;
 
-// half_kick then drift of the grains [i, i + lanes of dd), the same operations as integrator.cpp's loops.
+// half_kick then drift of the grains [i, i + lanes of dd), the same operations as integrator.cpp's loops
+// (with sleeping grains, the new velocities times `mobile`: 1 leaves an awake grain's bits as they are).
 template <class V>
 struct Drifted {
   V x, y, vx, vy, omega, d2;  // d2: squared displacement from (x0, y0)
 };
-template <class DD>
+template <bool Sleeping, class DD>
 HWY_INLINE Drifted<hn::Vec<DD>> kick_drift(DD dd, Particles& p, double dt, double g, const double* x0,
-                                           const double* y0, std::size_t i) {
+                                           const double* y0, const double* mobile, std::size_t i) {
   const auto h = hn::Set(dd, 0.5 * dt), step = hn::Set(dd, dt), gravity = hn::Set(dd, g);
   const auto im = hn::LoadU(dd, p.inv_mass.data() + i);
-  const auto vx = hn::LoadU(dd, p.vx.data() + i) + h * (hn::LoadU(dd, p.fx.data() + i) * im);
-  const auto vy = hn::LoadU(dd, p.vy.data() + i) + h * (hn::LoadU(dd, p.fy.data() + i) * im - gravity);
-  const auto w = hn::LoadU(dd, p.omega.data() + i) +
-                 h * (hn::LoadU(dd, p.torque.data() + i) * hn::LoadU(dd, p.inv_inertia.data() + i));
+  auto vx = hn::LoadU(dd, p.vx.data() + i) + h * (hn::LoadU(dd, p.fx.data() + i) * im);
+  auto vy = hn::LoadU(dd, p.vy.data() + i) + h * (hn::LoadU(dd, p.fy.data() + i) * im - gravity);
+  auto w = hn::LoadU(dd, p.omega.data() + i) +
+           h * (hn::LoadU(dd, p.torque.data() + i) * hn::LoadU(dd, p.inv_inertia.data() + i));
+  if constexpr (Sleeping) {
+    const auto m = hn::LoadU(dd, mobile + i);
+    vx = m * vx, vy = m * vy, w = m * w;
+  }
   const auto x = hn::LoadU(dd, p.x.data() + i) + step * vx, y = hn::LoadU(dd, p.y.data() + i) + step * vy;
   hn::StoreU(vx, dd, p.vx.data() + i);
   hn::StoreU(vy, dd, p.vy.data() + i);
@@ -37,13 +43,18 @@ HWY_INLINE Drifted<hn::Vec<DD>> kick_drift(DD dd, Particles& p, double dt, doubl
   return {x, y, vx, vy, w, dx * dx + dy * dy};
 }
 
-Motion kick_drift_pack_range(Particles& p, double dt, double g, const double* x0, const double* y0,
-                             GrainRecord* records, std::size_t begin, std::size_t end) {
+// Blocks of LaneList::lanes grains without an awake grain are skipped (nothing in them moves; their records
+// stand); every vector lies in one block.
+template <bool Sleeping>
+Motion kick_drift_pack_blocks(Particles& p, double dt, double g, const double* x0, const double* y0,
+                              GrainRecord* records, std::size_t begin, std::size_t end, const double* mobile,
+                              const std::uint8_t* awake_blocks) {
   const D d;
   V max_d2 = zero(), sum_d2 = zero();
   std::size_t i = begin;
   for (; i + lanes <= end; i += lanes) {
-    const Drifted<V> m = kick_drift(d, p, dt, g, x0, y0, i);
+    if (Sleeping && !awake_blocks[i / LaneList::lanes]) continue;
+    const Drifted<V> m = kick_drift<Sleeping>(d, p, dt, g, x0, y0, mobile, i);
     max_d2 = hn::Max(max_d2, m.d2);
     sum_d2 = sum_d2 + m.d2;
     store_records({m.x, m.y, m.vx, m.vy, m.omega, hn::LoadU(d, p.radius.data() + i),
@@ -52,12 +63,20 @@ Motion kick_drift_pack_range(Particles& p, double dt, double g, const double* x0
   }
   Motion m{hn::GetLane(hn::MaxOfLanes(d, max_d2)), hn::GetLane(hn::SumOfLanes(d, sum_d2)), 0.0};
   for (const hn::CappedTag<double, 1> one; i < end; ++i) {  // the last few grains, one at a time
-    const double d2 = hn::GetLane(kick_drift(one, p, dt, g, x0, y0, i).d2);
+    if (Sleeping && !awake_blocks[i / LaneList::lanes]) continue;
+    const double d2 = hn::GetLane(kick_drift<Sleeping>(one, p, dt, g, x0, y0, mobile, i).d2);
     m.max_d2 = std::max(m.max_d2, d2);
     m.sum_d2 += d2;
     records[i] = record_of(p, i);
   }
   return m;
+}
+
+Motion kick_drift_pack_range(Particles& p, double dt, double g, const double* x0, const double* y0,
+                             GrainRecord* records, std::size_t begin, std::size_t end, const double* mobile,
+                             const std::uint8_t* awake_blocks) {
+  return mobile ? kick_drift_pack_blocks<true>(p, dt, g, x0, y0, records, begin, end, mobile, awake_blocks)
+                : kick_drift_pack_blocks<false>(p, dt, g, x0, y0, records, begin, end, nullptr, nullptr);
 }
 
 }  // namespace
@@ -71,8 +90,8 @@ namespace gd {
 HWY_EXPORT(kick_drift_pack_range);
 
 Motion kick_drift_pack(Particles& p, double dt, double g, const double* x0, const double* y0, GrainRecord* records,
-                       std::size_t begin, std::size_t end) {
-  return HWY_DYNAMIC_DISPATCH(kick_drift_pack_range)(p, dt, g, x0, y0, records, begin, end);
+                       std::size_t begin, std::size_t end, const double* mobile, const std::uint8_t* awake_blocks) {
+  return HWY_DYNAMIC_DISPATCH(kick_drift_pack_range)(p, dt, g, x0, y0, records, begin, end, mobile, awake_blocks);
 }
 
 }  // namespace gd

@@ -22,6 +22,7 @@ System::System(Particles grains, std::optional<Intruder> intruder, const SystemP
   setup_.law = params.law;
   setup_.dt = params.dt;
   setup_.box = params.box;
+  if (params.sleep.enabled) sleep_.state.wake_all(p_, 0);
   if (start == Start::Evaluate) {
     refresh();
   } else {
@@ -35,6 +36,14 @@ Executor& System::executor() {
   return exec_ ? *exec_ : serial;
 }
 
+void System::restore_sleep(SleepState state) {
+  if (!params_.sleep.enabled) return;
+  if (state.size() != p_.size()) throw std::invalid_argument("the sleep state does not match the grains");
+  sleep_.state = std::move(state);
+  sleep_.mark(nl_);
+  if (params_.kernel == Kernel::Simd) pack_records(p_, simd_.records(), executor());
+}
+
 void System::refresh() {
   build_lists(false);
   evaluate_forces();
@@ -46,21 +55,28 @@ void System::refresh() {
 void System::build_lists(bool sort) {
   Executor& exec = executor();
   nl_.build(p_, intruder(), exec);
-  if (sort && nl_.cells().descents() * 64 > p_.size()) {
+  const bool sorting = sort && nl_.cells().descents() * 64 > p_.size();
+  if (sorting) {
     const std::vector<std::uint32_t> order = nl_.cells().items();
     p_.permute(order, exec);
     nl_.renumber(order);
+    if (params_.sleep.enabled) sleep_.state.permute(order);
   }
   if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec);
+  if (params_.sleep.enabled) {
+    sleep_.mark(nl_);
+    if (sorting) sleep_.activate_all();
+  }
 }
 
 // The forces, and with `kick` the half kick that ends a step: the SIMD kernel kicks while it holds the forces.
 void System::evaluate_forces(const SimdForces::HalfKick* kick) {
+  const double* mobile = params_.sleep.enabled ? sleep_.state.mobile.data() : nullptr;
   if (params_.kernel == Kernel::Reference) {
     forces_reference(setup_, p_, nl_, intruder(), result_);
-    if (kick) half_kick(p_, kick->dt, kick->g);
+    if (kick) half_kick(p_, kick->dt, kick->g, mobile);
   } else {
-    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), kick);
+    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), kick, params_.sleep.enabled ? &sleep_ : nullptr);
   }
 }
 
@@ -79,8 +95,10 @@ void System::check_overlap() const {
 Motion System::kick_and_drift() {
   const double dt = params_.dt;
   const std::size_t n = p_.size();
+  const bool sleeping = params_.sleep.enabled;
+  const double* mobile = sleeping ? sleep_.state.mobile.data() : nullptr;
   if (params_.kernel == Kernel::Reference || nl_.built_x().size() != n) {
-    half_kick(p_, dt, params_.g);
+    half_kick(p_, dt, params_.g, mobile);
     drift(p_, dt);
     return nl_.motion(p_, nullptr);
   }
@@ -89,7 +107,8 @@ Motion System::kick_and_drift() {
   std::vector<Motion> part(split.pieces);
   exec.run(split.pieces, [&](std::size_t t) {
     part[t] = kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), simd_.records().data(),
-                              grain_at(split.begin(t), n), grain_at(split.end(t), n));
+                              grain_at(split.begin(t), n), grain_at(split.end(t), n), mobile,
+                              sleeping ? sleep_.awake_blocks() : nullptr);
   });
   Motion motion;
   for (const Motion& m : part) {
@@ -126,12 +145,17 @@ void System::step() {
   const SimdForces::HalfKick kick{dt, params_.g};
   evaluate_forces(&kick);
   check_overlap();
+  if (params_.sleep.enabled) {
+    sleep_.update(params_.sleep, dt, steps_, p_, nl_, intruder(),
+                  params_.kernel == Kernel::Simd ? &simd_.records() : nullptr);
+    result_.awake_fraction = static_cast<double>(sleep_.awake()) / static_cast<double>(p_.size());
+  }
 }
 
 std::size_t System::buffer_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(nl_.offsets()) + bytes(nl_.neighbours()) + bytes(nl_.intruder_candidates()) + bytes(nl_.built_x()) +
-         bytes(nl_.built_y()) + nl_.cells().bytes() + simd_.bytes() + bytes(result_.contacts);
+         bytes(nl_.built_y()) + nl_.cells().bytes() + simd_.bytes() + bytes(result_.contacts) + sleep_.bytes();
 }
 
 }  // namespace gd

@@ -13,6 +13,7 @@
 #include "intruder.hpp"
 #include "neighbour_list.hpp"
 #include "particles.hpp"
+#include "sleep.hpp"
 
 namespace gd {
 
@@ -33,6 +34,7 @@ struct SystemParams {
   // Reorder the grains by cell of the neighbour grid at every list build during step() (not at construction
   // or refresh()), so that neighbours sit close in memory. Grains keep their Particles::id.
   bool sort_grains = true;
+  SleepParams sleep;  // off: every grain is integrated
 };
 
 // A numerical blow-up: a position that is not finite, or an overlap beyond SystemParams::max_overlap.
@@ -57,6 +59,10 @@ class System {
   void refresh();
   // One time step. Throws BlowUp.
   void step();
+  // Sleeping grains (params().sleep.enabled): their state, for checkpoints, and how many are awake.
+  const SleepState& sleep_state() const { return sleep_.state; }
+  void restore_sleep(SleepState state);
+  std::size_t awake() const { return params_.sleep.enabled ? sleep_.awake() : p_.size(); }
   // The next step rebuilds the lists whatever they are (checkpoints rebuild, so a resumed run matches).
   void request_rebuild() { rebuild_requested_ = true; }
 
@@ -94,6 +100,7 @@ class System {
   ForceSetup setup_;
   NeighbourList nl_;
   SimdForces simd_;
+  Sleep sleep_;
   Executor* exec_ = nullptr;  // nullptr: serial
   ForceResult result_;
   double time_ = 0.0;

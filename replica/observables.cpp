@@ -8,13 +8,13 @@ namespace gd {
 std::string_view TimeSeries::name(int c) {
   static constexpr std::array<std::string_view, kColumns> names = {
       "time", "x", "drag", "lift", "lift_top", "lift_bottom", "lift_flat", "torque",
-      "contacts", "contacts_top", "contacts_bottom", "contacts_flat"};
+      "contacts", "contacts_top", "contacts_bottom", "contacts_flat", "awake_fraction"};
   return names[c];
 }
 
 std::string_view TimeSeries::units(int c) {
   static constexpr std::array<std::string_view, kColumns> units = {"s", "m", "N", "N", "N", "N", "N", "N m",
-                                                                    "1", "1", "1", "1"};
+                                                                    "1", "1", "1", "1", "1"};
   return units[c];
 }
 
@@ -35,6 +35,7 @@ void TimeSeries::add_step(const ForceResult& f) {
   pending[ContactsTop] += n_top;
   pending[ContactsBottom] += n_bottom;
   pending[ContactsFlat] += n_flat;
+  pending[AwakeFraction] += f.awake_fraction;
   ++pending_steps;
 }
 

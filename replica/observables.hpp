@@ -17,7 +17,7 @@ namespace gd {
 struct TimeSeries {
   enum Column {
     Time, X, Drag, Lift, LiftTop, LiftBottom, LiftFlat, Torque, Contacts, ContactsTop, ContactsBottom,
-    ContactsFlat, kColumns
+    ContactsFlat, AwakeFraction, kColumns
   };
   static std::string_view name(int c);
   static std::string_view units(int c);

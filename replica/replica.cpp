@@ -36,13 +36,20 @@ SpeedStats speed_stats(const Particles& p) {
   return {p.kinetic_energy() / static_cast<double>(p.size()), median, max};
 }
 
+// Grains sleep during the drag only (the settling bed is integrated whole).
+SystemParams params_of(const ReplicaSpec& spec, Phase phase) {
+  SystemParams p = spec.system;
+  p.sleep.enabled = p.sleep.enabled && phase == Phase::Drag;
+  return p;
+}
+
 }  // namespace
 
 Replica Replica::fresh(const ReplicaSpec& spec) {
   Replica r(spec);
   const Intruder in = held_intruder(spec);
   Particles gas = generate_bed(spec.bed, spec.seed, Exclusion{in.x, in.y, in.radius});
-  r.sys_.emplace(std::move(gas), in, spec.system);
+  r.sys_.emplace(std::move(gas), in, params_of(spec, Phase::Settle));
   r.phase_ = Phase::Settle;
   return r;
 }
@@ -63,8 +70,9 @@ Replica Replica::resume(const ReplicaSpec& spec, ReplicaState st) {
   r.fields_ = std::move(st.fields);
   r.frames_ = std::move(st.frames);
   r.wall_seconds_ = st.wall_seconds;
-  r.sys_.emplace(std::move(st.grains), st.intruder, spec.system, Start::Restore);
+  r.sys_.emplace(std::move(st.grains), st.intruder, params_of(spec, st.phase), Start::Restore);
   r.sys_->set_clock(st.time, st.steps);
+  if (r.sys_->params().sleep.enabled) r.sys_->restore_sleep(std::move(st.sleep));
   return r;
 }
 
@@ -80,6 +88,7 @@ ReplicaState Replica::state() const {
   st.profiles = profiles_;
   st.fields = fields_;
   st.frames = frames_;
+  if (sys_->params().sleep.enabled) st.sleep = sys_->sleep_state();
   st.wall_seconds = wall_seconds_;
   return st;
 }
@@ -103,7 +112,7 @@ void Replica::start_drag(Bed bed) {
   in.vy = 0.0;
   // The drag starts from the settled state with the intruder already moving: forces are evaluated afresh
   // (the bed's were computed with the intruder at rest), at drag time 0.
-  sys_.emplace(std::move(bed.grains), in, spec_.system, Start::Evaluate);
+  sys_.emplace(std::move(bed.grains), in, params_of(spec_, Phase::Drag), Start::Evaluate);
   sys_->set_executor(exec_);
   phase_ = Phase::Drag;
   series_ = TimeSeries{};

@@ -1,5 +1,6 @@
 #include "schema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -80,6 +81,19 @@ cfg::Schema build() {
   s.real("fields.interval", 2e-3, "s", "time between field samples", Range::above(0));
   s.reals("snapshots.times", {}, "s", "drag times of configuration snapshots (H5MD + XDMF)", Range::at_least(0));
 
+  s.boolean("sleep.enabled", false,
+            "sleeping grains during the drag: grains still for sleep.window stop being integrated (docs/model.md)");
+  s.real("sleep.window", 0.02, "s", "a grain falls asleep after staying this long within sleep.distance of a spot",
+         Range::above(0));
+  s.real("sleep.distance", 2e-6, "m", "how far a grain may move in sleep.window and still fall asleep",
+         Range::above(0));
+  s.real("sleep.wake_acceleration", 20.0, "m/s^2",
+         "a sleeper wakes when its contact force has changed by its mass times this since it fell asleep",
+         Range::above(0));
+  s.real("sleep.intruder_margin", 0.05, "m",
+         "no grain sleeps, and every sleeper wakes, within the intruder's radius plus this of its centre",
+         Range::above(0));
+
   s.real("checkpoint.interval", 0.2, "s",
          "simulated time between checkpoint boundaries (each rebuilds the neighbour lists)", Range::above(0));
   return s;
@@ -104,7 +118,7 @@ const cfg::Schema& replica_schema() {
 }
 
 bool decides_bed(std::string_view key) {
-  for (std::string_view table : {"drag.", "profiles.", "fields.", "snapshots."})
+  for (std::string_view table : {"drag.", "profiles.", "fields.", "snapshots.", "sleep."})
     if (key.starts_with(table)) return false;
   return true;
 }
@@ -148,6 +162,8 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
   p.dt = c.real("time.dt");
   p.skin = c.real("neighbours.skin");
   p.max_overlap = c.real("safety.max_overlap");
+  p.sleep = {c.boolean("sleep.enabled"), c.real("sleep.window"), c.real("sleep.distance"),
+             c.real("sleep.wake_acceleration"), c.real("sleep.intruder_margin")};
 
   const std::string& shape = c.text("intruder.shape");
   s.shape = shape == "half-circle" ? Shape::HalfCircle : shape == "inverted-half-circle" ? Shape::InvertedHalfCircle
@@ -199,6 +215,21 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
     if (value < p.dt)
       inconsistent(source, key,
                    std::string(key) + " = " + num(value) + " is shorter than time.dt = " + num(p.dt) + " s");
+  const double reach = 0.5 * std::max(b.d_small, b.d_large) + p.skin;
+  if (p.sleep.enabled && p.sleep.intruder_margin < reach)
+    inconsistent(source, "sleep.intruder_margin",
+                 "sleep.intruder_margin = " + num(p.sleep.intruder_margin) +
+                     " m must cover the intruder's neighbour search, d_large/2 + neighbours.skin = " + num(reach) + " m");
+  // A grain let go from rest falls g w^2 / 2 in a window w: a still distance above a tenth of that would let a
+  // grain that starts to fall go to sleep in the air (tests/test_sleep.cpp).
+  const double fall = 0.05 * p.g * p.sleep.window * p.sleep.window;
+  if (p.sleep.enabled && p.g > 0 && p.sleep.distance > fall)
+    inconsistent(source, "sleep.distance",
+                 "sleep.distance = " + num(p.sleep.distance) + " m would let a falling grain sleep: with sleep.window = " +
+                     num(p.sleep.window) + " s it must be at most g window^2 / 20 = " + num(fall) + " m");
+  if (p.sleep.enabled && p.sleep.window < p.dt)
+    inconsistent(source, "sleep.window",
+                 "sleep.window = " + num(p.sleep.window) + " is shorter than time.dt = " + num(p.dt) + " s");
   if (s.settle.min_time >= s.settle.max_time)
     inconsistent(source, "settle.max_time",
                  "settle.max_time = " + num(s.settle.max_time) + " must exceed settle.min_time = " +

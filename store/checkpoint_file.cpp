@@ -1,7 +1,9 @@
 #include "checkpoint_file.hpp"
 
+#include <array>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "atomic.hpp"
 #include "h5.hpp"
@@ -62,6 +64,15 @@ std::vector<Frame> read_frames(const h5::Group& g) {
   return frames;
 }
 
+// The sleep state's arrays of doubles, by name, with units.
+template <class State>
+auto sleep_arrays(State& s) {
+  using Entry = std::tuple<const char*, decltype(&s.mobile), const char*>;
+  return std::array<Entry, 5>{Entry{"mobile", &s.mobile, "1"}, Entry{"anchor_x", &s.anchor_x, "m"},
+                              Entry{"anchor_y", &s.anchor_y, "m"}, Entry{"rest_fx", &s.rest_fx, "N"},
+                              Entry{"rest_fy", &s.rest_fy, "N"}};
+}
+
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st, const cfg::Config& config) {
@@ -93,6 +104,12 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
                                      {"vy", &st.fields.vy, "m/s"}, {"area", &st.fields.area, "m^2"}})
       fi.write(name, std::span<const double>(*v), {v->size()}, u);
     write_frames(c.group("frames"), st.frames);
+    if (st.sleep.size()) {
+      const h5::Group s = c.group("sleep");
+      const h5::Dims d{st.sleep.size()};
+      for (const auto& [name, v, u] : sleep_arrays(st.sleep)) s.write(name, std::span<const double>(*v), d, u);
+      s.write("anchor_step", std::span<const std::uint64_t>(st.sleep.anchor_step), d, "1");
+    }
     f.close();
   });
 }
@@ -130,6 +147,17 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     st.fields.vy = fi.read<double>("vy");
     st.fields.area = fi.read<double>("area");
     st.frames = read_frames(c.open_group("frames"));
+    if (c.exists("sleep")) {
+      const h5::Group s = c.open_group("sleep");
+      for (const auto& [name, v, u] : sleep_arrays(st.sleep)) {
+        const std::vector<double> data = s.read<double>(name);
+        v->assign(data.begin(), data.end());
+      }
+      st.sleep.anchor_step = s.read<std::uint64_t>("anchor_step");
+      for (const auto& [name, v, u] : sleep_arrays(st.sleep))
+        if (v->size() != st.grains.size() || st.sleep.anchor_step.size() != st.grains.size())
+          throw h5::Error(s.path() + "/" + name + " does not hold one value per grain");
+    }
     return st;
   });
 }

@@ -152,6 +152,39 @@ TEST(Replica, ResumedFromCheckpointsFinishesBitIdentical) {
   EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "resumed.h5", store::kTimingAttributes, &diff)) << diff;
 }
 
+// The sleep state (who sleeps, their anchors and rest forces) is part of a checkpoint: a drag with sleeping grains
+// resumed at every checkpoint finishes as the one that never stopped.
+TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {
+  const Inline& in = inline_run();
+  const cfg::Config config = small_config({"sleep.enabled=true", "sleep.window=0.01", "sleep.distance=4e-5",
+                                           "sleep.wake_acceleration=20000",
+                                           "sleep.intruder_margin=0.01"});
+  const ReplicaSpec spec = to_spec(config, "small.toml");
+  Replica straight = Replica::from_bed(spec, *in.bed);
+  run_to_end(straight);
+  const auto& awake = straight.series().columns[TimeSeries::AwakeFraction];
+  EXPECT_LT(*std::min_element(awake.begin(), awake.end()), 0.97);  // dozens of grains fall asleep (and wake)
+  store::write_replica(in.dir / "sleep-straight.h5", straight, config);
+
+  const std::filesystem::path ckpt = in.dir / "sleep-ckpt.h5";
+  std::optional<Replica> r(Replica::from_bed(spec, *in.bed));
+  int resumes = 0;
+  for (;;) {
+    const Replica::Stop s = r->advance();
+    if (s == Replica::Stop::Done) break;
+    store::write_checkpoint(ckpt, r->state(), config);
+    r.reset();
+    r.emplace(Replica::resume(spec, store::read_checkpoint(ckpt, config)));
+    ++resumes;
+  }
+  EXPECT_GE(resumes, 2);
+  store::write_replica(in.dir / "sleep-resumed.h5", *r, config);
+  std::string diff;
+  EXPECT_TRUE(io::same_except_provenance(in.dir / "sleep-straight.h5", in.dir / "sleep-resumed.h5",
+                                         store::kTimingAttributes, &diff))
+      << diff;
+}
+
 TEST(Replica, BedOfAnotherRunIsRefusedNamingTheKey) {
   const Inline& in = inline_run();
   const std::filesystem::path bed = in.dir / "bed-refuse.h5";

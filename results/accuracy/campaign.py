@@ -1,0 +1,192 @@
+#!/usr/bin/python3
+"""The accuracy campaign of docs/accuracy.md: every setting of every knob against the paper-fidelity reference,
+paired on the same settled beds, at the six reference points.
+
+    /usr/bin/python3 results/accuracy/campaign.py run --settings reference,sleep --seeds 1-10 --jobs 1
+    /usr/bin/python3 results/accuracy/campaign.py table          # results/accuracy-vs-speed.{csv,png}
+
+`run` is resumable: each finished replica appends one row to results/accuracy/replicas.csv (rewritten
+atomically), and rows already there are skipped. Beds and replica files live in --work (runs/accuracy by
+default, not committed: a bed is regenerated bit for bit from its seed). Commit replicas.csv as it grows.
+"""
+import argparse
+import csv
+import fcntl
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+HERE = os.path.join(ROOT, "results", "accuracy")
+REPLICAS = os.path.join(HERE, "replicas.csv")
+# The presets the points start from (GRAINDRAG_CONFIG: those of the build GRAINDRAG was made from).
+CONFIG = os.environ.get("GRAINDRAG_CONFIG", os.path.join(ROOT, "config"))
+
+# The reference points of issue 9, section 3: (name, base config, shape, depth m, speed m/s).
+POINTS = [
+    ("circle-D7.5-V0.206", "default.toml", "circle", 0.075, 0.206),
+    ("circle-D7.5-V1.03", "default.toml", "circle", 0.075, 1.03),
+    ("circle-D7.5-V3.09", "default.toml", "circle", 0.075, 3.09),
+    ("half-D7.5-V0.618", "default.toml", "half-circle", 0.075, 0.618),
+    ("circle-D30-V0.206", "deep.toml", "circle", 0.30, 0.206),
+    ("circle-D30-V2.47", "deep.toml", "circle", 0.30, 2.47),
+]
+
+# Settings: name -> (knob, value shown in the chart, --set overrides of the drag on top of the point's).
+# The reference is the paper's model at full fidelity: every grain awake.
+SETTINGS = {
+    "reference": ("reference", "fidelity", ["sleep.enabled=false"]),
+}
+# Sleeping grains: window 0.02 s and margin 0.05 m throughout; the still distance and the wake threshold vary.
+for distance, wake in [(1e-5, 200), (1e-5, 100), (1e-5, 500), (3e-5, 200)]:
+    label = f"sleep-d{distance:g}-a{wake:g}"
+    SETTINGS[label] = ("sleep", f"distance {distance:g} m, wake {wake:g} m/s^2",
+                       ["sleep.enabled=true", "sleep.window=0.02", "sleep.intruder_margin=0.05",
+                        f"sleep.distance={distance:g}", f"sleep.wake_acceleration={wake:g}"])
+
+FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
+          "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
+          "settle_wall_seconds", "commit"]
+SUMMARY = ["drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean", "lift_bottom_mean", "contacts_mean",
+           "steps", "grains"]
+
+lock = threading.Lock()
+
+
+def read_rows():
+    if not os.path.exists(REPLICAS):
+        return []
+    with open(REPLICAS, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def append_row(row):
+    with lock:
+        rows = read_rows() + [row]
+        rows.sort(key=lambda r: (r["setting"], r["point"], int(r["seed"])))
+        fd, tmp = tempfile.mkstemp(dir=HERE, prefix=".replicas.", suffix=".tmp")
+        with os.fdopen(fd, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=FIELDS, lineterminator="\n")
+            w.writeheader()
+            w.writerows(rows)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, REPLICAS)
+
+
+def graindrag():
+    return os.environ.get("GRAINDRAG", os.path.join(ROOT, "build", "graindrag"))
+
+
+def point_sets(point, seed):
+    _, base, shape, depth, speed = point
+    return base, [f"seed={seed}", f"intruder.shape={shape}", f"intruder.depth={depth}", f"drag.speed={speed}"]
+
+
+def run_cmd(cmd, log):
+    with open(log, "w") as out:
+        r = subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited {r.returncode}; see {log}")
+
+
+bed_locks = {}
+
+
+def ensure_bed(work, point, seed):
+    base, sets = point_sets(point, seed)
+    key = f"{base[:-5]}-{point[2]}-D{point[3]}-s{seed}"
+    path = os.path.join(work, "beds", key + ".h5")
+    with lock:
+        bl = bed_locks.setdefault(key, threading.Lock())
+    os.makedirs(os.path.join(work, "beds"), exist_ok=True)
+    with bl, open(path + ".lock", "w") as lk:
+        fcntl.flock(lk, fcntl.LOCK_EX)  # one settle per bed, across processes too
+        if not os.path.exists(path):
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            cmd = [graindrag(), "settle", os.path.join(CONFIG, base), "--threads", "1", "--out", path]
+            for s in sets:
+                if not s.startswith("drag."):
+                    cmd += ["--set", s]
+            run_cmd(cmd, path + ".log")
+    return path
+
+
+def summary_of(path):
+    import h5py
+    with h5py.File(path, "r") as f:
+        s = f["summary"].attrs
+        out = {k: float(s[k]) for k in SUMMARY}
+        out["drag_wall_seconds"] = float(s["wall_seconds"])
+        out["settle_wall_seconds"] = float(f["settle"].attrs["wall_seconds"])
+        out["awake_fraction_mean"] = float(s["awake_fraction_mean"]) if "awake_fraction_mean" in s else 1.0
+        out["commit"] = f["provenance"].attrs["commit"]
+        if isinstance(out["commit"], bytes):
+            out["commit"] = out["commit"].decode()
+    return out
+
+
+def one(work, setting, point, seed):
+    bed = ensure_bed(work, point, seed)
+    base, sets = point_sets(point, seed)
+    out = os.path.join(work, "replicas", f"{setting}-{point[0]}-s{seed}.h5")
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    cmd = [graindrag(), "run", os.path.join(CONFIG, base), "--bed", bed, "--threads", "1", "--out", out]
+    for s in sets + SETTINGS[setting][2]:
+        cmd += ["--set", s]
+    t0 = time.time()
+    run_cmd(cmd, out + ".log")
+    row = {"setting": setting, "point": point[0], "seed": seed}
+    row.update(summary_of(out))
+    append_row(row)
+    print(f"{setting} {point[0]} seed {seed}: drag {row['drag_mean']:.4f} lift {row['lift_mean']:.4f} "
+          f"({time.time() - t0:.0f} s)", flush=True)
+    os.remove(out)  # the row holds what the tables need
+
+
+def seeds_of(text):
+    out = []
+    for part in text.split(","):
+        a, _, b = part.partition("-")
+        out += list(range(int(a), int(b or a) + 1))
+    return out
+
+
+def cmd_run(args):
+    done = {(r["setting"], r["point"], int(r["seed"])) for r in read_rows()}
+    points = [p for p in POINTS if not args.points or p[0] in args.points.split(",")]
+    todo = [(s, p, seed) for seed in seeds_of(args.seeds) for p in points for s in args.settings.split(",")
+            if (s, p[0], seed) not in done]
+    for s in args.settings.split(","):
+        if s not in SETTINGS:
+            sys.exit(f"campaign: unknown setting {s!r}; known: {', '.join(SETTINGS)}")
+    print(f"campaign: {len(todo)} replicas to run", flush=True)
+    with ThreadPoolExecutor(args.jobs) as pool:
+        for f in [pool.submit(one, args.work, *t) for t in todo]:
+            f.result()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--settings", default="reference")
+    r.add_argument("--seeds", default="1-10")
+    r.add_argument("--points", default="")
+    r.add_argument("--jobs", type=int, default=1)
+    r.add_argument("--work", default=os.path.join(ROOT, "runs", "accuracy"))
+    sub.add_parser("table")
+    args = ap.parse_args()
+    if args.cmd == "run":
+        cmd_run(args)
+    else:
+        import tables
+        tables.main()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""results/accuracy-vs-speed.{csv,png} from results/accuracy/replicas.csv (docs/accuracy.md).
+
+Each setting is compared with the reference seed by seed (the same settled bed): its bias at a point is the mean
+over the paired seeds of (setting - reference), with the standard error of that mean; the noise at a point is the
+5-seed standard error of the reference (its seed-to-seed standard deviation / sqrt(5)), which is what the paper's
+numbers carry. Pooled rows put each point's bias in units of its own noise and average over the points.
+
+    /usr/bin/python3 results/accuracy/tables.py
+"""
+import csv
+import math
+import os
+import statistics
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import campaign  # noqa: E402
+
+OUT_CSV = os.path.join(campaign.ROOT, "results", "accuracy-vs-speed.csv")
+OUT_PNG = os.path.join(campaign.ROOT, "results", "accuracy-vs-speed.png")
+COLUMNS = ["knob", "setting", "point", "seeds", "speedup", "speedup_end_to_end", "awake_fraction", "drag_error",
+           "drag_error_se", "lift_error", "lift_error_se", "lift_top_error", "lift_bottom_error", "drag_noise",
+           "lift_noise", "accepted"]
+
+
+def mean_se(values):
+    if len(values) < 2:
+        return (values[0] if values else math.nan), math.nan
+    return statistics.fmean(values), statistics.stdev(values) / math.sqrt(len(values))
+
+
+def rows_by(rows):
+    out = {}
+    for r in rows:
+        out.setdefault((r["setting"], r["point"]), {})[int(r["seed"])] = {k: (float(v) if k not in (
+            "setting", "point", "commit") else v) for k, v in r.items()}
+    return out
+
+
+def compare(by, setting, point):
+    ref = by.get(("reference", point), {})
+    mine = by.get((setting, point), {})
+    seeds = sorted(set(ref) & set(mine))
+    if len(seeds) < 2 or len(ref) < 2:
+        return None
+    noise = {q: statistics.stdev([ref[s][q] for s in ref]) / math.sqrt(5) for q in ("drag_mean", "lift_mean")}
+    diff = {q: [mine[s][q] - ref[s][q] for s in seeds]
+            for q in ("drag_mean", "lift_mean", "lift_top_mean", "lift_bottom_mean")}
+    ref_wall = sum(ref[s]["drag_wall_seconds"] for s in seeds)
+    my_wall = sum(mine[s]["drag_wall_seconds"] for s in seeds)
+    settle = sum(ref[s]["settle_wall_seconds"] for s in seeds)
+    d, dse = mean_se(diff["drag_mean"])
+    l, lse = mean_se(diff["lift_mean"])
+    return {
+        "knob": campaign.SETTINGS[setting][0], "setting": setting, "point": point, "seeds": len(seeds),
+        "speedup": ref_wall / my_wall, "speedup_end_to_end": (settle + ref_wall) / (settle + my_wall),
+        "awake_fraction": statistics.fmean(mine[s]["awake_fraction_mean"] for s in seeds),
+        "drag_error": d, "drag_error_se": dse, "lift_error": l, "lift_error_se": lse,
+        "lift_top_error": mean_se(diff["lift_top_mean"])[0], "lift_bottom_error": mean_se(diff["lift_bottom_mean"])[0],
+        "drag_noise": noise["drag_mean"], "lift_noise": noise["lift_mean"],
+        # (a) of docs/accuracy.md: the bias within 3 of its own standard errors of zero, drag and lift
+        "accepted": int(abs(d) <= 3 * dse and abs(l) <= 3 * lse),
+    }
+
+
+def pooled(rows, setting):
+    """Each point's bias in units of its noise, averaged over the points; (b): |bias| + 2 SE < 1."""
+    mine = [r for r in rows if r["setting"] == setting]
+    if not mine:
+        return None
+    k = len(mine)
+    out = {"knob": mine[0]["knob"], "setting": setting, "point": "pooled", "seeds": sum(r["seeds"] for r in mine),
+           "speedup": math.exp(statistics.fmean(math.log(r["speedup"]) for r in mine)),
+           "speedup_end_to_end": math.exp(statistics.fmean(math.log(r["speedup_end_to_end"]) for r in mine)),
+           "awake_fraction": statistics.fmean(r["awake_fraction"] for r in mine), "drag_noise": 1.0, "lift_noise": 1.0}
+    ok = all(r["accepted"] for r in mine)
+    for q in ("drag", "lift"):
+        z = [r[f"{q}_error"] / r[f"{q}_noise"] for r in mine]
+        zse = [r[f"{q}_error_se"] / r[f"{q}_noise"] for r in mine]
+        out[f"{q}_error"] = statistics.fmean(z)
+        out[f"{q}_error_se"] = math.sqrt(sum(s * s for s in zse)) / k
+        ok = ok and abs(out[f"{q}_error"]) + 2 * out[f"{q}_error_se"] < 1.0
+    for q in ("lift_top", "lift_bottom"):
+        out[f"{q}_error"] = statistics.fmean(r[f"{q}_error"] / r["lift_noise"] for r in mine)
+    out["accepted"] = int(ok and k == len(campaign.POINTS))
+    return out
+
+
+def main():
+    by = rows_by(campaign.read_rows())
+    rows = []
+    for setting in campaign.SETTINGS:
+        if setting == "reference":
+            continue
+        for point in campaign.POINTS:
+            r = compare(by, setting, point[0])
+            if r:
+                rows.append(r)
+    rows += [p for p in (pooled(rows, s) for s in campaign.SETTINGS if s != "reference") if p]
+    tmp = OUT_CSV + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    os.replace(tmp, OUT_CSV)
+    plot(rows)
+    print(f"wrote {OUT_CSV} ({len(rows)} rows) and {OUT_PNG}")
+
+
+def plot(rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    settings = sorted({r["setting"] for r in rows})
+    markers = "osD^vP*X"
+    for ax, q in zip(axes, ("drag", "lift")):
+        for si, s in enumerate(settings):
+            for r in (r for r in rows if r["setting"] == s):
+                pooled_row = r["point"] == "pooled"
+                z = abs(r[f"{q}_error"]) / (1.0 if pooled_row else r[f"{q}_noise"])
+                zse = r[f"{q}_error_se"] / (1.0 if pooled_row else r[f"{q}_noise"])
+                ax.errorbar(r["speedup"], max(z, 1e-3), yerr=zse, fmt=markers[si % len(markers)],
+                            color=f"C{si}", ms=9 if pooled_row else 4, alpha=1.0 if pooled_row else 0.5,
+                            mfc="none" if not pooled_row else f"C{si}", capsize=2,
+                            label=s if pooled_row else None)
+        ax.axhline(1.0, color="k", ls="--", lw=1)
+        ax.text(1.02, 1.08, "noise floor: the paper's 5-seed error bar", fontsize=8)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("speed-up of the drag phase (reference wall time / setting's), one core")
+        ax.set_title(f"{q}: |bias| in units of the reference's 5-seed standard error")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("|bias| / 5-seed SE (large: pooled over the points; small: one point)")
+    axes[1].legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(OUT_PNG + ".tmp.png", dpi=120)
+    os.replace(OUT_PNG + ".tmp.png", OUT_PNG)
+
+
+if __name__ == "__main__":
+    main()
