@@ -220,6 +220,20 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
     inconsistent(source, "sleep.intruder_margin",
                  "sleep.intruder_margin = " + num(p.sleep.intruder_margin) +
                      " m must cover the intruder's neighbour search, d_large/2 + neighbours.skin = " + num(reach) + " m");
+  // Leapfrog with these Hertz contacts blows up below ~2.3 steps per contact (results/stability.csv, .png):
+  // refuse fewer than 3 at the fastest impact, the lightest pair (reduced mass m/2) at twice the drag speed (a
+  // grain thrown off the intruder) or at the speed of a grain falling the height of the initial gas.
+  {
+    const double m = 0.5 * std::min(b.m_small, b.m_large);
+    const double gas = expected_surface_height(b) * b.packing_fraction / b.generation_fraction;
+    const double v = std::max(2.0 * s.drag.speed, std::sqrt(2.0 * p.g * gas));
+    const double contact = 2.943 * std::pow(1.25 * m * v * v / p.law.kappa, 0.4) / v;
+    if (contact < 3.0 * p.dt)
+      inconsistent(source, "time.dt",
+                   "time.dt = " + num(p.dt) + " s is beyond the stable limit " + num(contact / 3.0) +
+                       " s: a contact at the fastest impact (" + num(v) + " m/s) lasts " + num(contact) +
+                       " s, and leapfrog needs at least 3 steps per contact (docs/model.md, \"Time integration\")");
+  }
   // A grain let go from rest falls g w^2 / 2 in a window w: a still distance above a tenth of that would let a
   // grain that starts to fall go to sleep in the air (tests/test_sleep.cpp).
   const double fall = 0.05 * p.g * p.sleep.window * p.sleep.window;

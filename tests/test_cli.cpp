@@ -53,6 +53,13 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"zero_grains", "run " + small + " --set bed.grains=0", "bed.grains"},
                       Bad{"negative_dt", "run " + small + " --set time.dt=-1e-5", "time.dt"},
                       Bad{"speed_out_of_range", "run " + small + " --set drag.speed=0", "drag.speed"},
+                      Bad{"dt_beyond_the_stable_limit", "run " + small + " --set time.dt=2e-4 --set drag.speed=3.09",
+                          "time.dt = 0.0002 s is beyond the stable limit"},
+                      Bad{"sleep_distance_a_falling_grain_would_sleep_at",
+                          "run " + small + " --set sleep.enabled=true --set sleep.distance=1e-3", "sleep.distance"},
+                      Bad{"sleep_margin_inside_the_intruder_search",
+                          "run " + small + " --set sleep.enabled=true --set sleep.intruder_margin=1e-3",
+                          "sleep.intruder_margin"},
                       Bad{"unknown_shape", "run " + small + " --set intruder.shape=square", "inverted-half-circle"},
                       Bad{"into_the_floor", "run " + small + " --set intruder.depth=0.2", "into the floor"},
                       Bad{"through_the_surface", "run " + small + " --set intruder.depth=0.005", "through the surface"},
@@ -106,7 +113,10 @@ TEST(Cli, ForeignBedsAndCheckpointsAreRefused) {
 
 TEST(Cli, BlowUpStopsWithStatus3NamingStepAndRemedy) {
   const auto dir = scratch("cli-blowup");
-  const Outcome o = graindrag("run " + small + " --set time.dt=4e-4 --out " + (dir / "o.h5").string());
+  // A dt inside the stable limit (validation refuses beyond it) whose impacts overlap more than a strict
+  // safety.max_overlap allows.
+  const Outcome o = graindrag("run " + small + " --set time.dt=1.1e-4 --set safety.max_overlap=0.1 --out " +
+                              (dir / "o.h5").string());
   EXPECT_EQ(o.status, 3) << o.err;
   EXPECT_NE(o.err.find("step"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("smaller time.dt"), std::string::npos) << o.err;
