@@ -4,6 +4,7 @@
 
 #include "config/schema_doc.hpp"
 #include "exit_codes.hpp"
+#include "plot_command.hpp"
 #include "replica_commands.hpp"
 #include "schema.hpp"
 #include "sweep_commands.hpp"
@@ -38,6 +39,14 @@ int main(int argc, char** argv) {
 
   const gd::sweep::Commands sweeps(app);  // sweep, status, aggregate
 
+  PlotArgs pa;
+  CLI::App* plot = app.add_subcommand("plot", "pictures of a replica result or of a sweep's results table (PNG, SVG, PDF)");
+  plot->add_option("path", pa.path, "a result file (graindrag run --out) or a sweep directory")->required()
+      ->check(CLI::ExistingPath);
+  plot->add_option("--out", pa.out, "directory for the pictures")->required();
+  plot->add_option("--format", pa.format, "png, svg or pdf")->check(CLI::IsMember({"png", "svg", "pdf"}));
+  plot->add_option("--color-by", pa.color_by, "snapshots: species or speed")->check(CLI::IsMember({"species", "speed"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -53,6 +62,7 @@ int main(int argc, char** argv) {
   if (run->parsed()) return run_command(ra);
   if (show->parsed()) return print_config_command(ra);
   if (const auto status = sweeps.run()) return *status;
+  if (plot->parsed()) return plot_command(pa);
   if (keys->parsed()) {
     std::fputs(gd::cfg::schema_markdown(gd::replica_schema()).c_str(), stdout);
     return kOk;

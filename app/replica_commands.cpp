@@ -113,6 +113,7 @@ int run_command(const ReplicaArgs& a) {
     if (a.checkpoint) std::filesystem::remove(*a.checkpoint);
     print_summary(*r);
     std::printf("result written to %s\n", a.out.string().c_str());
+    std::printf("pictures: graindrag plot %s --out DIR\n", a.out.string().c_str());
     return kOk;
   });
 }

@@ -109,6 +109,7 @@ std::string census_text(const Census& c) {
 void print_table(const Layout& layout, const TableReport& r) {
   std::printf("results table: %s and %s (%zu rows, %zu complete, from %zu results)\n",
               layout.table_csv().string().c_str(), layout.table_h5().string().c_str(), r.rows, r.complete, r.results);
+  std::printf("pictures: graindrag plot %s --out DIR\n", layout.table_csv().parent_path().string().c_str());
   if (r.builds.size() < 2) return;
   std::string builds;
   for (const auto& [build, results] : r.builds)
@@ -188,7 +189,10 @@ int sweep_command(const Commands::SweepArgs& a) {
 
 int status_command(const fs::path& dir) {
   return guarded([&] {
-    std::fputs(status_report(Layout(dir)).c_str(), stdout);
+    const Layout layout(dir);
+    std::fputs(status_report(layout).c_str(), stdout);
+    if (fs::exists(layout.table_csv()))
+      std::printf("pictures of the table so far: graindrag plot %s --out DIR\n", dir.string().c_str());
     return kOk;
   });
 }

@@ -19,5 +19,9 @@ if [ -n "$missing" ]; then
   # shellcheck disable=SC2086
   apt-get install -y -qq --no-install-recommends $missing >/dev/null
 fi
+# `import graindrag` (python/graindrag) for Debian's python3.
+site=$(/usr/bin/python3 -c 'import sysconfig; print(sysconfig.get_path("purelib", "posix_local"))' 2>/dev/null ||
+       echo /usr/local/lib/python3/dist-packages)
+mkdir -p "$site" && echo "$(pwd)/python" > "$site/graindrag.pth"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"

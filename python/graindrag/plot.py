@@ -1,0 +1,221 @@
+"""Pictures of a replica result or a sweep directory (graindrag plot FILE-OR-DIR --out DIR).
+
+    /usr/bin/python3 -m graindrag.plot r.h5 --out pictures            # a replica
+    /usr/bin/python3 -m graindrag.plot runs/demo --out pictures       # a sweep: its results table
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+from .files import load_replica, load_results
+
+SHAPE_LABEL = {"circle": "circle", "half-circle": "half-circle", "inverted-half-circle": "inverted half-circle"}
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def intruder_outline(shape, radius, x=0.0, y=0.0, n=181):
+    """The intruder's true outline as a closed polygon (m): the arc and, for the half-circles, the flat side."""
+    if shape == "circle":
+        t = np.linspace(-np.pi, np.pi, 2 * n)
+    elif shape == "half-circle":  # arc up, flat side down
+        t = np.linspace(0.0, np.pi, n)
+    else:  # inverted: arc down, flat side up
+        t = np.linspace(np.pi, 2 * np.pi, n)
+    px, py = x + radius * np.cos(t), y + radius * np.sin(t)
+    return np.append(px, px[0]), np.append(py, py[0])
+
+
+def _save(fig, out, name, fmt):
+    path = os.path.join(out, f"{name}.{fmt}")
+    tmp = path + ".tmp." + fmt
+    fig.savefig(tmp, dpi=130, bbox_inches="tight")
+    os.replace(tmp, path)
+    _plt().close(fig)
+    return path
+
+
+def plot_timeseries(rep, out, fmt):
+    plt = _plt()
+    ts = rep.timeseries
+    disp = (ts["x"] - rep.config.get("intruder.start_x", 0.0381)) * 100
+    awake = "awake_fraction" in ts and np.any(ts["awake_fraction"] < 1.0)
+    fig, axes = plt.subplots(3 if awake else 2, 1, figsize=(8, 7 if awake else 5.5), sharex=True)
+    w0, w1 = (v * 100 for v in rep.window())
+    for ax, key, label in ((axes[0], "drag", "drag R (N)"), (axes[1], "lift", "lift L (N)")):
+        ax.plot(disp, ts[key], lw=0.6, color="C0" if key == "drag" else "C3")
+        mean, sem = rep.summary[f"{key}_mean"], rep.summary[f"{key}_sem"]
+        ax.axvspan(w0, w1, color="0.9", zorder=0, label="averaging window")
+        ax.axhline(mean, color="k", lw=1, label=f"mean {mean:.4f} ± {sem:.4f} N")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8, loc="upper right")
+        ax.grid(alpha=0.3)
+    if awake:
+        axes[2].plot(disp, ts["awake_fraction"], color="C2")
+        axes[2].set_ylabel("grains awake")
+        axes[2].set_ylim(0, 1.05)
+        axes[2].grid(alpha=0.3)
+    axes[-1].set_xlabel("intruder displacement (cm)")
+    s = rep.summary
+    fig.suptitle(f"{SHAPE_LABEL.get(rep.shape, rep.shape)}, V = {s['speed'] * 100:.1f} cm/s, "
+                 f"D = {s['depth'] * 100:.2f} cm (seed {s.get('seed', '?')}): 1 ms means", fontsize=10)
+    return _save(fig, out, "timeseries", fmt)
+
+
+def plot_profiles(rep, out, fmt):
+    plt = _plt()
+    p = rep.profiles
+    phi = p["phi"]
+    fig, axes = plt.subplots(3, 1, figsize=(7, 7.5), sharex=True)
+    for ax, key, label in ((axes[0], "lift", "L(φ) (N per bin)"), (axes[1], "drag", "R(φ) (N per bin)"),
+                           (axes[2], "contacts", "C(φ) (contacts per bin)")):
+        ax.step(phi, p[key], where="mid")
+        ax.axhline(0, color="k", lw=0.5)
+        for edge in (-np.pi / 2, np.pi / 2):
+            ax.axvline(edge, color="0.6", ls=":", lw=0.8)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("φ (rad): 0 at the leading point, π/2 on top")
+    axes[-1].set_xticks([-np.pi, -np.pi / 2, 0, np.pi / 2, np.pi], ["-π", "-π/2", "0", "π/2", "π"])
+    axes[0].set_title("profiles along the outline, means per step over the averaging window", fontsize=10)
+    return _save(fig, out, "profiles", fmt)
+
+
+def plot_fields(rep, out, fmt):
+    plt = _plt()
+    f = rep.fields
+    x, y = f["x"] * 100, f["y"] * 100
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+    im = axes[0].pcolormesh(x, y, f["packing_fraction"], shading="nearest", cmap="viridis", vmin=0, vmax=0.9)
+    fig.colorbar(im, ax=axes[0], label="packing fraction")
+    seen = f["count"] > 0
+    speed = np.where(seen, np.hypot(f["vx"], f["vy"]), np.nan)
+    im2 = axes[1].pcolormesh(x, y, speed, shading="nearest", cmap="magma")
+    fig.colorbar(im2, ax=axes[1], label="|v - V| (m/s), intruder's frame")
+    X, Y = np.meshgrid(x, y)
+    axes[1].quiver(X[seen], Y[seen], f["vx"][seen], f["vy"][seen], color="w", scale_units="xy", angles="xy",
+                   width=0.002)
+    ox, oy = intruder_outline(rep.shape, rep.intruder_radius)
+    for ax, title in zip(axes, ("packing fraction", "velocity field")):
+        ax.fill(ox * 100, oy * 100, color="0.5", zorder=3)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x - x_I (cm)")
+        ax.set_ylabel("y - y_I (cm)")
+        ax.set_title(f"{title} around the intruder ({f['frames']} frames)", fontsize=10)
+    return _save(fig, out, "fields", fmt)
+
+
+def draw_grains(ax, x, y, radius, colors):
+    from matplotlib.collections import EllipseCollection
+    ax.add_collection(EllipseCollection(2 * radius, 2 * radius, np.zeros_like(radius), units="xy",
+                                        offsets=np.column_stack([x, y]), offset_transform=ax.transData,
+                                        facecolors=colors, edgecolors="none"))
+
+
+def plot_snapshots(rep, out, fmt, color_by="species", window=None):
+    plt = _plt()
+    paths = []
+    for k, s in enumerate(rep.snapshots):
+        ix, iy = rep.intruder_at(s.time)
+        fig, ax = plt.subplots(figsize=(12, 4.5) if window is None else (7, 7))
+        if color_by == "speed":
+            speed = np.hypot(s.vx, s.vy)
+            from matplotlib import cm, colors
+            norm = colors.LogNorm(vmin=1e-4, vmax=max(rep.summary["speed"] * 2, 1e-3))
+            cols = cm.viridis(norm(np.clip(speed, 1e-4, None)))
+            draw_grains(ax, s.x, s.y, s.radius, cols)
+            fig.colorbar(cm.ScalarMappable(norm=norm, cmap="viridis"), ax=ax, label="grain speed (m/s)")
+        else:
+            large = s.radius > s.radius.mean()
+            draw_grains(ax, s.x, s.y, s.radius, np.where(large[:, None], [[0.80, 0.45, 0.20, 1]],
+                                                         [[0.25, 0.45, 0.75, 1]]))
+        ox, oy = intruder_outline(rep.shape, rep.intruder_radius, ix, iy)
+        ax.fill(ox, oy, color="k", zorder=3)
+        if window:
+            ax.set_xlim(ix - window / 2, ix + window / 2)
+            ax.set_ylim(iy - window / 2, iy + window / 2)
+        else:
+            ax.set_xlim(0, rep.config.get("bed.width", 1.0))
+            ax.set_ylim(0, max(s.y.max() + s.radius.max(), iy + rep.intruder_radius) * 1.02)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title(f"t = {s.time:.3f} s into the drag (step {s.step}); grains by "
+                     f"{'speed' if color_by == 'speed' else 'species (small blue, large orange)'}", fontsize=10)
+        paths.append(_save(fig, out, f"snapshot-{k}", fmt))
+    return paths
+
+
+def plot_replica(path, out, fmt="png", color_by="species"):
+    rep = load_replica(path)
+    os.makedirs(out, exist_ok=True)
+    made = [plot_timeseries(rep, out, fmt)]
+    if rep.profiles:
+        made.append(plot_profiles(rep, out, fmt))
+    if rep.fields:
+        made.append(plot_fields(rep, out, fmt))
+    made += plot_snapshots(rep, out, fmt, color_by)
+    return made
+
+
+def plot_sweep(directory, out, fmt="png"):
+    """Drag and lift against V (one series per depth) and against D (one per speed), one panel per shape."""
+    plt = _plt()
+    res = load_results(directory)
+    c = res.columns
+    os.makedirs(out, exist_ok=True)
+    made = []
+    shapes = [s for s in SHAPE_LABEL if s in set(c["shape"])]
+    for against, series, unit_x, unit_s in (("speed", "depth", "V (cm/s)", "D = {:.2f} cm"),
+                                            ("depth", "speed", "D (cm)", "V = {:.1f} cm/s")):
+        for q in ("drag", "lift"):
+            fig, axes = plt.subplots(1, len(shapes), figsize=(5 * len(shapes), 4), squeeze=False)
+            for ax, shape in zip(axes[0], shapes):
+                rows = res.rows(shape=shape)
+                for i, v in enumerate(sorted(set(c[series][rows]))):
+                    r = rows[np.isclose(c[series][rows], v)]
+                    if len(r) < 2:
+                        continue
+                    r = r[np.argsort(c[against][r])]
+                    ax.errorbar(c[against][r] * 100, c[f"{q}_mean"][r], yerr=c[f"{q}_sem"][r], marker="os^vD<>"[i % 7],
+                                ms=4, capsize=2, label=unit_s.format(v * 100))
+                ax.axhline(0, color="k", lw=0.5)
+                ax.set_title(SHAPE_LABEL[shape])
+                ax.set_xlabel(unit_x)
+                ax.set_ylabel(f"{'drag <R>' if q == 'drag' else 'lift <L>'} (N)")
+                ax.grid(alpha=0.3)
+                if ax.get_legend_handles_labels()[0]:
+                    ax.legend(fontsize=7)
+            made.append(_save(fig, out, f"{q}_vs_{against}", fmt))
+    return made
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="graindrag plot", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("path", help="a replica result (.h5) or a sweep directory")
+    ap.add_argument("--out", required=True, help="directory for the pictures")
+    ap.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
+    ap.add_argument("--color-by", default="species", choices=["species", "speed"], help="snapshots' colours")
+    a = ap.parse_args(argv)
+    if os.path.isdir(a.path):
+        made = plot_sweep(a.path, a.out, a.format)
+    elif os.path.isfile(a.path):
+        made = plot_replica(a.path, a.out, a.format, a.color_by)
+    else:
+        print(f"graindrag plot: {a.path}: no such file or directory", file=sys.stderr)
+        return 2
+    for m in made:
+        print(m)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
