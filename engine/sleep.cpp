@@ -36,6 +36,8 @@ void SleepState::wake_all(const Particles& p, std::uint64_t step) {
   anchor_x.assign(p.x.begin(), p.x.end());
   anchor_y.assign(p.y.begin(), p.y.end());
   anchor_step.assign(n, step);
+  mean_fx.assign(p.fx.begin(), p.fx.end());
+  mean_fy.assign(p.fy.begin(), p.fy.end());
   rest_fx.assign(n, 0.0);
   rest_fy.assign(n, 0.0);
 }
@@ -45,6 +47,8 @@ void SleepState::permute(const std::vector<std::uint32_t>& order) {
   gather(anchor_x, order);
   gather(anchor_y, order);
   gather(anchor_step, order);
+  gather(mean_fx, order);
+  gather(mean_fy, order);
   gather(rest_fx, order);
   gather(rest_fy, order);
 }
@@ -103,8 +107,18 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
     woken.push_back(i);
   };
 
-  // Waking: a sleeper with an awake neighbour whose contact force has changed by more than m a_wake (its force
-  // is fresh: its block was evaluated), or that the intruder has come near.
+  // The mean contact forces of every grain whose force was evaluated afresh (the awake ones and the sleepers
+  // next to them; a sleeper among sleepers feels a constant force).
+  const double alpha = dt / sp.force_time;
+  auto follow = [&](std::uint32_t i) {
+    s.mean_fx[i] += alpha * (p.fx[i] - s.mean_fx[i]);
+    s.mean_fy[i] += alpha * (p.fy[i] - s.mean_fy[i]);
+  };
+  for (const std::uint32_t i : awake_list_) follow(i);
+  for (const std::uint32_t i : exposed_list_) follow(i);
+
+  // Waking: a sleeper with an awake neighbour whose mean contact force has changed by more than m a_wake, or
+  // that the intruder has come near.
   const double a2 = sp.wake_acceleration * sp.wake_acceleration;
   std::size_t kept = 0;
   for (const std::uint32_t i : exposed_list_) {
@@ -112,7 +126,7 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
       exposed_[i] = 0;
       continue;
     }
-    const double dfx = p.fx[i] - s.rest_fx[i], dfy = p.fy[i] - s.rest_fy[i];
+    const double dfx = s.mean_fx[i] - s.rest_fx[i], dfy = s.mean_fy[i] - s.rest_fy[i];
     const double im = p.inv_mass[i];
     if ((dfx * dfx + dfy * dfy) * (im * im) > a2) {
       exposed_[i] = 0;
@@ -145,8 +159,8 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
     } else if (step - s.anchor_step[i] >= window) {
       s.mobile[i] = 0.0;
       p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
-      s.rest_fx[i] = p.fx[i];
-      s.rest_fy[i] = p.fy[i];
+      s.rest_fx[i] = s.mean_fx[i];
+      s.rest_fy[i] = s.mean_fy[i];
       if (records) (*records)[i] = record_of(p, i);
       continue;
     }
@@ -164,6 +178,7 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
 std::size_t Sleep::bytes() const {
   const SleepState& s = state;
   return (s.mobile.capacity() + s.anchor_x.capacity() + s.anchor_y.capacity() + s.rest_fx.capacity() +
+          s.mean_fx.capacity() + s.mean_fy.capacity() +
           s.rest_fy.capacity() + s.anchor_step.capacity()) * 8 +
          awake_block_.capacity() + active_block_.capacity() + exposed_.capacity() +
          (awake_list_.capacity() + exposed_list_.capacity()) * 4;

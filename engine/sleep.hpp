@@ -2,8 +2,9 @@
 // Sleeping grains (docs/model.md, "Sleeping grains"). A grain that has stayed within `distance` of one spot
 // for `window` of simulated time, away from the intruder, falls asleep: its velocity and spin are zero, it is
 // neither kicked nor drifted, and it acts on its neighbours as a fixed body through the same contact law. It
-// wakes when the contact force on it has changed by more than m * wake_acceleration since it fell asleep
-// (tested while it has an awake neighbour: otherwise nothing around it moves), or when the intruder comes
+// wakes when its mean contact force (an exponential mean over force_time, which the bed's ~1 kHz ringing does not
+// move) has changed by more than m * wake_acceleration since it fell asleep (tested while it has an awake
+// neighbour: otherwise nothing around it moves), or when the intruder comes
 // within `intruder_margin` of it. Blocks of grains that are asleep with every neighbour asleep are skipped by
 // every per-step pass. Each decision is a grain's own, from its own state: the same bits on every thread count
 // and SIMD target.
@@ -23,7 +24,8 @@ struct SleepParams {
   bool enabled = false;
   double window = 0.02;           // s a grain must stay within `distance` of its anchor to fall asleep
   double distance = 2e-6;         // m
-  double wake_acceleration = 20;  // m/s^2: change of the contact force / mass that wakes a sleeper
+  double wake_acceleration = 20;  // m/s^2: change of the mean contact force / mass that wakes a sleeper
+  double force_time = 2e-3;       // s: time constant of the mean contact force (filters the bed's ringing)
   double intruder_margin = 0.05;  // m beyond the intruder's radius (from its centre) where no grain sleeps
 };
 
@@ -32,7 +34,8 @@ struct SleepState {
   AlignedVector<double> mobile;            // 1 awake, 0 asleep (a sleeper's kicks leave it at +0)
   AlignedVector<double> anchor_x, anchor_y;  // where the grain's current still period started
   std::vector<std::uint64_t> anchor_step;  // and when (System::steps())
-  AlignedVector<double> rest_fx, rest_fy;  // contact force when it fell asleep
+  AlignedVector<double> mean_fx, mean_fy;  // contact force, exponential mean over force_time
+  AlignedVector<double> rest_fx, rest_fy;  // mean contact force when it fell asleep
 
   std::size_t size() const { return mobile.size(); }
   // Every grain awake, anchored where it is now.

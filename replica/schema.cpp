@@ -90,6 +90,9 @@ cfg::Schema build() {
   s.real("sleep.wake_acceleration", 20.0, "m/s^2",
          "a sleeper wakes when its contact force has changed by its mass times this since it fell asleep",
          Range::above(0));
+  s.real("sleep.force_time", 2e-3, "s",
+         "time constant of the mean contact force a sleeper's wake test compares (filters the ~1 kHz ringing)",
+         Range::above(0));
   s.real("sleep.intruder_margin", 0.05, "m",
          "no grain sleeps, and every sleeper wakes, within the intruder's radius plus this of its centre",
          Range::above(0));
@@ -162,8 +165,8 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
   p.dt = c.real("time.dt");
   p.skin = c.real("neighbours.skin");
   p.max_overlap = c.real("safety.max_overlap");
-  p.sleep = {c.boolean("sleep.enabled"), c.real("sleep.window"), c.real("sleep.distance"),
-             c.real("sleep.wake_acceleration"), c.real("sleep.intruder_margin")};
+  p.sleep = {c.boolean("sleep.enabled"),     c.real("sleep.window"),     c.real("sleep.distance"),
+             c.real("sleep.wake_acceleration"), c.real("sleep.force_time"), c.real("sleep.intruder_margin")};
 
   const std::string& shape = c.text("intruder.shape");
   s.shape = shape == "half-circle" ? Shape::HalfCircle : shape == "inverted-half-circle" ? Shape::InvertedHalfCircle
@@ -241,6 +244,9 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
     inconsistent(source, "sleep.distance",
                  "sleep.distance = " + num(p.sleep.distance) + " m would let a falling grain sleep: with sleep.window = " +
                      num(p.sleep.window) + " s it must be at most g window^2 / 20 = " + num(fall) + " m");
+  if (p.sleep.enabled && p.sleep.force_time < p.dt)
+    inconsistent(source, "sleep.force_time",
+                 "sleep.force_time = " + num(p.sleep.force_time) + " is shorter than time.dt = " + num(p.dt) + " s");
   if (p.sleep.enabled && p.sleep.window < p.dt)
     inconsistent(source, "sleep.window",
                  "sleep.window = " + num(p.sleep.window) + " is shorter than time.dt = " + num(p.dt) + " s");

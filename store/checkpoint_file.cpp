@@ -68,8 +68,9 @@ std::vector<Frame> read_frames(const h5::Group& g) {
 template <class State>
 auto sleep_arrays(State& s) {
   using Entry = std::tuple<const char*, decltype(&s.mobile), const char*>;
-  return std::array<Entry, 5>{Entry{"mobile", &s.mobile, "1"}, Entry{"anchor_x", &s.anchor_x, "m"},
-                              Entry{"anchor_y", &s.anchor_y, "m"}, Entry{"rest_fx", &s.rest_fx, "N"},
+  return std::array<Entry, 7>{Entry{"mobile", &s.mobile, "1"},     Entry{"anchor_x", &s.anchor_x, "m"},
+                              Entry{"anchor_y", &s.anchor_y, "m"}, Entry{"mean_fx", &s.mean_fx, "N"},
+                              Entry{"mean_fy", &s.mean_fy, "N"},   Entry{"rest_fx", &s.rest_fx, "N"},
                               Entry{"rest_fy", &s.rest_fy, "N"}};
 }
 

@@ -41,12 +41,13 @@ POINTS = [
 SETTINGS = {
     "reference": ("reference", "fidelity", ["sleep.enabled=false"]),
 }
-# Sleeping grains: window 0.02 s and margin 0.05 m throughout; the still distance and the wake threshold vary.
-for distance, wake in [(1e-5, 200), (1e-5, 100), (1e-5, 500), (3e-5, 200)]:
-    label = f"sleep-d{distance:g}-a{wake:g}"
-    SETTINGS[label] = ("sleep", f"distance {distance:g} m, wake {wake:g} m/s^2",
+# Sleeping grains: window 0.02 s, still distance 10 um and margin 0.05 m throughout; the wake threshold and the
+# time constant of the mean force it compares vary. "instant" compares the force of the step itself (the
+# first design; its rows were made by 012c0c0, before the mean existed, whose test was exactly that).
+for label, wake, tau in [("sleep-a200-instant", 200, 1.749e-5), ("sleep-a100", 100, 2e-3), ("sleep-a50", 50, 2e-3)]:
+    SETTINGS[label] = ("sleep", f"wake {wake:g} m/s^2, mean over {tau:g} s",
                        ["sleep.enabled=true", "sleep.window=0.02", "sleep.intruder_margin=0.05",
-                        f"sleep.distance={distance:g}", f"sleep.wake_acceleration={wake:g}"])
+                        "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}"])
 
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
