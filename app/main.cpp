@@ -1,9 +1,11 @@
 // graindrag: command line. Each subcommand parses its arguments here and hands over to its module.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 
 #include "config/schema_doc.hpp"
 #include "exit_codes.hpp"
+#include "provenance.hpp"
 #include "plot_command.hpp"
 #include "replica_commands.hpp"
 #include "schema.hpp"
@@ -13,6 +15,7 @@ int main(int argc, char** argv) {
   using namespace gd::app;
   CLI::App app{"graindrag: drag and lift on an intruder moving through a settled granular bed (2D DEM)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(gd::io::project_version()));
 
   ReplicaArgs ra;
   auto add_config = [&](CLI::App* sub) {
@@ -47,12 +50,28 @@ int main(int argc, char** argv) {
   plot->add_option("--format", pa.format, "png, svg or pdf")->check(CLI::IsMember({"png", "svg", "pdf"}));
   plot->add_option("--color-by", pa.color_by, "snapshots: species or speed")->check(CLI::IsMember({"species", "speed"}));
 
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[1];
+    }
+    if (!found) {
+      std::fprintf(stderr, "graindrag: unknown subcommand '%s'; the subcommands are %s (see graindrag --help)\n",
+                   argv[1], known.c_str());
+      return kBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    std::printf("graindrag %s\n", std::string(gd::io::project_version()).c_str());
+    return kOk;
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "graindrag: %s (see graindrag --help)\n", e.what());
     return kBadInput;

@@ -1,6 +1,10 @@
 #include "replica_commands.hpp"
 
+#include <climits>
 #include <cstdio>
+#include <unistd.h>
+#include <utility>
+#include <vector>
 #include <fmt/format.h>
 
 #include "bed_file.hpp"
@@ -29,10 +33,42 @@ Loaded load(const ReplicaArgs& a) {
   return {std::move(c), std::move(s)};
 }
 
-void check_out(const std::filesystem::path& out, const char* option) {
-  const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : ".";
-  if (!std::filesystem::is_directory(dir))
-    throw cfg::Error(option, "", fmt::format("{}: directory {} does not exist", out.string(), dir.string()));
+namespace fs = std::filesystem;
+
+// Every output is checked before anything runs: a file name (not empty, not a directory), short enough for its
+// temporary twin (io/atomic.hpp adds ".", ".tmp.", a pid and a counter) and an .xdmf sidecar, in an existing
+// directory we may write, not an existing file that is not a regular one (a device, a directory), not one of
+// the inputs, and no two outputs the same file.
+void check_outputs(const ReplicaArgs& a, const std::vector<std::pair<fs::path, const char*>>& outputs) {
+  std::vector<std::pair<fs::path, const char*>> inputs{{a.config, "the config"}};
+  if (a.bed) inputs.emplace_back(*a.bed, "--bed");
+  auto same = [](const fs::path& x, const fs::path& y) {
+    std::error_code e1, e2;
+    return fs::weakly_canonical(x, e1) == fs::weakly_canonical(y, e2) && !e1 && !e2;
+  };
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const auto& [out, option] = outputs[k];
+    const std::string name = out.filename().string();
+    if (name.empty() || name == "." || name == "..")
+      throw cfg::Error(option, "", fmt::format("'{}' is not a file name", out.string()));
+    if (name.size() > NAME_MAX - 40)
+      throw cfg::Error(option, "", fmt::format("{}: the file name is too long ({} characters, at most {})",
+                                               out.string(), name.size(), NAME_MAX - 40));
+    const fs::path dir = out.has_parent_path() ? out.parent_path() : ".";
+    if (!fs::is_directory(dir))
+      throw cfg::Error(option, "", fmt::format("{}: directory {} does not exist", out.string(), dir.string()));
+    if (::access(dir.c_str(), W_OK) != 0)
+      throw cfg::Error(option, "", fmt::format("{}: directory {} is not writable", out.string(), dir.string()));
+    if (fs::exists(out) && !fs::is_regular_file(out))
+      throw cfg::Error(option, "", fmt::format("{} exists and is not a regular file", out.string()));
+    for (const auto& [in, what] : inputs)
+      if (same(in, out))
+        throw cfg::Error(option, "", fmt::format("{} is {}: it would be overwritten", out.string(), what));
+    for (std::size_t j = 0; j < k; ++j)
+      if (same(outputs[j].first, out))
+        throw cfg::Error(option, "", fmt::format("{} is also {}: give them different files", out.string(),
+                                                 outputs[j].second));
+  }
 }
 
 void print_settle(const SettleReport& s) {
@@ -81,7 +117,7 @@ void drive(Replica& r, const ReplicaArgs& a, const cfg::Config& c, OnSettled on_
 int settle_command(const ReplicaArgs& a) {
   return guarded([&] {
     const Loaded l = load(a);
-    check_out(a.out, "--out");
+    check_outputs(a, {{a.out, "--out"}});
     Replica r = Replica::fresh(l.spec);
     drive(r, a, l.config, [&](const Replica& settled) {
       store::write_bed(a.out, settled.bed(), l.config);
@@ -95,8 +131,10 @@ int settle_command(const ReplicaArgs& a) {
 int run_command(const ReplicaArgs& a) {
   return guarded([&] {
     const Loaded l = load(a);
-    check_out(a.out, "--out");
-    if (a.checkpoint) check_out(*a.checkpoint, "--checkpoint");
+    if (a.checkpoint)
+      check_outputs(a, {{a.out, "--out"}, {*a.checkpoint, "--checkpoint"}});
+    else
+      check_outputs(a, {{a.out, "--out"}});
     std::optional<Replica> r;
     if (a.checkpoint && std::filesystem::exists(*a.checkpoint)) {
       r.emplace(Replica::resume(l.spec, store::read_checkpoint(*a.checkpoint, l.config)));

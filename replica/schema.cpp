@@ -250,6 +250,18 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
   if (p.sleep.enabled && p.sleep.window < p.dt)
     inconsistent(source, "sleep.window",
                  "sleep.window = " + num(p.sleep.window) + " is shorter than time.dt = " + num(p.dt) + " s");
+  // Rows of the time series inside the averaging window: the error bar's block averaging needs 16 at least.
+  const double window = (s.drag.distance - s.drag.skip_end - s.drag.skip_start) / s.drag.speed;
+  if (window / s.drag.sample_interval < 16)
+    inconsistent(source, "drag.sample_interval",
+                 "drag.sample_interval = " + num(s.drag.sample_interval) + " s leaves " +
+                     num(std::floor(window / s.drag.sample_interval)) + " rows in the averaging window (" + num(window) +
+                     " s of drag at drag.speed = " + num(s.drag.speed) +
+                     " m/s): at least 16 are needed; shorten the interval or lengthen drag.distance");
+  if (s.settle.check_interval > s.settle.max_time)
+    inconsistent(source, "settle.check_interval",
+                 "settle.check_interval = " + num(s.settle.check_interval) + " s exceeds settle.max_time = " +
+                     num(s.settle.max_time) + " s: the time-out could not be enforced");
   if (s.settle.min_time >= s.settle.max_time)
     inconsistent(source, "settle.max_time",
                  "settle.max_time = " + num(s.settle.max_time) + " must exceed settle.min_time = " +

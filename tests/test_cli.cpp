@@ -66,11 +66,46 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"into_the_right_wall", "run " + small + " --set drag.distance=0.2", "right wall"},
                       Bad{"snapshot_outside_the_run", "run " + small + " --set snapshots.times=[0.5]",
                           "snapshots.times"},
+                      Bad{"no_rows_in_the_window", "run " + small + " --set drag.speed=1e4", "drag.sample_interval"},
+                      Bad{"sample_interval_beyond_the_drag", "run " + small + " --set drag.sample_interval=1e308",
+                          "drag.sample_interval"},
+                      Bad{"check_interval_beyond_the_time_out", "settle " + small + " --set settle.check_interval=9",
+                          "settle.check_interval"},
+                      Bad{"unknown_subcommand", "frobnicate " + small, "unknown subcommand"},
                       Bad{"set_without_value", "run " + small + " --set drag.speed", "--set"},
                       Bad{"unknown_option", "run " + small + " --frobnicate", "frobnicate"},
                       Bad{"missing_config", "run /no/such/config.toml", "config.toml"},
                       Bad{"settle_time_out", "settle " + small + " --set settle.max_time=0.1", "settle.max_time"}),
     [](const auto& info) { return info.param.name; });
+
+// Outputs that cannot be written, or would overwrite an input, are refused before anything runs (exit 2, one
+// line naming the option), and the inputs are left as they were.
+TEST(Cli, OutputsThatCannotBeWrittenOrWouldOverwriteAnInputAreRefused) {
+  const auto dir = scratch("cli-outputs");
+  const std::filesystem::path config = dir / "c.toml";
+  std::filesystem::copy_file(small, config);
+  const std::string c = config.string(), d = dir.string();
+  const std::string long_name(240, 'x');
+  for (const auto& [args, mention] : std::vector<std::pair<std::string, std::string>>{
+           {"run " + c + " --out " + c, "--out"},
+           {"run " + c + " --out " + d + "/../" + dir.filename().string() + "/c.toml", "would be overwritten"},
+           {"run " + c + " --out " + d + "/r.h5 --checkpoint " + d + "/r.h5", "--checkpoint"},
+           {"run " + c + " --out " + d, "not a regular file"},
+           {"run " + c + " --out " + d + "/", "not a file name"},
+           {"run " + c + " --out ''", "not a file name"},
+           {"run " + c + " --out /dev/null", "not a regular file"},
+           {"settle " + c + " --out " + d + "/" + long_name, "too long"},
+           {"run " + c + " --out " + d + "/no/such/dir/r.h5", "does not exist"}}) {
+    SCOPED_TRACE(args);
+    const Outcome o = graindrag(args);
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_NE(o.err.find(mention), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
+  }
+  std::ifstream a(small), b(config);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);  // only the config
+}
 
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
