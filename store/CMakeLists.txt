@@ -2,6 +2,7 @@
 add_library(graindrag_store STATIC
   bed_file.cpp
   checkpoint_file.cpp
+  contents_check.cpp
   particles_io.cpp
   replica_file.cpp
   settle_io.cpp

@@ -1,6 +1,7 @@
 #include "bed_file.hpp"
 
 #include "atomic.hpp"
+#include "contents_check.hpp"
 #include "config/load.hpp"
 #include "config/value.hpp"
 #include "h5.hpp"
@@ -40,6 +41,8 @@ Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
     b.grains = read_particles(root.open_group("bed/grains"));
     b.intruder = read_intruder(root.open_group("bed/intruder"));
     b.settle = read_settle(root.open_group("settle"));
+    check_contents(path, b.grains, b.intruder, &b.settle, run_config.real("bed.width"),
+                   run_config.real("safety.max_overlap"));
     return b;
   });
 }

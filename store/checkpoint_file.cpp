@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "atomic.hpp"
+#include "contents_check.hpp"
 #include "h5.hpp"
 #include "particles_io.hpp"
 #include "provenance.hpp"
@@ -159,6 +160,8 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
         if (v->size() != st.grains.size() || st.sleep.anchor_step.size() != st.grains.size())
           throw h5::Error(s.path() + "/" + name + " does not hold one value per grain");
     }
+    check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, config.real("bed.width"),
+                   config.real("safety.max_overlap"));
     return st;
   });
 }

@@ -112,4 +112,15 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
   });
 }
 
+bool is_complete_result(const std::filesystem::path& path) {
+  try {
+    const h5::File f = h5::File::open(path.string());
+    const h5::Group root = f.root();
+    return root.exists("config") && root.exists("provenance") && root.exists("summary") &&
+           root.open_group("summary").has_attr("drag_mean");
+  } catch (const h5::Error&) {
+    return false;
+  }
+}
+
 }  // namespace gd::store

@@ -15,4 +15,8 @@ inline const std::vector<std::string> kTimingAttributes{"wall_seconds"};
 // the result is renamed into place: a result file always has its sidecar.
 void write_replica(const std::filesystem::path& path, const Replica& replica, const cfg::Config& config);
 
+// Whether `path` is a whole result: an HDF5 file with /config, /provenance and the /summary's drag_mean (written
+// atomically, so anything else was damaged or replaced after the fact: truncated, emptied, another kind of file).
+bool is_complete_result(const std::filesystem::path& path);
+
 }  // namespace gd::store

@@ -11,6 +11,7 @@
 #include "config/load.hpp"
 #include "h5.hpp"
 #include "provenance.hpp"  // project_version
+#include "replica_file.hpp"
 #include "text.hpp"
 
 namespace gd::sweep {
@@ -149,7 +150,7 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
   std::vector<Result> runs;
   for (std::size_t i : row.replicas) {
     const PlannedReplica& r = t.replicas[i];
-    if (fs::exists(layout.result(r.id))) {
+    if (store::is_complete_result(layout.result(r.id))) {  // a damaged one is not counted: sweep reruns it
       runs.push_back(read_result(layout.result(r.id), r));
       ++builds[runs.back().build];
       row.found.push_back(i);

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "lock.hpp"
+#include "replica_file.hpp"
 
 namespace gd::sweep {
 
@@ -10,8 +11,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A result that exists but is not whole (truncated, emptied, replaced) counts as not run: the sweep runs the
+// replica again and its atomic write replaces the damaged file.
 State state_of(const Layout& layout, const std::string& id) {
-  if (fs::exists(layout.result(id))) return State::Done;
+  if (fs::exists(layout.result(id)) && store::is_complete_result(layout.result(id))) return State::Done;
   if (fs::exists(layout.failure(id))) return State::Failed;
   if (Lock::is_held(layout.lock(id))) return State::Running;
   if (fs::exists(layout.checkpoint(id))) return State::Checkpointed;

@@ -41,7 +41,7 @@ void remove_leftover_checkpoints(const Context& ctx) {
   for (const PlannedBed& b : ctx.plan.table.beds)
     if (fs::exists(ctx.layout.bed(b.id))) remove_leftover_checkpoint(ctx.layout, b.id);
   for (const PlannedReplica& r : ctx.plan.table.replicas)
-    if (fs::exists(ctx.layout.result(r.id))) remove_leftover_checkpoint(ctx.layout, r.id);
+    if (store::is_complete_result(ctx.layout.result(r.id))) remove_leftover_checkpoint(ctx.layout, r.id);
 }
 
 Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
@@ -86,13 +86,14 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
   const PlannedReplica& planned = ctx.plan.table.replicas[i];
   const std::string& id = planned.id;
   const fs::path result = ctx.layout.result(id), checkpoint = ctx.layout.checkpoint(id);
-  if (fs::exists(result)) {
+  // A damaged result (not whole: census.cpp) is run again; its atomic write replaces it.
+  if (store::is_complete_result(result)) {
     remove_leftover_checkpoint(ctx.layout, id);
     return Outcome::Done;
   }
   const std::optional<Lock> lock = Lock::try_acquire(ctx.layout.lock(id));
   if (!lock) return Outcome::Busy;
-  if (fs::exists(result)) return Outcome::Done;
+  if (store::is_complete_result(result)) return Outcome::Done;
   remove_stale_temporaries(result);
   remove_stale_temporaries(checkpoint);
 

@@ -107,6 +107,35 @@ TEST(Cli, OutputsThatCannotBeWrittenOrWouldOverwriteAnInputAreRefused) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);  // only the config
 }
 
+// A bed whose contents are damaged is bad input like a config: exit 2 naming the file and what is wrong (damaged
+// with Debian's h5py, one value at a time).
+TEST(Cli, BedWithDamagedContentsIsRefusedNamingWhatIsWrong) {
+  const auto dir = scratch("cli-damaged");
+  const std::string bed = (dir / "bed.h5").string();
+  ASSERT_EQ(graindrag("settle " + small + " --out " + bed).status, 0);
+  for (const auto& [edit, mention] : std::vector<std::pair<std::string, std::string>>{
+           {"f['bed/grains/radius'][3] = -1", "radius"},
+           {"f['bed/grains/mass'][3] = float('nan')", "mass"},
+           {"f['bed/grains/vx'][5] = float('inf')", "non-finite vx"},
+           {"f['bed/grains/x'][7] = 5.0", "outside the container"},
+           {"f['bed/grains/x'][8] = f['bed/grains/x'][9]; f['bed/grains/y'][8] = f['bed/grains/y'][9]", "overlap"},
+           {"f['bed/intruder'].attrs['x'] = float('nan')", "intruder"},
+           {"f['settle'].attrs['surface_height'] = float('nan')", "surface height"},
+           {"f['bed/grains/id'][0] = f['bed/grains/id'][1]", "ids"}}) {
+    SCOPED_TRACE(edit);
+    const std::string damaged = (dir / "damaged.h5").string();
+    std::filesystem::copy_file(bed, damaged, std::filesystem::copy_options::overwrite_existing);
+    ASSERT_EQ(std::system(("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + damaged + "', 'r+'); " + edit +
+                           "; f.close()\"").c_str()),
+              0);
+    const Outcome o = graindrag("run " + small + " --bed " + damaged + " --out " + (dir / "o.h5").string());
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_NE(o.err.find(mention), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("damaged.h5"), std::string::npos) << o.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.h5"));
+  }
+}
+
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
   std::ofstream(dir / "bad.toml") << "seed = 3\n[bed]\ngrains = = 12\n";

@@ -3,6 +3,7 @@
 // (two threads, resumed, two processes at once, two shards) gives the reference's table byte for byte.
 // Failures are recorded and named while the others finish; bad input changes nothing.
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <thread>
 
@@ -127,6 +128,25 @@ TEST(SweepRun, ResumingAFinishedSweepRunsNothing) {
     for (const auto& [id, n] : journal_count(dir, event)) EXPECT_EQ(n, 1) << event << " " << id;
 }
 
+// Damaged results (truncated, emptied, garbage, a file of another kind) are not trusted: status does not count
+// them done, the sweep runs them again, and the table is the reference's byte for byte.
+TEST(SweepRun, DamagedResultsAreRunAgain) {
+  const fs::path dir = scratch("sweep-damaged") / "run";
+  fs::copy(reference(), dir, fs::copy_options::recursive);
+  fs::resize_file(dir / "results" / "r0000.h5", fs::file_size(dir / "results" / "r0000.h5") / 2);
+  fs::resize_file(dir / "results" / "r0001.h5", 0);
+  std::ofstream(dir / "results" / "r0002.h5") << "not a result";
+  fs::copy_file(dir / "beds" / fs::directory_iterator(dir / "beds")->path().filename(), dir / "results" / "r0003.h5",
+                fs::copy_options::overwrite_existing);
+  const Outcome status = graindrag("status " + dir.string());
+  EXPECT_EQ(status.status, 0) << status.err;
+  EXPECT_EQ(status.out.find("4 done"), std::string::npos) << status.out;
+  const std::string out = sweep_into(dir);
+  EXPECT_NE(out.find("4 to run"), std::string::npos) << out;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  expect_same_results(dir, reference());
+}
+
 // A sweep resumed with another build of graindrag: the table says so, and names both builds.
 TEST(SweepRun, ResultsOfTwoBuildsAreNamedByTheAggregate) {
   const fs::path dir = scratch("sweep-two-builds");
@@ -196,7 +216,7 @@ TEST(SweepRun, FailedReplicasAreRecordedAndNamedWhileTheOthersFinish) {
   // r0000, r0001: a bed that cannot come to rest in 0.6 s; r0003: 20 m/s blows up; r0002 is fine.
   std::ofstream(work / "fail.toml") << "base = \"" << source_path("tests/data/replica/small.toml").string()
                                     << "\"\n[axes]\n\"settle.max_time\" = [0.6, 8.0]\n\"drag.speed\" = [1.0, 20.0]\n"
-                                       "[set]\n\"snapshots.times\" = []\n";
+                                       "[set]\n\"snapshots.times\" = []\n\"drag.sample_interval\" = 1e-4\n";
   const std::string run = "sweep " + (work / "fail.toml").string() + " --dir " + dir.string() + " --threads 2";
   const Outcome o = graindrag(run);
   EXPECT_EQ(o.status, 1) << o.err;
