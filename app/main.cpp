@@ -26,14 +26,22 @@ int main(int argc, char** argv) {
   CLI::App* settle = app.add_subcommand("settle", "generate and settle a bed, write it for later runs");
   add_config(settle);
   settle->add_option("--out", ra.out, "settled bed (HDF5)")->required();
-  settle->add_option("--threads", ra.threads, "threads for this replica")->check(CLI::PositiveNumber);
+  // CLI11's own range check prints "Value 0 not in range 0.000000 to 1.79e308"; say what is allowed.
+  const CLI::Validator threads_check(
+      [](std::string& v) {
+        int n = 0;
+        return CLI::detail::lexical_cast(v, n) && n >= 1 && n <= 4096 ? std::string{}
+                                                                      : "--threads must be a whole number from 1 to 4096, not '" + v + "'";
+      },
+      "1..4096");
+  settle->add_option("--threads", ra.threads, "threads for this replica")->check(threads_check);
 
   CLI::App* run = app.add_subcommand("run", "one replica: settle (or reuse a bed), drag, measure");
   add_config(run);
   run->add_option("--out", ra.out, "result (HDF5; snapshots add an .xdmf beside it)")->required();
   run->add_option("--bed", ra.bed, "start from this settled bed instead of settling");
   run->add_option("--checkpoint", ra.checkpoint, "write checkpoints here; resume from it if it exists");
-  run->add_option("--threads", ra.threads, "threads for this replica")->check(CLI::PositiveNumber);
+  run->add_option("--threads", ra.threads, "threads for this replica")->check(threads_check);
 
   CLI::App* show = app.add_subcommand("config", "print the resolved config (every key) as TOML");
   add_config(show);

@@ -27,9 +27,10 @@ struct Loaded {
   ReplicaSpec spec;
 };
 
-Loaded load(const ReplicaArgs& a) {
+// drag = false: the config is used to settle a bed only, so its drag keys are not checked.
+Loaded load(const ReplicaArgs& a, bool drag = true) {
   cfg::Config c = cfg::load(replica_schema(), a.config, a.sets);
-  ReplicaSpec s = to_spec(c, a.config.filename().string());
+  ReplicaSpec s = to_spec(c, a.config.filename().string(), drag);
   return {std::move(c), std::move(s)};
 }
 
@@ -116,7 +117,7 @@ void drive(Replica& r, const ReplicaArgs& a, const cfg::Config& c, OnSettled on_
 
 int settle_command(const ReplicaArgs& a) {
   return guarded([&] {
-    const Loaded l = load(a);
+    const Loaded l = load(a, false);
     check_outputs(a, {{a.out, "--out"}});
     Replica r = Replica::fresh(l.spec);
     drive(r, a, l.config, [&](const Replica& settled) {

@@ -132,7 +132,7 @@ std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b) {
   return "";
 }
 
-ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
+ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   ReplicaSpec s;
   s.seed = static_cast<std::uint64_t>(c.integer("seed"));
 
@@ -202,12 +202,12 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
     inconsistent(source, "intruder.start_x",
                  "intruder.start_x = " + num(s.start_x) + " puts the intruder into the left wall: it must exceed " +
                      num(R) + " m");
-  if (s.start_x + s.drag.distance + R >= b.width)
+  if (drag && s.start_x + s.drag.distance + R >= b.width)
     inconsistent(source, "drag.distance",
                  "drag.distance = " + num(s.drag.distance) + " runs the intruder into the right wall: with start_x = " +
                      num(s.start_x) + " and bed.width = " + num(b.width) + " it must be below " +
                      num(b.width - s.start_x - R) + " m");
-  if (s.drag.skip_start + s.drag.skip_end >= s.drag.distance)
+  if (drag && s.drag.skip_start + s.drag.skip_end >= s.drag.distance)
     inconsistent(source, "drag.skip_start",
                  "drag.skip_start + drag.skip_end = " + num(s.drag.skip_start + s.drag.skip_end) +
                      " leaves no averaging window in drag.distance = " + num(s.drag.distance) + " m");
@@ -229,7 +229,7 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
   {
     const double m = 0.5 * std::min(b.m_small, b.m_large);
     const double gas = expected_surface_height(b) * b.packing_fraction / b.generation_fraction;
-    const double v = std::max(2.0 * s.drag.speed, std::sqrt(2.0 * p.g * gas));
+    const double v = std::max(drag ? 2.0 * s.drag.speed : 0.0, std::sqrt(2.0 * p.g * gas));
     const double contact = 2.943 * std::pow(1.25 * m * v * v / p.law.kappa, 0.4) / v;
     if (contact < 3.0 * p.dt)
       inconsistent(source, "time.dt",
@@ -252,7 +252,7 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
                  "sleep.window = " + num(p.sleep.window) + " is shorter than time.dt = " + num(p.dt) + " s");
   // Rows of the time series inside the averaging window: the error bar's block averaging needs 16 at least.
   const double window = (s.drag.distance - s.drag.skip_end - s.drag.skip_start) / s.drag.speed;
-  if (window / s.drag.sample_interval < 16)
+  if (drag && window / s.drag.sample_interval < 16)
     inconsistent(source, "drag.sample_interval",
                  "drag.sample_interval = " + num(s.drag.sample_interval) + " s leaves " +
                      num(std::floor(window / s.drag.sample_interval)) + " rows in the averaging window (" + num(window) +
@@ -269,7 +269,7 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source) {
   const double duration = s.drag.distance / s.drag.speed;
   double last = -1.0;
   for (double t : s.measure.snapshot_times) {
-    if (t > duration)
+    if (drag && t > duration)
       inconsistent(source, "snapshots.times",
                    "snapshots.times has " + num(t) + " s, after the drag ends at " + num(duration) + " s");
     if (t <= last) inconsistent(source, "snapshots.times", "snapshots.times must increase (" + num(t) + " after " + num(last) + ")");

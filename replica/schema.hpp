@@ -15,7 +15,8 @@ const cfg::Schema& replica_schema();
 
 // Throws cfg::Error naming source, the key and what is allowed when values are inconsistent
 // (an intruder above the surface or below the floor, a drag into the far wall, ...).
-ReplicaSpec to_spec(const cfg::Config& config, std::string_view source);
+// drag = false (graindrag settle): the checks that concern only the drag and its measurements are left out.
+ReplicaSpec to_spec(const cfg::Config& config, std::string_view source, bool drag = true);
 
 // Keys whose values decide the settled bed: all but the drag and its measurements. A bed is reused only by a
 // run that agrees with it on every one of them.

@@ -136,6 +136,19 @@ TEST(Cli, BedWithDamagedContentsIsRefusedNamingWhatIsWrong) {
   }
 }
 
+// settle uses no drag key, so a drag that could not run does not stop it; --threads says what it accepts.
+TEST(Cli, SettleIgnoresTheDragKeysAndThreadsNamesItsRange) {
+  const auto dir = scratch("cli-settle-drag");
+  const Outcome ok = graindrag("settle " + small + " --set drag.distance=5 --set drag.speed=1e4 --out " +
+                               (dir / "b.h5").string());
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  for (const char* threads : {"0", "abc", "-2"}) {
+    const Outcome o = graindrag("run " + small + " --threads " + threads + " --out " + (dir / "o.h5").string());
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_NE(o.err.find("--threads must be a whole number from 1 to 4096"), std::string::npos) << o.err;
+  }
+}
+
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
   std::ofstream(dir / "bad.toml") << "seed = 3\n[bed]\ngrains = = 12\n";
