@@ -3,6 +3,7 @@
 paired on the same settled beds, at the six reference points.
 
     /usr/bin/python3 results/accuracy/campaign.py run --settings reference,sleep --seeds 1-10 --jobs 1
+    /usr/bin/python3 results/accuracy/campaign.py timing --settings sleep-a100   # quiet machine: speed-ups
     /usr/bin/python3 results/accuracy/campaign.py table          # results/accuracy-vs-speed.{csv,png}
 
 `run` is resumable: each finished replica appends one row to results/accuracy/replicas.csv (rewritten
@@ -23,6 +24,7 @@ from concurrent.futures import ThreadPoolExecutor
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HERE = os.path.join(ROOT, "results", "accuracy")
 REPLICAS = os.path.join(HERE, "replicas.csv")
+TIMING = os.path.join(HERE, "timing.csv")
 # The presets the points start from (GRAINDRAG_CONFIG: those of the build GRAINDRAG was made from).
 CONFIG = os.environ.get("GRAINDRAG_CONFIG", os.path.join(ROOT, "config"))
 
@@ -171,6 +173,47 @@ def cmd_run(args):
             f.result()
 
 
+TIMING_FIELDS = ["setting", "point", "seed", "round", "reference_seconds", "setting_seconds", "commit"]
+
+
+def cmd_timing(args):
+    """Wall times of the drag phase, the reference and a setting alternately on the same bed, one replica at a time
+    (run it on a quiet machine: nothing else on the cores). The campaign's own wall times come from replicas
+    that ran side by side with other work; these are the speed-ups tables.py reports when present."""
+    rows = []
+    if os.path.exists(TIMING):
+        with open(TIMING, newline="") as f:
+            rows = list(csv.DictReader(f))
+    points = [p for p in POINTS if not args.points or p[0] in args.points.split(",")]
+    for setting in args.settings.split(","):
+        for point in points:
+            for rnd in range(args.rounds):
+                if any(r["setting"] == setting and r["point"] == point[0] and int(r["round"]) == rnd for r in rows):
+                    continue
+                bed = ensure_bed(args.work, point, args.seed)
+                base, sets = point_sets(point, args.seed)
+                secs = {}
+                for which in ("reference", setting) if rnd % 2 == 0 else (setting, "reference"):
+                    out = os.path.join(args.work, "timing.h5")
+                    cmd = [graindrag(), "run", os.path.join(CONFIG, base), "--bed", bed, "--threads", "1", "--out", out]
+                    for x in sets + SETTINGS[which][2]:
+                        cmd += ["--set", x]
+                    run_cmd(cmd, out + ".log")
+                    secs[which] = summary_of(out)
+                    os.remove(out)
+                rows.append({"setting": setting, "point": point[0], "seed": args.seed, "round": rnd,
+                             "reference_seconds": secs["reference"]["drag_wall_seconds"],
+                             "setting_seconds": secs[setting]["drag_wall_seconds"], "commit": secs[setting]["commit"]})
+                tmp = TIMING + ".tmp"
+                with open(tmp, "w", newline="") as f:
+                    w = csv.DictWriter(f, fieldnames=TIMING_FIELDS, lineterminator="\n")
+                    w.writeheader()
+                    w.writerows(rows)
+                os.replace(tmp, TIMING)
+                print(f"timing {setting} {point[0]} round {rnd}: reference {rows[-1]['reference_seconds']:.1f} s, "
+                      f"setting {rows[-1]['setting_seconds']:.1f} s", flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -180,10 +223,18 @@ def main():
     r.add_argument("--points", default="")
     r.add_argument("--jobs", type=int, default=1)
     r.add_argument("--work", default=os.path.join(ROOT, "runs", "accuracy"))
+    t = sub.add_parser("timing")
+    t.add_argument("--settings", required=True)
+    t.add_argument("--points", default="")
+    t.add_argument("--seed", type=int, default=1)
+    t.add_argument("--rounds", type=int, default=2)
+    t.add_argument("--work", default=os.path.join(ROOT, "runs", "accuracy"))
     sub.add_parser("table")
     args = ap.parse_args()
     if args.cmd == "run":
         cmd_run(args)
+    elif args.cmd == "timing":
+        cmd_timing(args)
     else:
         import tables
         tables.main()

@@ -20,7 +20,7 @@ import campaign  # noqa: E402
 
 OUT_CSV = os.path.join(campaign.ROOT, "results", "accuracy-vs-speed.csv")
 OUT_PNG = os.path.join(campaign.ROOT, "results", "accuracy-vs-speed.png")
-COLUMNS = ["knob", "setting", "point", "seeds", "speedup", "speedup_end_to_end", "awake_fraction", "drag_error",
+COLUMNS = ["knob", "setting", "point", "seeds", "speedup", "speedup_source", "speedup_end_to_end", "awake_fraction", "drag_error",
            "drag_error_se", "lift_error", "lift_error_se", "lift_top_error", "lift_bottom_error", "drag_noise",
            "lift_noise", "accepted"]
 
@@ -39,7 +39,19 @@ def rows_by(rows):
     return out
 
 
-def compare(by, setting, point):
+def timing_speedups():
+    """(setting, point) -> median over rounds of reference / setting drag wall time, from timing.csv."""
+    if not os.path.exists(campaign.TIMING):
+        return {}
+    out = {}
+    with open(campaign.TIMING, newline="") as f:
+        for r in csv.DictReader(f):
+            out.setdefault((r["setting"], r["point"]), []).append(
+                float(r["reference_seconds"]) / float(r["setting_seconds"]))
+    return {k: statistics.median(v) for k, v in out.items()}
+
+
+def compare(by, setting, point, timed):
     ref = by.get(("reference", point), {})
     mine = by.get((setting, point), {})
     seeds = sorted(set(ref) & set(mine))
@@ -53,9 +65,11 @@ def compare(by, setting, point):
     settle = sum(ref[s]["settle_wall_seconds"] for s in seeds)
     d, dse = mean_se(diff["drag_mean"])
     l, lse = mean_se(diff["lift_mean"])
+    speedup = timed.get((setting, point), ref_wall / my_wall)
     return {
         "knob": campaign.SETTINGS[setting][0], "setting": setting, "point": point, "seeds": len(seeds),
-        "speedup": ref_wall / my_wall, "speedup_end_to_end": (settle + ref_wall) / (settle + my_wall),
+        "speedup": speedup, "speedup_source": "timing" if (setting, point) in timed else "campaign",
+        "speedup_end_to_end": (settle + ref_wall) / (settle + ref_wall / speedup),
         "awake_fraction": statistics.fmean(mine[s]["awake_fraction_mean"] for s in seeds),
         "drag_error": d, "drag_error_se": dse, "lift_error": l, "lift_error_se": lse,
         "lift_top_error": mean_se(diff["lift_top_mean"])[0], "lift_bottom_error": mean_se(diff["lift_bottom_mean"])[0],
@@ -74,6 +88,7 @@ def pooled(rows, setting):
     out = {"knob": mine[0]["knob"], "setting": setting, "point": "pooled", "seeds": sum(r["seeds"] for r in mine),
            "speedup": math.exp(statistics.fmean(math.log(r["speedup"]) for r in mine)),
            "speedup_end_to_end": math.exp(statistics.fmean(math.log(r["speedup_end_to_end"]) for r in mine)),
+           "speedup_source": ",".join(sorted({r["speedup_source"] for r in mine})),
            "awake_fraction": statistics.fmean(r["awake_fraction"] for r in mine), "drag_noise": 1.0, "lift_noise": 1.0}
     ok = all(r["accepted"] for r in mine)
     for q in ("drag", "lift"):
@@ -90,12 +105,13 @@ def pooled(rows, setting):
 
 def main():
     by = rows_by(campaign.read_rows())
+    timed = timing_speedups()
     rows = []
     for setting in campaign.SETTINGS:
         if setting == "reference":
             continue
         for point in campaign.POINTS:
-            r = compare(by, setting, point[0])
+            r = compare(by, setting, point[0], timed)
             if r:
                 rows.append(r)
     rows += [p for p in (pooled(rows, s) for s in campaign.SETTINGS if s != "reference") if p]
@@ -123,10 +139,13 @@ def plot(rows):
                 pooled_row = r["point"] == "pooled"
                 z = abs(r[f"{q}_error"]) / (1.0 if pooled_row else r[f"{q}_noise"])
                 zse = r[f"{q}_error_se"] / (1.0 if pooled_row else r[f"{q}_noise"])
-                ax.errorbar(r["speedup"], max(z, 1e-3), yerr=zse, fmt=markers[si % len(markers)],
+                ax.errorbar(r["speedup"], max(z, 1e-2), yerr=zse, fmt=markers[si % len(markers)],
                             color=f"C{si}", ms=9 if pooled_row else 4, alpha=1.0 if pooled_row else 0.5,
                             mfc="none" if not pooled_row else f"C{si}", capsize=2,
                             label=s if pooled_row else None)
+                if not pooled_row:
+                    ax.annotate(r["point"], (r["speedup"], max(z, 1e-2)), fontsize=6, color=f"C{si}",
+                                xytext=(3, 3), textcoords="offset points")
         ax.axhline(1.0, color="k", ls="--", lw=1)
         ax.text(1.02, 1.08, "noise floor: the paper's 5-seed error bar", fontsize=8)
         ax.set_xscale("log")
@@ -134,7 +153,7 @@ def plot(rows):
         ax.set_xlabel("speed-up of the drag phase (reference wall time / setting's), one core")
         ax.set_title(f"{q}: |bias| in units of the reference's 5-seed standard error")
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].set_ylabel("|bias| / 5-seed SE (large: pooled over the points; small: one point)")
+    axes[0].set_ylabel("|bias| / 5-seed SE (filled: pooled)")
     axes[1].legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     fig.savefig(OUT_PNG + ".tmp.png", dpi=120)
