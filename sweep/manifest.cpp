@@ -19,8 +19,10 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::string_view kHeader =
-    "# graindrag sweep manifest, format 1 (docs/sweep.md): the plan of this directory, written when it was made.\n"
-    "# Every later `graindrag sweep` on it must give the same lines, \"source\" aside. Tab-separated.\n";
+    "# graindrag sweep manifest, format 2 (docs/sweep.md): the plan of this directory, written when it was made.\n"
+    "# Every later `graindrag sweep` on it must give the same lines, \"source\" aside. Tab-separated. The last\n"
+    "# line, end, counts the replicas and hashes every line before it but source: a manifest cut short or\n"
+    "# edited is refused by every command.\n";
 
 std::vector<std::string> lines_of(std::string_view text) {
   std::vector<std::string> out;
@@ -30,6 +32,14 @@ std::vector<std::string> lines_of(std::string_view text) {
 }
 
 bool is_source(const std::string& line) { return line.starts_with("source\t"); }
+
+// The integrity line's hash: FNV-1a over every line but source and end, each with its newline.
+std::string integrity_hash(const std::vector<std::string>& lines) {
+  std::string body;
+  for (const std::string& l : lines)
+    if (!is_source(l) && !l.starts_with("end\t")) body += l + "\n";
+  return config_hash(body);
+}
 
 // The resolved config of a directory's base.toml against this sweep's: the first key that differs.
 std::string base_difference(const Layout& layout, const cfg::Config& common) {
@@ -61,6 +71,7 @@ std::string first_difference(const Layout& layout, const Plan& plan, const std::
 }  // namespace
 
 void check_manifest(const Layout& layout, const Plan& plan, const fs::path& source) {
+  read_manifest(layout);  // whole, or refused as such (not as "another sweep")
   const std::string existing = cfg::read_text(layout.manifest());
   std::vector<std::string> a = lines_of(existing), b = lines_of(manifest_text(plan.table, source));
   std::erase_if(a, is_source);
@@ -93,10 +104,20 @@ std::string manifest_text(const PlanTable& t, const fs::path& source) {
     for (const std::string& v : r.extras) out += "\t" + v;
     out += "\n";
   }
-  return out;
+  return out + fmt::format("end\t{}\t{}\n", t.replicas.size(), integrity_hash(lines_of(out)));
 }
 
 PlanTable parse_manifest(std::string_view text, const std::string& name) {
+  {
+    const std::vector<std::string> lines = lines_of(text);
+    const std::vector<std::string> end = lines.empty() ? std::vector<std::string>{} : split_tabs(lines.back());
+    if (end.size() != 3 || end[0] != "end")
+      throw std::runtime_error(fmt::format("{}: the manifest has no end line: it was cut short, or made by an older "
+                                           "graindrag (remake the sweep in a new --dir)", name));
+    if (end[2] != integrity_hash(lines))
+      throw std::runtime_error(fmt::format("{}: the manifest's lines do not match its end line's hash: it was "
+                                           "damaged or edited", name));
+  }
   PlanTable t;
   std::map<std::string, std::size_t> bed_index, replica_index;
   std::vector<std::string> first_of_bed;
@@ -130,6 +151,8 @@ PlanTable parse_manifest(std::string_view text, const std::string& name) {
         t.beds[r.bed].replicas.push_back(t.replicas.size());
         t.cells = std::max(t.cells, r.cell + 1);
         t.replicas.push_back(std::move(r));
+      } else if (f[0] == "end") {
+        if (std::stoull(f[1]) != t.replicas.size()) throw std::runtime_error("the end line counts other replicas");
       } else if (f[0] != "source") {
         throw std::runtime_error("unexpected line");
       }
@@ -144,7 +167,11 @@ PlanTable parse_manifest(std::string_view text, const std::string& name) {
 PlanTable read_manifest(const Layout& layout) {
   if (!fs::exists(layout.manifest()))
     throw cfg::Error(layout.dir().string(), "", "not a sweep directory: it has no manifest.tsv");
-  return parse_manifest(cfg::read_text(layout.manifest()), layout.manifest().string());
+  try {
+    return parse_manifest(cfg::read_text(layout.manifest()), layout.manifest().string());
+  } catch (const std::runtime_error& e) {
+    throw cfg::Error(layout.manifest().string(), "", e.what());
+  }
 }
 
 void create_or_check(const Layout& layout, const Plan& plan, const fs::path& source) {

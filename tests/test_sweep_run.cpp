@@ -147,6 +147,29 @@ TEST(SweepRun, DamagedResultsAreRunAgain) {
   expect_same_results(dir, reference());
 }
 
+// A manifest cut short (its last line gone), emptied or edited is refused by every command, naming it, and the
+// table is left as it was.
+TEST(SweepRun, DamagedManifestIsRefusedByEveryCommand) {
+  const std::string lines = text_of(reference() / "manifest.tsv");
+  const std::string cut = lines.substr(0, lines.rfind('\n', lines.size() - 2) + 1);
+  std::string edited = lines;
+  edited.replace(edited.find("replica\tr0001"), 14, "replica\tr0009");
+  for (const auto& [name, text] : {std::pair{"cut", cut}, {"empty", std::string()}, {"edited", edited}}) {
+    SCOPED_TRACE(name);
+    const fs::path dir = scratch(std::string("sweep-manifest-") + name) / "run";
+    fs::copy(reference(), dir, fs::copy_options::recursive);
+    std::ofstream(dir / "manifest.tsv", std::ios::trunc) << text;
+    for (const std::string cmd : {"sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1",
+                                  "status " + dir.string(), "aggregate " + dir.string()}) {
+      const Outcome o = graindrag(cmd);
+      EXPECT_EQ(o.status, 2) << cmd << ": " << o.err;
+      EXPECT_NE(o.err.find("manifest.tsv"), std::string::npos) << o.err;
+      EXPECT_EQ(o.err.find("another sweep"), std::string::npos) << o.err;
+    }
+    EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  }
+}
+
 // A sweep resumed with another build of graindrag: the table says so, and names both builds.
 TEST(SweepRun, ResultsOfTwoBuildsAreNamedByTheAggregate) {
   const fs::path dir = scratch("sweep-two-builds");
