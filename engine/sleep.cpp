@@ -117,9 +117,10 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
   for (const std::uint32_t i : awake_list_) follow(i);
   for (const std::uint32_t i : exposed_list_) follow(i);
 
-  // Waking: a sleeper with an awake neighbour whose mean contact force has changed by more than m a_wake, or
-  // that the intruder has come near.
+  // Waking: a sleeper with an awake neighbour whose mean contact force has changed by more than m a_wake, or its
+  // force of this step by more than m a_impact, or that the intruder has come near.
   const double a2 = sp.wake_acceleration * sp.wake_acceleration;
+  const double i2 = sp.impact_acceleration * sp.impact_acceleration;
   std::size_t kept = 0;
   for (const std::uint32_t i : exposed_list_) {
     if (s.mobile[i] != 0.0) {  // woken some other way since it was exposed
@@ -127,8 +128,9 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
       continue;
     }
     const double dfx = s.mean_fx[i] - s.rest_fx[i], dfy = s.mean_fy[i] - s.rest_fy[i];
-    const double im = p.inv_mass[i];
-    if ((dfx * dfx + dfy * dfy) * (im * im) > a2) {
+    const double jfx = p.fx[i] - s.rest_fx[i], jfy = p.fy[i] - s.rest_fy[i];
+    const double im2 = p.inv_mass[i] * p.inv_mass[i];
+    if ((dfx * dfx + dfy * dfy) * im2 > a2 || (jfx * jfx + jfy * jfy) * im2 > i2) {
       exposed_[i] = 0;
       wake(i);
     } else {

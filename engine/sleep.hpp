@@ -3,7 +3,8 @@
 // for `window` of simulated time, away from the intruder, falls asleep: its velocity and spin are zero, it is
 // neither kicked nor drifted, and it acts on its neighbours as a fixed body through the same contact law. It
 // wakes when its mean contact force (an exponential mean over force_time, which the bed's ~1 kHz ringing does not
-// move) has changed by more than m * wake_acceleration since it fell asleep (tested while it has an awake
+// move) has changed by more than m * wake_acceleration since it fell asleep, or its force in the step itself by
+// more than m * impact_acceleration (a hit must not wait for the mean) (tested while it has an awake
 // neighbour: otherwise nothing around it moves), or when the intruder comes
 // within `intruder_margin` of it. Blocks of grains that are asleep with every neighbour asleep are skipped by
 // every per-step pass. Each decision is a grain's own, from its own state: the same bits on every thread count
@@ -26,6 +27,7 @@ struct SleepParams {
   double distance = 2e-6;         // m
   double wake_acceleration = 20;  // m/s^2: change of the mean contact force / mass that wakes a sleeper
   double force_time = 2e-3;       // s: time constant of the mean contact force (filters the bed's ringing)
+  double impact_acceleration = 1e3;  // m/s^2: change of the force of the step itself that wakes a sleeper at once
   double intruder_margin = 0.05;  // m beyond the intruder's radius (from its centre) where no grain sleeps
 };
 

@@ -93,6 +93,9 @@ cfg::Schema build() {
   s.real("sleep.force_time", 2e-3, "s",
          "time constant of the mean contact force a sleeper's wake test compares (filters the ~1 kHz ringing)",
          Range::above(0));
+  s.real("sleep.impact_acceleration", 1e3, "m/s^2",
+         "a sleeper also wakes when its contact force of one step differs from its rest force by its mass times this",
+         Range::above(0));
   s.real("sleep.intruder_margin", 0.05, "m",
          "no grain sleeps, and every sleeper wakes, within the intruder's radius plus this of its centre",
          Range::above(0));
@@ -166,7 +169,8 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   p.skin = c.real("neighbours.skin");
   p.max_overlap = c.real("safety.max_overlap");
   p.sleep = {c.boolean("sleep.enabled"),     c.real("sleep.window"),     c.real("sleep.distance"),
-             c.real("sleep.wake_acceleration"), c.real("sleep.force_time"), c.real("sleep.intruder_margin")};
+             c.real("sleep.wake_acceleration"), c.real("sleep.force_time"), c.real("sleep.impact_acceleration"),
+             c.real("sleep.intruder_margin")};
 
   const std::string& shape = c.text("intruder.shape");
   s.shape = shape == "half-circle" ? Shape::HalfCircle : shape == "inverted-half-circle" ? Shape::InvertedHalfCircle

@@ -46,7 +46,7 @@ const Settled& settled() {
 
 SystemParams sleepy(double width, double window = 0.005, double distance = 1e-5, double wake = 20.0) {
   SystemParams p = box_params(width);
-  p.sleep = {true, window, distance, wake, 2e-3, 0.004};
+  p.sleep = {true, window, distance, wake, 2e-3, 50 * wake, 0.004};
   return p;
 }
 

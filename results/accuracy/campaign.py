@@ -46,10 +46,14 @@ SETTINGS = {
 # Sleeping grains: window 0.02 s, still distance 10 um and margin 0.05 m throughout; the wake threshold and the
 # time constant of the mean force it compares vary. "instant" compares the force of the step itself (the
 # first design; its rows were made by 012c0c0, before the mean existed, whose test was exactly that).
-for label, wake, tau in [("sleep-a200-instant", 200, 1.749e-5), ("sleep-a100", 100, 2e-3), ("sleep-a50", 50, 2e-3)]:
-    SETTINGS[label] = ("sleep", f"wake {wake:g} m/s^2, mean over {tau:g} s",
+# "-i1000": a sleeper also wakes when the force of one step has changed by m 1000 m/s^2 (from af4ed06+1 on;
+# without the suffix, the rows were made before that key existed, when no such test was made: impact 1e12).
+for label, wake, tau, impact in [("sleep-a200-instant", 200, 1.749e-5, 1e12), ("sleep-a100", 100, 2e-3, 1e12),
+                                 ("sleep-a50", 50, 2e-3, 1e12), ("sleep-a100-i1000", 100, 2e-3, 1e3)]:
+    SETTINGS[label] = ("sleep", f"wake {wake:g} m/s^2, mean over {tau:g} s, impact {impact:g} m/s^2",
                        ["sleep.enabled=true", "sleep.window=0.02", "sleep.intruder_margin=0.05",
-                        "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}"])
+                        "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}",
+                        f"sleep.impact_acceleration={impact:g}"])
 
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
