@@ -85,9 +85,9 @@ cfg::Schema build() {
             "sleeping grains during the drag: grains still for sleep.window stop being integrated (docs/model.md)");
   s.real("sleep.window", 0.02, "s", "a grain falls asleep after staying this long within sleep.distance of a spot",
          Range::above(0));
-  s.real("sleep.distance", 2e-6, "m", "how far a grain may move in sleep.window and still fall asleep",
+  s.real("sleep.distance", 1e-5, "m", "how far a grain may move in sleep.window and still fall asleep",
          Range::above(0));
-  s.real("sleep.wake_acceleration", 20.0, "m/s^2",
+  s.real("sleep.wake_acceleration", 100.0, "m/s^2",
          "a sleeper wakes when its contact force has changed by its mass times this since it fell asleep",
          Range::above(0));
   s.real("sleep.force_time", 2e-3, "s",
