@@ -22,6 +22,12 @@ Handle::~Handle() {
 
 namespace detail {
 
+// HDF5's exit handler closes what is still open; after a write that failed (a full disk), a file's objects are
+// half closed and that handler crashes (SIGSEGV in H5D_close). Every file is closed explicitly here, and a
+// failed one is a temporary that is removed, so the handler has nothing to do: it is turned off before the
+// library starts.
+[[maybe_unused]] const bool kNoExitHandler = H5dont_atexit() >= 0;
+
 void quiet_this_thread() {
   thread_local bool quiet = false;
   if (!quiet) quiet = H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0;

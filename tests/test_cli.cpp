@@ -149,6 +149,37 @@ TEST(Cli, SettleIgnoresTheDragKeysAndThreadsNamesItsRange) {
   }
 }
 
+// A full file system during each kind of write (a bed, a result, a checkpoint, a sweep's files), made with a file
+// size limit (ulimit -f; SIGXFSZ ignored, so writes fail with EFBIG as on a full disk): exit 1 with the error,
+// no crash in the HDF5 library's exit handler, and no file left half written.
+TEST(Cli, AFullFileSystemIsAnErrorNotACrashAndLeavesNothingHalfWritten) {
+  const auto dir = scratch("cli-full");
+  const std::string bed = (dir / "bed.h5").string();
+  ASSERT_EQ(graindrag("settle " + small + " --out " + bed).status, 0);
+  const std::string bin = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag ";
+  for (const auto& [args, blocks] : std::vector<std::pair<std::string, int>>{
+           {"settle " + small + " --out " + (dir / "b2.h5").string(), 40},
+           {"run " + small + " --bed " + bed + " --out " + (dir / "r.h5").string(), 200},
+           {"run " + small + " --bed " + bed + " --checkpoint " +
+                (dir / "c.h5").string() + " --out " + (dir / "r.h5").string(), 100},
+           {"sweep " + source_path("tests/sweep/small.toml").string() + " --dir " + (dir / "sweep").string() +
+                " --threads 1", 100}}) {
+    SCOPED_TRACE(args);
+    const std::string cmd = "sh -c \"trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " + bin + args +
+                            "\" 2>&1 >/dev/null";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string err;
+    std::array<char, 4096> buf;
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) err.append(buf.data(), n);
+    const int st = pclose(p);
+    ASSERT_TRUE(WIFEXITED(st)) << "killed by a signal: " << err;
+    EXPECT_EQ(WEXITSTATUS(st), 1) << err;
+    for (const char* f : {"b2.h5", "r.h5", "c.h5"}) EXPECT_FALSE(std::filesystem::exists(dir / f)) << f;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+      EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
+}
+
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
   std::ofstream(dir / "bad.toml") << "seed = 3\n[bed]\ngrains = = 12\n";
