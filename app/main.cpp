@@ -7,6 +7,7 @@
 #include "exit_codes.hpp"
 #include "provenance.hpp"
 #include "plot_command.hpp"
+#include "presets_command.hpp"
 #include "replica_commands.hpp"
 #include "schema.hpp"
 #include "sweep_commands.hpp"
@@ -47,8 +48,12 @@ int main(int argc, char** argv) {
   add_config(show);
 
   CLI::App* keys = app.add_subcommand("keys", "print every config key: type, default, units, allowed values");
+  bool keys_json = false;
+  keys->add_flag("--json", keys_json, "as JSON (for editors) instead of a Markdown table");
 
   const gd::sweep::Commands sweeps(app);  // sweep, status, aggregate
+
+  CLI::App* presets = app.add_subcommand("presets", "list the shipped configs (config/*.toml): replica or sweep, and what");
 
   PlotArgs pa;
   CLI::App* plot = app.add_subcommand("plot", "pictures of a replica result or of a sweep's results table (PNG, SVG, PDF)");
@@ -90,8 +95,10 @@ int main(int argc, char** argv) {
   if (show->parsed()) return print_config_command(ra);
   if (const auto status = sweeps.run()) return *status;
   if (plot->parsed()) return plot_command(pa);
+  if (presets->parsed()) return presets_command();
   if (keys->parsed()) {
-    std::fputs(gd::cfg::schema_markdown(gd::replica_schema()).c_str(), stdout);
+    const auto& schema = gd::replica_schema();
+    std::fputs((keys_json ? gd::cfg::schema_json(schema) : gd::cfg::schema_markdown(schema)).c_str(), stdout);
     return kOk;
   }
   return kBadInput;

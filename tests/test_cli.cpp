@@ -180,6 +180,40 @@ TEST(Cli, AFullFileSystemIsAnErrorNotACrashAndLeavesNothingHalfWritten) {
   }
 }
 
+// keys --json is valid JSON (read by Debian's python3) and holds the keys of the Markdown table, in its order.
+TEST(Cli, KeysAsJsonHoldTheTablesKeys) {
+  const std::string bin = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag";
+  const std::string cmd = bin + " keys --json | /usr/bin/python3 -c \"import json, sys; "
+                          "print(' '.join(k['key'] for k in json.load(sys.stdin)))\"; " + bin +
+                          " keys | /usr/bin/python3 -c \"import sys; q = chr(96); print(' '.join(l.split(q)[1] for l in "
+                          "sys.stdin if l.startswith('| ' + q)))\"";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  ASSERT_EQ(pclose(p), 0);
+  const std::size_t nl = out.find('\n');
+  ASSERT_NE(nl, std::string::npos);
+  EXPECT_GT(nl, 200u);
+  EXPECT_EQ(out.substr(0, nl + 1), out.substr(nl + 1)) << out;
+}
+
+TEST(Cli, PresetsListsTheShippedConfigsByKind) {
+  const std::string cmd = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag presets";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  ASSERT_EQ(pclose(p), 0);
+  for (const auto& [file, kind] : {std::pair{"default.toml", "replica"}, {"deep.toml", "replica"},
+                                   {"sweep-paper-full.toml", "sweep"}, {"sweep-demo.toml", "sweep"}}) {
+    const std::size_t at = out.find(std::string("/") + file);
+    ASSERT_NE(at, std::string::npos) << file << " in " << out;
+    const std::string line = out.substr(at, out.find('\n', at) - at);
+    EXPECT_NE(line.find(kind), std::string::npos) << line;
+  }
+}
+
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
   std::ofstream(dir / "bad.toml") << "seed = 3\n[bed]\ngrains = = 12\n";
