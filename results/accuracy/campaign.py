@@ -49,7 +49,8 @@ SETTINGS = {
 # "-i1000": a sleeper also wakes when the force of one step has changed by m 1000 m/s^2 (from af4ed06+1 on;
 # without the suffix, the rows were made before that key existed, when no such test was made: impact 1e12).
 for label, wake, tau, impact in [("sleep-a200-instant", 200, 1.749e-5, 1e12), ("sleep-a100", 100, 2e-3, 1e12),
-                                 ("sleep-a50", 50, 2e-3, 1e12), ("sleep-a100-i1000", 100, 2e-3, 1e3)]:
+                                 ("sleep-a50", 50, 2e-3, 1e12), ("sleep-a100-i1000", 100, 2e-3, 1e3),
+                                 ("sleep-a100-i200", 100, 2e-3, 200)]:
     SETTINGS[label] = ("sleep", f"wake {wake:g} m/s^2, mean over {tau:g} s, impact {impact:g} m/s^2",
                        ["sleep.enabled=true", "sleep.window=0.02", "sleep.intruder_margin=0.05",
                         "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}",
