@@ -6,6 +6,7 @@
 #include "config/schema_doc.hpp"
 #include "exit_codes.hpp"
 #include "provenance.hpp"
+#include "fit_command.hpp"
 #include "plot_command.hpp"
 #include "presets_command.hpp"
 #include "replica_commands.hpp"
@@ -55,6 +56,15 @@ int main(int argc, char** argv) {
 
   CLI::App* presets = app.add_subcommand("presets", "list the shipped configs (config/*.toml): replica or sweep, and what");
 
+  FitArgs fa;
+  CLI::App* fit = app.add_subcommand("fit", "weighted polynomial fit of a results table's column against another");
+  fit->add_option("table", fa.table, "a results table (CSV)")->required()->check(CLI::ExistingFile);
+  fit->add_option("--x", fa.x, "column of the abscissa, e.g. speed")->required();
+  fit->add_option("--y", fa.y, "column fitted, e.g. drag_mean")->required();
+  fit->add_option("--sigma", fa.sigma, "column of y's standard errors (weights 1/sigma^2), e.g. drag_sem");
+  fit->add_option("--degree", fa.degree, "degree of the polynomial")->check(CLI::Range(0, 6));
+  fit->add_option("--where", fa.where, "only rows with column=value (repeatable), e.g. shape=circle");
+
   PlotArgs pa;
   CLI::App* plot = app.add_subcommand("plot", "pictures of a replica result or of a sweep's results table (PNG, SVG, PDF)");
   plot->add_option("path", pa.path, "a result file (graindrag run --out) or a sweep directory")->required()
@@ -96,6 +106,7 @@ int main(int argc, char** argv) {
   if (const auto status = sweeps.run()) return *status;
   if (plot->parsed()) return plot_command(pa);
   if (presets->parsed()) return presets_command();
+  if (fit->parsed()) return fit_command(fa);
   if (keys->parsed()) {
     const auto& schema = gd::replica_schema();
     std::fputs((keys_json ? gd::cfg::schema_json(schema) : gd::cfg::schema_markdown(schema)).c_str(), stdout);

@@ -214,6 +214,22 @@ TEST(Cli, PresetsListsTheShippedConfigsByKind) {
   }
 }
 
+// fit on a table: the rows that match, the weighted fit as one JSON line; a missing column is bad input.
+TEST(Cli, FitOfATableColumn) {
+  const auto dir = scratch("cli-fit");
+  std::ofstream(dir / "t.csv") << "# units: m/s, N\nshape,speed,drag_mean,drag_sem\ncircle,1,3,0.1\ncircle,2,5,0.1\n"
+                                  "circle,3,7,0.1\nhalf-circle,1,100,0.1\n";
+  const std::string bin = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag fit " + (dir / "t.csv").string();
+  FILE* p = popen((bin + " --x speed --y drag_mean --sigma drag_sem --degree 1 --where shape=circle").c_str(), "r");
+  std::array<char, 4096> buf{};
+  const std::string out(buf.data(), std::fread(buf.data(), 1, buf.size(), p));
+  ASSERT_EQ(pclose(p), 0);
+  EXPECT_NE(out.find("\"points\": 3, \"coefficients\": [1, 2]"), std::string::npos) << out;
+  const Outcome bad = graindrag("fit " + (dir / "t.csv").string() + " --x speed --y lift_mean");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no column lift_mean"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
   std::ofstream(dir / "bad.toml") << "seed = 3\n[bed]\ngrains = = 12\n";
