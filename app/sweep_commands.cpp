@@ -13,6 +13,7 @@
 #include "sweep/census.hpp"
 #include "sweep/manifest.hpp"
 #include "sweep/scheduler.hpp"
+#include "sweep/adopt.hpp"
 #include "sweep/status.hpp"
 
 namespace gd::sweep {
@@ -31,6 +32,10 @@ Commands::Commands(CLI::App& app) {
   sweep_->add_option("--shard", sweep_args_.shard, "run only slice I of N of the plan, 0 <= I < N (e.g. 3/16)");
   sweep_->add_flag("--retry-failed", sweep_args_.retry_failed, "run again the replicas recorded as failed");
   sweep_->add_flag("--dry-run", sweep_args_.dry_run, "check the sweep and print the plan; run nothing");
+  sweep_->add_option("--results-from", sweep_args_.results_from,
+                     "first take the results found in this directory (<replica id>.h5, made for this plan), e.g. a "
+                     "campaign's committed digests")
+      ->check(CLI::ExistingDirectory);
 
   status_ = app.add_subcommand("status", "where a sweep stands: done, running, failed, throughput, ETA");
   status_->add_option("dir", dir_, "sweep directory")->required()->check(CLI::ExistingDirectory);
@@ -139,6 +144,9 @@ int sweep_command(const Commands::SweepArgs& a) {
 
     create_or_check(layout, plan, source);
     const PlanTable& t = plan.table;
+    if (!a.results_from.empty())
+      std::printf("  adopted %zu results from %s\n", adopt_results(layout, t, a.results_from),
+                  a.results_from.string().c_str());
     if (a.retry_failed) {
       const Census failed = take_census(layout, t, shard);
       for (std::size_t i : failed.in(State::Failed)) fs::remove(layout.failure(t.replicas[i].id));

@@ -1,5 +1,6 @@
 # The sweep manager: plans, runs (oneTBB), resumes and aggregates sweeps of replicas in a sweep directory. Include as "sweep/<header>.hpp".
 add_library(graindrag_sweep STATIC
+  adopt.cpp
   aggregate.cpp
   census.cpp
   jobs.cpp

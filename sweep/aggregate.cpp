@@ -50,7 +50,8 @@ struct Result {
   h5::Dims grid;
   std::array<std::vector<double>, kFields.size()> fields;
   std::vector<double> vx, vy;
-  std::string build;  // graindrag's version and commit that computed it
+  bool has_fields = true;  // a digest (results/paper) may keep only the summary and profiles
+  std::string build;       // graindrag's version and commit that computed it
 };
 
 Result read_result(const fs::path& file, const PlannedReplica& planned) {
@@ -61,13 +62,17 @@ Result read_result(const fs::path& file, const PlannedReplica& planned) {
   Result r;
   const h5::Group summary = root.open_group("summary");
   for (std::size_t q = 0; q < kQuantities.size(); ++q) r.values[q] = summary.attr_f64(kQuantities[q].attribute);
-  const h5::Group profiles = root.open_group("profiles"), fields = root.open_group("fields");
+  const h5::Group profiles = root.open_group("profiles");
   for (std::size_t p = 0; p < kProfiles.size(); ++p) r.profiles[p] = profiles.read<double>(kProfiles[p].first);
-  r.x = fields.read<double>("x");
-  r.y = fields.read<double>("y");
-  for (std::size_t k = 0; k < kFields.size(); ++k) r.fields[k] = fields.read<double>(kFields[k].first, &r.grid);
-  r.vx = fields.read<double>("vx");
-  r.vy = fields.read<double>("vy");
+  r.has_fields = root.exists("fields");
+  if (r.has_fields) {
+    const h5::Group fields = root.open_group("fields");
+    r.x = fields.read<double>("x");
+    r.y = fields.read<double>("y");
+    for (std::size_t k = 0; k < kFields.size(); ++k) r.fields[k] = fields.read<double>(kFields[k].first, &r.grid);
+    r.vx = fields.read<double>("vx");
+    r.vy = fields.read<double>("vy");
+  }
   const h5::Group provenance = root.open_group("provenance");
   r.build = provenance.attr_str("version") + " " + provenance.attr_str("commit");
   return r;
@@ -181,6 +186,10 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
         runs, [&](const Result& r) -> const auto& { return r.profiles[p]; });
     profiles.write(kProfiles[p].first, std::span<const double>(m), {m.size()}, kProfiles[p].second);
   }
+  // The fields average the runs that kept theirs (every run, except digests made without them).
+  std::erase_if(runs, [](const Result& r) { return !r.has_fields; });
+  cell.set_attr("field_runs", static_cast<std::uint64_t>(runs.size()));
+  if (runs.empty()) return;
   const Result& one = runs.front();
   const h5::Group fields = cell.group("fields");
   fields.write("x", std::span<const double>(one.x), {one.x.size()}, "m");

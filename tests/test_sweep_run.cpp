@@ -170,6 +170,25 @@ TEST(SweepRun, DamagedManifestIsRefusedByEveryCommand) {
   }
 }
 
+// Digests (python/graindrag/digest.py: summary and profiles, no fields) are taken into a new directory as
+// finished results when they were made for the replica's config; the others run; the table is the reference's.
+TEST(SweepRun, DigestsOfResultsAreAdoptedByANewDirectory) {
+  const fs::path work = scratch("sweep-adopt"), digests = work / "digests", dir = work / "run";
+  fs::create_directories(digests);
+  const std::string py = "PYTHONPATH=" + source_path("python").string() + " /usr/bin/python3 -m graindrag.digest ";
+  for (const char* id : {"r0000", "r0001", "r0002"})
+    ASSERT_EQ(std::system((py + (reference() / "results" / (std::string(id) + ".h5")).string() + " " +
+                           (digests / (std::string(id) + ".h5")).string()).c_str()), 0);
+  // r0002's digest claims another config: not adopted.
+  ASSERT_EQ(std::system(("/usr/bin/python3 -c \"import h5py, numpy; f = h5py.File('" + (digests / "r0002.h5").string() +
+                         "', 'r+'); c = f['config'][()]; del f['config']; f['config'] = numpy.bytes_(c + b'# other')\"").c_str()), 0);
+  const std::string out = sweep_into(dir, "--threads 1 --results-from " + digests.string());
+  EXPECT_NE(out.find("adopted 2 results"), std::string::npos) << out;
+  EXPECT_NE(out.find("2 to run"), std::string::npos) << out;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  EXPECT_LT(fs::file_size(digests / "r0000.h5") * 2, fs::file_size(reference() / "results" / "r0000.h5"));
+}
+
 // A sweep resumed with another build of graindrag: the table says so, and names both builds.
 TEST(SweepRun, ResultsOfTwoBuildsAreNamedByTheAggregate) {
   const fs::path dir = scratch("sweep-two-builds");

@@ -1,0 +1,29 @@
+#include "adopt.hpp"
+
+#include "atomic.hpp"
+#include "h5.hpp"
+#include "replica_file.hpp"
+
+namespace gd::sweep {
+
+namespace fs = std::filesystem;
+
+std::size_t adopt_results(const Layout& layout, const PlanTable& table, const fs::path& from) {
+  std::size_t adopted = 0;
+  for (const PlannedReplica& r : table.replicas) {
+    const fs::path source = from / (r.id + ".h5");
+    if (store::is_complete_result(layout.result(r.id)) || !store::is_complete_result(source)) continue;
+    try {
+      const h5::File f = h5::File::open(source.string());
+      if (config_hash(f.root().read_string("config")) != r.config_hash) continue;
+    } catch (const h5::Error&) {
+      continue;  // not a graindrag result: not adopted (the replica runs)
+    }
+    io::write_atomically(layout.result(r.id),
+                         [&](const fs::path& tmp) { fs::copy_file(source, tmp, fs::copy_options::overwrite_existing); });
+    ++adopted;
+  }
+  return adopted;
+}
+
+}  // namespace gd::sweep
