@@ -36,6 +36,8 @@ Commands::Commands(CLI::App& app) {
                      "first take the results found in this directory (<replica id>.h5, made for this plan), e.g. a "
                      "campaign's committed digests")
       ->check(CLI::ExistingDirectory);
+  sweep_->add_flag("--no-run", sweep_args_.no_run,
+                   "make or check the directory, take --results-from, write the table; run nothing");
 
   status_ = app.add_subcommand("status", "where a sweep stands: done, running, failed, throughput, ETA");
   status_->add_option("dir", dir_, "sweep directory")->required()->check(CLI::ExistingDirectory);
@@ -152,6 +154,11 @@ int sweep_command(const Commands::SweepArgs& a) {
       for (std::size_t i : failed.in(State::Failed)) fs::remove(layout.failure(t.replicas[i].id));
     }
     const Census before = take_census(layout, t, shard);
+    if (a.no_run) {
+      std::printf("  %s: %s\n", layout.dir().string().c_str(), census_text(before).c_str());
+      print_table(layout, aggregate(layout, t));
+      return kOk;
+    }
     const std::vector<std::size_t> todo = unfinished(before);
     std::printf("  %s%s: %s; %zu to run, %zu threads\n", layout.dir().string().c_str(),
                 shard.count > 1 ? fmt::format(", shard {}/{}", shard.index, shard.count).c_str() : "",

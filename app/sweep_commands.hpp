@@ -19,7 +19,7 @@ class Commands {
     std::filesystem::path config, dir;
     std::size_t threads = 0;  // 0: every core
     std::string shard = "0/1";
-    bool retry_failed = false, dry_run = false;
+    bool retry_failed = false, dry_run = false, no_run = false;
     std::filesystem::path results_from;  // adopt the results found there (sweep/adopt.hpp)
   };
 

@@ -187,6 +187,18 @@ TEST(SweepRun, DigestsOfResultsAreAdoptedByANewDirectory) {
   EXPECT_NE(out.find("2 to run"), std::string::npos) << out;
   EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
   EXPECT_LT(fs::file_size(digests / "r0000.h5") * 2, fs::file_size(reference() / "results" / "r0000.h5"));
+
+  // --no-run: the table from the digests alone, nothing run (the rows of the missing replicas incomplete).
+  const fs::path only = work / "only";
+  const std::string table = sweep_into(only, "--no-run --results-from " + digests.string());
+  EXPECT_NE(table.find("results table"), std::string::npos) << table;
+  EXPECT_TRUE(fs::is_empty(only / "beds"));
+  const auto rows = csv(only / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (const std::size_t r : {1, 2}) {  // each cell: one adopted result of two (r0002 refused, r0003 not there)
+    EXPECT_EQ(rows[r][column(rows[0], "runs")], "1");
+    EXPECT_EQ(rows[r][column(rows[0], "complete")], "false");
+  }
 }
 
 // A sweep resumed with another build of graindrag: the table says so, and names both builds.

@@ -1,0 +1,45 @@
+#!/usr/bin/python3
+"""After a slice of the figures campaign: a digest (python/graindrag/digest.py) of every finished result of the
+sweep directory that results/paper/digests does not hold yet, fields kept for the cells whose fields the paper
+draws (the velocity field and packing around the circle at V = 268 cm/s, D = 15 cm); then the table
+results/paper-figures.{csv,h5} rebuilt from the digests (tables.sh).
+    /usr/bin/python3 results/paper/collect.py runs/figures
+"""
+import glob
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "python"))
+import h5py  # noqa: E402
+from graindrag.digest import make_digest  # noqa: E402
+
+# (shape, speed m/s, depth m) of the cells whose fields a figure shows.
+FIELD_CELLS = [("circle", 2.678, 0.15)]
+
+
+def wants_fields(path):
+    with h5py.File(path, "r") as f:
+        s = f["summary"].attrs
+        shape = s["shape"].decode() if isinstance(s["shape"], bytes) else str(s["shape"])
+        return any(shape == c and abs(s["speed"] - v) < 1e-9 and abs(s["depth_nominal"] - d) < 1e-9
+                   for c, v, d in FIELD_CELLS)
+
+
+def main(sweep_dir):
+    out = os.path.join(HERE, "digests")
+    os.makedirs(out, exist_ok=True)
+    made = 0
+    for result in sorted(glob.glob(os.path.join(sweep_dir, "results", "r*.h5"))):
+        target = os.path.join(out, os.path.basename(result))
+        if not os.path.exists(target):
+            make_digest(result, target, fields=wants_fields(result))
+            made += 1
+    print(f"collect: {made} new digests, {len(glob.glob(os.path.join(out, 'r*.h5')))} in all")
+    subprocess.run(["sh", os.path.join(HERE, "tables.sh")], check=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "runs", "figures"))
