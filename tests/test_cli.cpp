@@ -18,14 +18,19 @@ struct Outcome {
   std::string err;
 };
 
-Outcome graindrag(const std::string& args) {
-  const std::string cmd = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag " + args + " 2>&1 >/dev/null";
+// A shell command's exit status (-1: killed by a signal) and standard output.
+Outcome shell(const std::string& cmd) {
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
   const int st = pclose(p);
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+// graindrag ARGS: its exit status and what it printed on stderr.
+Outcome graindrag(const std::string& args) {
+  return shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag " + args + " 2>&1 >/dev/null");
 }
 
 const std::string small = source_path("tests/data/replica/small.toml").string();
@@ -165,15 +170,10 @@ TEST(Cli, AFullFileSystemIsAnErrorNotACrashAndLeavesNothingHalfWritten) {
            {"sweep " + source_path("tests/sweep/small.toml").string() + " --dir " + (dir / "sweep").string() +
                 " --threads 1", 100}}) {
     SCOPED_TRACE(args);
-    const std::string cmd = "sh -c \"trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " + bin + args +
-                            "\" 2>&1 >/dev/null";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string err;
-    std::array<char, 4096> buf;
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) err.append(buf.data(), n);
-    const int st = pclose(p);
-    ASSERT_TRUE(WIFEXITED(st)) << "killed by a signal: " << err;
-    EXPECT_EQ(WEXITSTATUS(st), 1) << err;
+    const auto [status, err] = shell("sh -c \"trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " + bin +
+                                     args + "\" 2>&1 >/dev/null");
+    ASSERT_NE(status, -1) << "killed by a signal: " << err;
+    EXPECT_EQ(status, 1) << err;
     for (const char* f : {"b2.h5", "r.h5", "c.h5"}) EXPECT_FALSE(std::filesystem::exists(dir / f)) << f;
     for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
       EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
@@ -187,11 +187,8 @@ TEST(Cli, KeysAsJsonHoldTheTablesKeys) {
                           "print(' '.join(k['key'] for k in json.load(sys.stdin)))\"; " + bin +
                           " keys | /usr/bin/python3 -c \"import sys; q = chr(96); print(' '.join(l.split(q)[1] for l in "
                           "sys.stdin if l.startswith('| ' + q)))\"";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  ASSERT_EQ(pclose(p), 0);
+  const auto [status, out] = shell(cmd);
+  ASSERT_EQ(status, 0);
   const std::size_t nl = out.find('\n');
   ASSERT_NE(nl, std::string::npos);
   EXPECT_GT(nl, 200u);
@@ -199,12 +196,8 @@ TEST(Cli, KeysAsJsonHoldTheTablesKeys) {
 }
 
 TEST(Cli, PresetsListsTheShippedConfigsByKind) {
-  const std::string cmd = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag presets";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  ASSERT_EQ(pclose(p), 0);
+  const auto [status, out] = shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag presets");
+  ASSERT_EQ(status, 0);
   for (const auto& [file, kind] : {std::pair{"default.toml", "replica"}, {"deep.toml", "replica"},
                                    {"sweep-paper-full.toml", "sweep"}, {"sweep-demo.toml", "sweep"}}) {
     const std::size_t at = out.find(std::string("/") + file);
@@ -220,10 +213,8 @@ TEST(Cli, FitOfATableColumn) {
   std::ofstream(dir / "t.csv") << "# units: m/s, N\nshape,speed,drag_mean,drag_sem\ncircle,1,3,0.1\ncircle,2,5,0.1\n"
                                   "circle,3,7,0.1\nhalf-circle,1,100,0.1\n";
   const std::string bin = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag fit " + (dir / "t.csv").string();
-  FILE* p = popen((bin + " --x speed --y drag_mean --sigma drag_sem --degree 1 --where shape=circle").c_str(), "r");
-  std::array<char, 4096> buf{};
-  const std::string out(buf.data(), std::fread(buf.data(), 1, buf.size(), p));
-  ASSERT_EQ(pclose(p), 0);
+  const auto [status, out] = shell(bin + " --x speed --y drag_mean --sigma drag_sem --degree 1 --where shape=circle");
+  ASSERT_EQ(status, 0);
   EXPECT_NE(out.find("\"points\": 3, \"coefficients\": [1, 2]"), std::string::npos) << out;
   const Outcome bad = graindrag("fit " + (dir / "t.csv").string() + " --x speed --y lift_mean");
   EXPECT_EQ(bad.status, 2);
@@ -297,12 +288,8 @@ namespace gd::test {
 namespace {
 
 TEST(Cli, ConfigKeysDocumentationIsUpToDate) {
-  const std::string cmd = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag keys";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string keys;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) keys.append(buf.data(), n);
-  ASSERT_EQ(pclose(p), 0);
+  const auto [status, keys] = shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag keys");
+  ASSERT_EQ(status, 0);
   std::ifstream doc(source_path("docs/config.md"));
   const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find(keys), std::string::npos) << "docs/config.md is stale: regenerate it from `graindrag keys`";

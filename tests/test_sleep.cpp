@@ -77,8 +77,9 @@ void expect_same_motion(const System& a, const System& b) {
     ASSERT_EQ(a.sleep_state().mobile[i], b.sleep_state().mobile[i]);
     for (auto f : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::omega})
       ASSERT_PRED2(same_bits, (p.*f)[i], (q.*f)[i]);
-    if (a.sleep_state().mobile[i] != 0.0)
+    if (a.sleep_state().mobile[i] != 0.0) {
       for (auto f : {&Particles::fx, &Particles::fy, &Particles::torque}) ASSERT_PRED2(same_bits, (p.*f)[i], (q.*f)[i]);
+    }
   }
   EXPECT_SAME_BITS(a.forces().intruder.fx, b.forces().intruder.fx);
   EXPECT_SAME_BITS(a.forces().intruder.fy, b.forces().intruder.fy);
