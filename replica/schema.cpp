@@ -193,6 +193,16 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   // Checks across keys.
   const double R = 0.5 * s.intruder_diameter;
   const double h = expected_surface_height(b);
+  // An intruder that does not fit in the bed at all is the diameter's or the start's fault, not the depth's or
+  // the drag's (whose bounds would come out negative).
+  if (2 * R >= h)
+    inconsistent(source, "intruder.diameter",
+                 "intruder.diameter = " + num(s.intruder_diameter) + " m does not fit in the bed, expected " + num(h) +
+                     " m deep (bed.grains = " + std::to_string(b.grains) + ", bed.width = " + num(b.width) + " m)");
+  if (s.start_x + R >= b.width)
+    inconsistent(source, "intruder.start_x",
+                 "intruder.start_x = " + num(s.start_x) + " m puts the intruder (radius " + num(R) +
+                     " m) into the right wall at bed.width = " + num(b.width) + " m");
   if (s.depth <= R)
     inconsistent(source, "intruder.depth",
                  "intruder.depth = " + num(s.depth) + " puts the intruder through the surface: it must exceed d_I/2 = " +
