@@ -199,6 +199,15 @@ std::size_t Schema::index(std::string_view key) const {
 
 const KeySpec& Schema::lookup(std::string_view key, std::string_view source) const {
   if (const KeySpec* spec = find(key)) return *spec;
+  // The name of a table used as a key (an array of tables [[bed]], or bed = ...): say so, and what it holds.
+  const std::string table = std::string(key) + ".";
+  std::string members;
+  for (const auto& k : keys_)
+    if (k.key.starts_with(table)) members += (members.empty() ? "" : ", ") + k.key;
+  if (!members.empty())
+    throw Error(std::string(source), std::string(key),
+                std::string(key) + " is a table of keys (" + members + "), not a value or an array of tables: write [" +
+                    std::string(key) + "] with key = value lines under it");
   // A misspelling, or the right name in the wrong table ("speed" for "drag.speed"). Distances are doubled so
   // that a right name in the wrong table (2 e + 1) ranks just after the same number e of typos.
   const KeySpec* best = nullptr;

@@ -225,6 +225,15 @@ TEST(Cli, FitOfATableColumn) {
   EXPECT_NE(bad.err.find("no column lift_mean"), std::string::npos) << bad.err;
 }
 
+TEST(Cli, ATableUsedAsAKeyIsNamedAsATable) {
+  const auto dir = scratch("cli-table");
+  std::ofstream(dir / "t.toml") << "seed = 3\n[[bed]]\ngrains = 12\n";
+  const Outcome o = graindrag("config " + (dir / "t.toml").string());
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("bed is a table of keys (bed.grains"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("did you mean seed"), std::string::npos) << o.err;
+}
+
 TEST(Cli, MalformedTomlNamesTheLine) {
   const auto dir = scratch("cli-toml");
   std::ofstream(dir / "bad.toml") << "seed = 3\n[bed]\ngrains = = 12\n";
