@@ -7,6 +7,7 @@
 #include <vector>
 #include <fmt/format.h>
 
+#include "atomic.hpp"
 #include "bed_file.hpp"
 #include "checkpoint_file.hpp"
 #include "config/error.hpp"
@@ -119,6 +120,7 @@ int settle_command(const ReplicaArgs& a) {
   return guarded([&] {
     const Loaded l = load(a, false);
     check_outputs(a, {{a.out, "--out"}});
+    io::remove_temporaries_of_dead_writers(a.out);
     Replica r = Replica::fresh(l.spec);
     drive(r, a, l.config, [&](const Replica& settled) {
       store::write_bed(a.out, settled.bed(), l.config);
@@ -136,6 +138,8 @@ int run_command(const ReplicaArgs& a) {
       check_outputs(a, {{a.out, "--out"}, {*a.checkpoint, "--checkpoint"}});
     else
       check_outputs(a, {{a.out, "--out"}});
+    io::remove_temporaries_of_dead_writers(a.out);
+    if (a.checkpoint) io::remove_temporaries_of_dead_writers(*a.checkpoint);
     std::optional<Replica> r;
     if (a.checkpoint && std::filesystem::exists(*a.checkpoint)) {
       r.emplace(Replica::resume(l.spec, store::read_checkpoint(*a.checkpoint, l.config)));

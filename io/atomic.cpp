@@ -1,6 +1,7 @@
 #include "atomic.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -42,6 +43,26 @@ fs::path temporary_beside(const fs::path& target) {
 
 bool is_temporary_of(const fs::path& target, std::string_view name) {
   return name.starts_with(temporary_prefix(target));
+}
+
+std::size_t remove_temporaries_of_dead_writers(const fs::path& target) {
+  const std::string prefix = temporary_prefix(target);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : ".";
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string rest = name.substr(prefix.size());  // "<pid>.<n>"
+    long pid = 0;
+    try {
+      pid = std::stol(rest.substr(0, rest.find('.')));
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) removed += fs::remove(e.path(), ec);
+  }
+  return removed;
 }
 
 void write_atomically(const fs::path& target, const std::function<void(const fs::path& tmp)>& write) {

@@ -19,4 +19,8 @@ void write_text_atomically(const std::filesystem::path& target, std::string_view
 // Whether `name` (a file name in target's directory) is one of write_atomically's temporaries for `target`.
 bool is_temporary_of(const std::filesystem::path& target, std::string_view name);
 
+// Removes the temporaries of `target` that killed writers left: those whose writer (the pid in the name) is no
+// longer running on this machine. Returns how many. (A sweep, which locks each target, removes them all.)
+std::size_t remove_temporaries_of_dead_writers(const std::filesystem::path& target);
+
 }  // namespace gd::io

@@ -191,5 +191,25 @@ TEST(IoAtomic, KilledMidWriteLeavesTheLastWholeFileAndReadersNeverSeeHalfOfOne) 
   EXPECT_LT(left.front().second, block * blocks);
 }
 
+// Temporaries left by killed writers (their pid no longer runs) are removed; a running writer's are not.
+TEST(Atomic, TemporariesOfDeadWritersAreRemovedThoseOfLiveOnesKept) {
+  const auto dir = std::filesystem::temp_directory_path() / ("graindrag-test-stale-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto target = dir / "r.h5";
+  pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);  // a pid that ran and is gone
+  const auto stale = dir / (".r.h5.tmp." + std::to_string(dead) + ".0");
+  const auto live = dir / (".r.h5.tmp." + std::to_string(getpid()) + ".3");
+  const auto other = dir / (".q.h5.tmp." + std::to_string(dead) + ".0");
+  for (const auto& f : {stale, live, other}) std::ofstream(f) << "x";
+  EXPECT_EQ(io::remove_temporaries_of_dead_writers(target), 1u);
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(live));
+  EXPECT_TRUE(std::filesystem::exists(other));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gd::test
