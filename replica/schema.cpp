@@ -1,6 +1,9 @@
 #include "schema.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -192,7 +195,39 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
 
   // Checks across keys.
   const double R = 0.5 * s.intruder_diameter;
+  // Grains that cannot fit in the container (bed.d_large = 1e6 crashed the bed generator).
+  for (const auto& [key, d] : {std::pair{"bed.d_small", b.d_small}, {"bed.d_large", b.d_large}})
+    if (d > 0.1 * b.width)
+      inconsistent(source, key,
+                   std::string(key) + " = " + num(d) + " m is more than a tenth of bed.width = " + num(b.width) +
+                       " m: not a bed of grains");
   const double h = expected_surface_height(b);
+  // What the replica will hold in memory, estimated before anything is allocated: ~400 bytes per grain (state,
+  // lists, kernel records; docs/performance.md measures 324-348), the fields' sums, the profiles, the time series
+  // and the snapshots. Refused beyond half of this machine's memory, naming the key that weighs most.
+  {
+    const double grains = 400.0 * static_cast<double>(b.grains);
+    const double cells = static_cast<double>(s.measure.field_cells);
+    const double fields = 9.0 * 8.0 * cells * cells;
+    const double profiles = 4.0 * 8.0 * static_cast<double>(s.measure.phi_bins);
+    const double rows = 14.0 * 8.0 * (s.drag.distance / s.drag.speed) / s.drag.sample_interval;
+    const double frames = 5.0 * 8.0 * static_cast<double>(b.grains) * static_cast<double>(s.measure.snapshot_times.size());
+    const double total = grains + fields + profiles + rows + frames;
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    if (memory > 0 && total > 0.5 * memory) {
+      const std::array<std::pair<const char*, double>, 5> parts{{{"bed.grains", grains},
+                                                                 {"fields.cells", fields},
+                                                                 {"profiles.bins", profiles},
+                                                                 {"drag.sample_interval", rows},
+                                                                 {"snapshots.times", frames}}};
+      const auto worst = std::max_element(parts.begin(), parts.end(),
+                                          [](const auto& x, const auto& y) { return x.second < y.second; });
+      inconsistent(source, worst->first,
+                   std::string(worst->first) + " asks for about " + num(total / 1e9) + " GB of memory (" +
+                       num(worst->second / 1e9) + " GB of it for " + worst->first + "); this machine has " +
+                       num(memory / 1e9) + " GB");
+    }
+  }
   // An intruder that does not fit in the bed at all is the diameter's or the start's fault, not the depth's or
   // the drag's (whose bounds would come out negative).
   if (2 * R >= h)

@@ -143,9 +143,10 @@ bool mid_write(const fs::path& dir, pid_t writer) {
   return false;
 }
 
-// Waits up to a minute for `ready`, checking that every look at `target` sees a whole generation or nothing.
+// Waits up to a minute for `ready`, checking that every look at `target` sees a whole generation or nothing;
+// `last` is the generation seen last.
 template <class Ready>
-bool watch(const fs::path& target, std::set<char>& seen, Ready ready) {
+bool watch(const fs::path& target, std::set<char>& seen, Ready ready, char* last = nullptr) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
   while (std::chrono::steady_clock::now() < deadline) {
     if (fs::exists(target)) {
@@ -155,6 +156,7 @@ bool watch(const fs::path& target, std::set<char>& seen, Ready ready) {
         return false;
       }
       seen.insert(g);
+      if (last) *last = g;
     }
     if (ready()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -178,13 +180,16 @@ TEST(IoAtomic, KilledMidWriteLeavesTheLastWholeFileAndReadersNeverSeeHalfOfOne) 
   Writer writer(target);
   std::set<char> seen;
   ASSERT_TRUE(watch(target, seen, [&] { return seen.size() >= 3; }));  // three generations replaced whole
-  ASSERT_TRUE(watch(target, seen, [&] { return mid_write(dir, writer.pid()); }));
+  char last = 0;
+  ASSERT_TRUE(watch(target, seen, [&] { return mid_write(dir, writer.pid()); }, &last));
   const pid_t pid = writer.pid();
   writer.kill();
 
   const char survivor = whole_generation(target);
   EXPECT_NE(survivor, 0) << "the target is not a whole generation after the kill";
-  EXPECT_GE(survivor, *seen.rbegin());  // the newest whole one (a reader may have missed it)
+  // The newest whole one: the last one seen or one after it (a reader may have missed some; the letters cycle
+  // through 26, so "after" is counted round the cycle, and a slow machine may see it wrap).
+  EXPECT_LT((survivor - last + 26) % 26, 13) << "survivor " << survivor << ", last seen " << last;
   // The kill did land mid-write: the dead writer's half-written temporary is still there.
   const auto left = temporaries(dir, pid);
   ASSERT_EQ(left.size(), 1u);
