@@ -98,7 +98,8 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
                    const Intruder* intruder, GrainRecords* records) {
   SleepState& s = state;
   const double reach = intruder ? intruder->radius + sp.intruder_margin : 0.0;
-  std::vector<std::uint32_t> woken;
+  std::vector<std::uint32_t>& woken = woken_;
+  woken.clear();
   auto wake = [&](std::uint32_t i) {
     s.mobile[i] = 1.0;
     s.anchor_x[i] = p.x[i];

@@ -78,6 +78,7 @@ class Sleep {
   std::vector<std::uint8_t> exposed_;             // per slot: a sleeper in exposed_list_
   std::vector<std::uint32_t> awake_list_;         // slots of the awake grains
   std::vector<std::uint32_t> exposed_list_;       // slots of sleepers with an awake neighbour (since the build)
+  std::vector<std::uint32_t> woken_;              // scratch of update(): kept, so a step allocates nothing
 };
 
 }  // namespace gd

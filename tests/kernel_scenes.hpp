@@ -14,6 +14,12 @@
 
 namespace gd::test {
 
+// Every SIMD target compiled in and supported here, to force one by one; the CPU's best is restored after.
+struct EachTarget {
+  ~EachTarget() { force_simd_target(0); }
+  std::vector<std::int64_t> targets = simd_targets();
+};
+
 inline bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 #define EXPECT_SAME_BITS(a, b) EXPECT_PRED2(same_bits, a, b)

@@ -14,11 +14,6 @@ namespace gd::test {
 namespace {
 
 // Restores the CPU's own best target when a test ends.
-struct EachTarget {
-  ~EachTarget() { force_simd_target(0); }
-  std::vector<std::int64_t> targets = simd_targets();
-};
-
 ForceResult reference(const ForceSetup& s, Particles& p, const NeighbourList& nl, const Intruder* in) {
   ForceResult r;
   forces_reference(s, p, nl, in, r);

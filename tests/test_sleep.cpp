@@ -12,11 +12,6 @@
 namespace gd::test {
 namespace {
 
-struct EachTarget {
-  ~EachTarget() { force_simd_target(0); }
-  std::vector<std::int64_t> targets = simd_targets();
-};
-
 double weight(const Particles& p, double g) {
   double w = 0.0;
   for (const double m : p.mass) w += m * g;

@@ -159,7 +159,7 @@ TEST(SweepRun, DamagedManifestIsRefusedByEveryCommand) {
     const fs::path dir = scratch(std::string("sweep-manifest-") + name) / "run";
     fs::copy(reference(), dir, fs::copy_options::recursive);
     std::ofstream(dir / "manifest.tsv", std::ios::trunc) << text;
-    for (const std::string cmd : {"sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1",
+    for (const std::string& cmd : {"sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1",
                                   "status " + dir.string(), "aggregate " + dir.string()}) {
       const Outcome o = graindrag(cmd);
       EXPECT_EQ(o.status, 2) << cmd << ": " << o.err;
