@@ -54,9 +54,10 @@ void SleepState::permute(const std::vector<std::uint32_t>& order) {
 }
 
 // Every awake grain, every sleeper with an awake neighbour, and the blocks to visit, from scratch (after a list
-// build: the neighbours have changed). Between builds the sets only grow as grains wake (a grain that falls
-// asleep leaves its neighbours exposed and its block flagged until the next build): visiting a block too many
-// costs a little, changes no decision (those are every grain's own), and keeps each step's bookkeeping in
+// build: the neighbours have changed). Between trims (remark) the sets only grow as grains wake: a grain that
+// falls asleep leaves its neighbours exposed, hence tested, and its block flagged until the next trim. That is
+// part of the model's rule (a sleeper is tested while it is in the exposed set), decided by the state and the
+// step count alone, so every run, resumed or not, makes the same decisions; it keeps each step's bookkeeping in
 // proportion to the grains that change.
 void Sleep::mark(const NeighbourList& nl) {
   const std::size_t n = state.size();
@@ -98,14 +99,13 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
                    const Intruder* intruder, GrainRecords* records) {
   SleepState& s = state;
   const double reach = intruder ? intruder->radius + sp.intruder_margin : 0.0;
-  std::vector<std::uint32_t>& woken = woken_;
-  woken.clear();
+  woken_.clear();
   auto wake = [&](std::uint32_t i) {
     s.mobile[i] = 1.0;
     s.anchor_x[i] = p.x[i];
     s.anchor_y[i] = p.y[i];
     s.anchor_step[i] = step;
-    woken.push_back(i);
+    woken_.push_back(i);
   };
 
   // The mean contact forces of every grain whose force was evaluated afresh (the awake ones and the sleepers
@@ -170,11 +170,11 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
     awake_list_[kept++] = i;
   }
   awake_list_.resize(kept);
-  awake_list_.insert(awake_list_.end(), woken.begin(), woken.end());
+  awake_list_.insert(awake_list_.end(), woken_.begin(), woken_.end());
   if (step % kRemarkSteps == 0) {
     remark(nl);
   } else {
-    for (const std::uint32_t i : woken) expose_neighbours(i, nl);
+    for (const std::uint32_t i : woken_) expose_neighbours(i, nl);
   }
 }
 
