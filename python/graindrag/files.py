@@ -169,7 +169,7 @@ class Results:
 
 
 def load_results(path):
-    """Reads DIR/results.csv (and the seed-averaged profiles and fields of DIR/results.h5 when there)."""
+    """Reads DIR/results.csv or a table X.csv (and the seed-averaged profiles and fields of the .h5 beside it)."""
     directory = path if os.path.isdir(path) else os.path.dirname(path)
     csv_path = path if path.endswith(".csv") else os.path.join(directory, "results.csv")
     with open(csv_path, newline="") as fh:
@@ -184,7 +184,7 @@ def load_results(path):
         else:
             columns[name] = np.array([float(v) for v in vals])
     cells = {}
-    h5_path = os.path.join(directory, "results.h5") if not path.endswith(".h5") else path
+    h5_path = path if path.endswith(".h5") else os.path.splitext(csv_path)[0] + ".h5"  # X.csv beside X.h5
     if os.path.exists(h5_path):
         with h5py.File(h5_path, "r") as f:
             for name, c in f.get("cells", {}).items():

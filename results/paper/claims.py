@@ -1,0 +1,356 @@
+#!/usr/bin/python3
+"""results/REPRODUCTION.md from the committed table alone: one row per claim of the paper, each with the numbers
+we measure (mean ± standard error over the seeds, the number of seeds), the figure that shows it, the test the
+verdict applies, and the verdict: reproduced, partly, not reproduced, or not measured yet (what is missing).
+Every verdict comes from the criterion written in its row, applied to the numbers in the row; with fewer than 3
+seeds behind a number its verdict is marked provisional. The fits are Eigen's (`graindrag fit`).
+    /usr/bin/python3 results/paper/claims.py
+"""
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+import numpy as np  # noqa: E402
+
+from figures import DEPTH_BED, SPEED_BED, Table, eigen_fit  # noqa: E402
+
+SPEEDS = (0.103, 0.206, 0.412, 0.618, 0.824, 1.03, 1.236, 1.442, 1.648, 1.854, 2.06, 2.266, 2.472, 2.678, 2.884, 3.09)
+DEPTHS = tuple(0.0375 * k for k in range(1, 11))
+HALVES = ("half-circle", "inverted-half-circle")
+PROVISIONAL = 3  # fewer seeds than this behind a verdict's numbers: provisional
+
+
+def pm(m, s, digits=3):
+    return f"{m:.{digits}g} ± {s:.2g}" if np.isfinite(s) else f"{m:.{digits}g}"
+
+
+class Claims:
+    def __init__(self, table):
+        self.t = table
+        self.rows = []
+
+    def add(self, claim, figure, test, numbers, verdict, runs):
+        runs = [int(r) for r in runs]
+        planned = len(runs)
+        if verdict is None or not runs:
+            verdict, numbers = "not measured yet", "waiting for the campaign's replicas of these cells"
+        elif min(runs) < PROVISIONAL:
+            verdict += f" (provisional: {min(runs)}-{max(runs)} seeds)" if min(runs) != max(runs) else \
+                f" (provisional: {min(runs)} seed{'s' if min(runs) > 1 else ''})"
+        self.rows.append((claim, figure, test, numbers or f"{planned} points measured", verdict))
+
+    # ---- drag ----
+    def drag_quadratic(self):
+        for shape in ("circle",) + HALVES:
+            numbers, ok, runs = [], [], []
+            for depth in (0.0375, 0.075, 0.15):
+                v, m, s, n = self.t.series(shape, SPEED_BED, "speed", "drag", depth=depth)
+                if len(v) < 5:
+                    continue
+                runs += list(n)
+                q, lin = eigen_fit(v, m, s, 2), eigen_fit(v, m, s, 1)
+                a2, e2 = q["coefficients"][2], q["errors"][2]
+                numbers.append(f"D = {depth * 100:.2f} cm: R = {q['coefficients'][0]:.3g} + {q['coefficients'][1]:.3g} V"
+                               f" + ({a2:.3g} ± {e2:.2g}) V², R² = {q['r2']:.4f} (linear: {lin['r2']:.4f})")
+                ok.append(a2 > 3 * e2 and q["r2"] > 0.99)
+            verdict = None if not ok else ("reproduced" if all(ok) else "partly" if any(ok) else "not reproduced")
+            self.add(f"Drag on the {shape} is approximately quadratic in V at every depth", "3-5",
+                     "degree-2 fit over the 16 speeds: V² coefficient > 3 s.e. and R² > 0.99", "; ".join(numbers),
+                     verdict, runs)
+
+    def drag_low_speed_deviation(self):
+        numbers, runs, dev = [], [], {}
+        for depth in (0.0375, 0.15):
+            v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "drag", depth=depth)
+            if len(v) < 8:
+                continue
+            runs += list(n)
+            fast = v >= 0.6
+            q = eigen_fit(v[fast], m[fast], s[fast], 2)
+            slow = ~fast
+            pred = np.polyval(q["coefficients"][::-1], v[slow])
+            rel = (m[slow] - pred) / pred
+            dev[depth] = np.max(np.abs(rel))
+            numbers.append(f"D = {depth * 100:.2f} cm: drag at V < 60 cm/s departs from the quadratic fit of V ≥ 60 "
+                           f"cm/s by up to {100 * dev[depth]:.0f} %")
+        verdict = None
+        if len(dev) == 2:
+            verdict = "reproduced" if dev[0.15] > 2 * dev[0.0375] else "not reproduced"
+        self.add("Drag at D = 15 cm deviates from quadratic at low V (more than shallow)", "3-5",
+                 "largest relative departure at V < 60 cm/s from the quadratic fit of the faster speeds: D = 15 cm "
+                 "more than twice D = 3.75 cm's", "; ".join(numbers), verdict, runs)
+
+    def drag_linear_in_depth(self):
+        numbers, ok, runs = [], [], []
+        for shape in ("circle",) + HALVES:
+            for speed in (0.618, 1.648, 2.472):
+                if shape != "circle" and speed == 1.648:
+                    continue
+                d, m, s, n = self.t.series(shape, DEPTH_BED, "depth", "drag", speed=speed)
+                if len(d) < 5:
+                    continue
+                runs += list(n)
+                lin, q = eigen_fit(d, m, s, 1), eigen_fit(d, m, s, 2)
+                curv = abs(q["coefficients"][2]) / q["errors"][2] if q["errors"][2] > 0 else np.inf
+                numbers.append(f"{shape} V = {speed * 100:.1f}: slope {lin['coefficients'][1]:.3g} N/m, R² = "
+                               f"{lin['r2']:.4f}, curvature {curv:.1f} s.e.")
+                ok.append(lin["r2"] > 0.98)
+        verdict = None if not ok else ("reproduced" if all(ok) else "partly" if any(ok) else "not reproduced")
+        self.add("Drag is linear in D (all shapes, the paper's speeds)", "6, 7",
+                 "linear fit over the 10 depths with R² > 0.98 (the curvature of a degree-2 fit in its s.e. is given)",
+                 "; ".join(numbers), verdict, runs)
+
+    def shapes_compared(self):
+        larger, inv_larger, ratio_sum, runs, cells = 0, 0, [], [], 0
+        for bed, grid in ((SPEED_BED, [("speed", v, "depth", d) for v in SPEEDS for d in (0.0375, 0.075, 0.15)]),
+                          (DEPTH_BED, [("speed", v, "depth", d) for v in (0.618, 2.472) for d in DEPTHS])):
+            for _, v, _, d in grid:
+                vals = {}
+                for shape in ("circle",) + HALVES:
+                    r = self.t.rows(shape, bed, speed=v, depth=d)
+                    if len(r):
+                        vals[shape] = (self.t.c["drag_mean"][r[0]], self.t.c["drag_sem"][r[0]], self.t.c["runs"][r[0]])
+                if len(vals) < 3:
+                    continue
+                cells += 1
+                runs += [vals[s][2] for s in vals]
+                c, h, i = vals["circle"][0], vals["half-circle"][0], vals["inverted-half-circle"][0]
+                larger += c > max(h, i)
+                inv_larger += i > h
+                ratio_sum.append(c / (h + i))
+        if cells:
+            self.add("Circle drag is the largest of the three shapes", "3-7",
+                     "circle > both halves in every (V, D) cell with all three measured",
+                     f"{larger} of {cells} cells", "reproduced" if larger == cells else
+                     "partly" if larger > 0.8 * cells else "not reproduced", runs)
+            self.add("The two halves' drags are close, the inverted one slightly larger", "3-7",
+                     "inverted > half in most cells (> 2/3 of them)", f"inverted larger in {inv_larger} of {cells} "
+                     "cells", "reproduced" if inv_larger > 2 * cells / 3 else "partly" if inv_larger > cells / 2
+                     else "not reproduced", runs)
+            rs = np.array(ratio_sum)
+            self.add("Circle drag is not the sum of the halves' drags", "3-7",
+                     "circle / (half + inverted) differs from 1",
+                     f"ratio {rs.mean():.3f} (range {rs.min():.3f}-{rs.max():.3f}) over {cells} cells",
+                     "reproduced" if abs(rs.mean() - 1) > 0.05 else "not reproduced", runs)
+        else:
+            self.add("Circle drag is the largest; the halves close, the inverted slightly larger; circle not their sum",
+                     "3-7", "cells with all three shapes measured", "", None, [])
+
+    # ---- lift ----
+    def lift_signs(self, shape, claim, test, decide, figure="8-10"):
+        numbers, runs, verdicts = [], [], []
+        for depth in (0.0375, 0.075, 0.15):
+            v, m, s, n = self.t.series(shape, SPEED_BED, "speed", "lift", depth=depth)
+            if len(v) < 8:
+                continue
+            runs += list(n)
+            text, ok = decide(v, m, s)
+            numbers.append(f"D = {depth * 100:.2f} cm: {text}")
+            verdicts.append(ok)
+        verdict = None if not verdicts else ("reproduced" if all(verdicts) else "partly" if any(verdicts) else
+                                             "not reproduced")
+        self.add(claim, figure, test, "; ".join(numbers), verdict, runs)
+
+    @staticmethod
+    def sign_runs(v, m):
+        signs = np.sign(m)
+        out, start = [], 0
+        for k in range(1, len(v) + 1):
+            if k == len(v) or signs[k] != signs[start]:
+                out.append(f"{'+' if signs[start] > 0 else '-'} {v[start] * 100:.0f}-{v[k - 1] * 100:.0f}")
+                start = k
+        return ", ".join(out) + " cm/s"
+
+    def lift(self):
+        self.lift_signs("circle", "Lift on the circle is always positive", "lift > 0 at every speed",
+                        lambda v, m, s: (f"min {m.min():.3g} N ({self.sign_runs(v, m)})", bool(np.all(m > 0))))
+
+        def regimes(v, m, s):
+            k = int(np.argmax(m[v <= 1.03]))
+            fast = v >= 2.266
+            slope = eigen_fit(v[fast], m[fast], s[fast], 1) if fast.sum() >= 3 else None
+            text = f"first maximum at {v[k] * 100:.1f} cm/s"
+            if slope:
+                text += f", slope at V ≥ 227 cm/s {slope['coefficients'][1]:.3g} ± {slope['errors'][1]:.2g} N/(m/s)"
+            return text, bool(0.4 < v[k] < 1.0 and slope and slope["coefficients"][1] > 2 * slope["errors"][1])
+        self.lift_signs("circle", "Circle lift has three regimes: growth to ~62-82 cm/s, then flat or falling, then "
+                        "growth for V ≥ 227 cm/s", "first maximum of lift(V) below 103 cm/s lies in 41-100 cm/s and "
+                        "lift rises over V ≥ 227 cm/s (slope > 2 s.e.)", regimes)
+        self.lift_signs("half-circle", "Half-circle lift is negative, then positive in a window of V, then negative "
+                        "again", "the signs along V read -, +, -", lambda v, m, s: (
+                            self.sign_runs(v, m), self.sign_runs(v, m).count("+") >= 1 and
+                            self.sign_runs(v, m).startswith("-") and self.sign_runs(v, m).split(",")[-1].strip()
+                            .startswith("-")))
+        self.lift_signs("inverted-half-circle", "Inverted half-circle lift is always positive and grows with V",
+                        "lift > 0 everywhere and lift(309) > lift(10.3)", lambda v, m, s: (
+                            f"min {m.min():.3g} N, from {m[0]:.3g} to {m[-1]:.3g} N",
+                            bool(np.all(m > 0) and m[-1] > m[0])))
+
+    def lift_depth(self):
+        d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift", speed=2.472)
+        deep = d >= 0.2625 - 1e-9
+        if deep.sum() >= 3:
+            f = eigen_fit(d[deep], m[deep], s[deep], 1)
+            slope, err = f["coefficients"][1], f["errors"][1]
+            self.add("Circle lift falls linearly with D at high D (V = 247 cm/s, D ≥ 26.3 cm)", "11",
+                     "slope of the linear fit over D ≥ 26.25 cm < 0 by > 2 s.e.",
+                     f"slope {slope:.3g} ± {err:.2g} N/m", "reproduced" if slope < -2 * err else "not reproduced",
+                     n[deep])
+        else:
+            self.add("Circle lift falls linearly with D at high D (V = 247 cm/s)", "11", "", "", None, [])
+        d, m, s, n = self.t.series("half-circle", DEPTH_BED, "depth", "lift", speed=0.618)
+        if len(d) >= 6:
+            shallow, deep = m[d < 0.15 - 1e-9], m[d > 0.15 + 1e-9]
+            self.add("Half-circle lift at V = 61.8 cm/s is positive for D < 15 cm and negative beyond", "12",
+                     "lift > 0 at every D < 15 cm and < 0 at every D > 15 cm", self.sign_runs(d, m).replace("cm/s", "cm"),
+                     "reproduced" if np.all(shallow > 0) and np.all(deep < 0) else
+                     "partly" if np.any(shallow > 0) and np.any(deep < 0) else "not reproduced", n)
+        else:
+            self.add("Half-circle lift at V = 61.8 cm/s changes sign with depth near 15 cm", "12", "", "", None, [])
+        d, m, s, n = self.t.series("half-circle", DEPTH_BED, "depth", "lift", speed=2.472)
+        if len(d) >= 6:
+            k = int(np.argmin(m))
+            self.add("Fast half-circle (247 cm/s): lift falls with D to a minimum at D = 18.8 cm, then rises", "12",
+                     "the minimum of lift(D) within one depth step of 18.75 cm", f"minimum {pm(m[k], s[k])} N at "
+                     f"D = {d[k] * 100:.2f} cm", "reproduced" if abs(d[k] - 0.1875) < 0.04 else "not reproduced", n)
+        else:
+            self.add("Fast half-circle (247 cm/s): lift minimum at D = 18.8 cm", "12", "", "", None, [])
+
+    # ---- contacts, profiles, the trail ----
+    def contacts(self):
+        numbers, runs, ok = [], [], []
+        for depth in (0.0375, 0.075, 0.15):
+            v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "contacts", depth=depth)
+            if len(v) < 8:
+                continue
+            runs += list(n)
+            fast = m[v >= 2.266]
+            spread = (fast.max() - fast.min()) / fast.mean()
+            numbers.append(f"D = {depth * 100:.2f} cm: {m[0]:.3g} contacts at {v[0] * 100:.1f} cm/s, {m[-1]:.3g} at "
+                           f"{v[-1] * 100:.0f} cm/s, spread {100 * spread:.0f} % over V ≥ 227 cm/s")
+            ok.append(m[-1] < 0.7 * m[0] and spread < 0.15)
+        self.add("The contact number falls with V to a plateau", "14, 18",
+                 "contacts at 309 cm/s < 0.7 x those at 10.3 cm/s, and within 15 % of each other over V ≥ 227 cm/s",
+                 "; ".join(numbers), None if not ok else "reproduced" if all(ok) else "partly" if any(ok)
+                 else "not reproduced", runs)
+
+    def rear_fraction(self, shape, speed, depth, bed):
+        data, n = self.t.cell(shape, speed, depth, bed)
+        if data is None:
+            return None, 0
+        p = data["profiles"]
+        rear = np.abs(p["phi"]) > np.pi / 2
+        total = p["contacts"].sum()
+        return (p["contacts"][rear].sum() / total if total > 0 else np.nan), n
+
+    def trail(self):
+        numbers, runs, onset = [], [], {}
+        for depth in (0.0375, 0.075, 0.15):
+            fr = []
+            for v in SPEEDS:
+                f, n = self.rear_fraction("circle", v, depth, SPEED_BED)
+                if f is not None:
+                    fr.append((v, f))
+                    runs.append(n)
+            if len(fr) < 8:
+                continue
+            below = [v for v, f in fr if f < 0.05]
+            onset[depth] = below[0] if below else None
+            numbers.append(f"D = {depth * 100:.2f} cm: rear contacts {100 * fr[0][1]:.0f} % at {fr[0][0] * 100:.1f} "
+                           f"cm/s, {100 * fr[-1][1]:.1f} % at {fr[-1][0] * 100:.0f} cm/s; below 5 % from "
+                           + (f"{onset[depth] * 100:.1f} cm/s" if onset[depth] else "no speed"))
+        verdict = None
+        if onset:
+            found = [v for v in onset.values() if v]
+            verdict = ("reproduced" if found and len(found) == len(onset) and all(0.2 <= v <= 1.03 for v in found)
+                       else "partly" if found else "not reproduced")
+        self.add("A trail of low density forms behind the intruder at high V; onset near the estimate "
+                 "sqrt((d + d_I) g / 2) = 37.5 cm/s, later when deep", "13-16",
+                 "the share of the circle's contacts on its rear half (|φ| > π/2) falls below 5 % from a speed "
+                 "between 20.6 and 103 cm/s at every depth", "; ".join(numbers), verdict, runs)
+        numbers, runs, ok = [], [], []
+        for depth in (0.0375, 0.075, 0.15):
+            slow, n1 = self.rear_fraction("circle", 0.103, depth, SPEED_BED)
+            fast, n2 = self.rear_fraction("circle", 3.09, depth, SPEED_BED)
+            if slow is None or fast is None:
+                continue
+            runs += [n1, n2]
+            numbers.append(f"D = {depth * 100:.2f} cm: leading-side share {100 * (1 - slow):.0f} % at 10.3 cm/s, "
+                           f"{100 * (1 - fast):.1f} % at 309 cm/s")
+            ok.append(1 - fast > 0.95 and 1 - fast > 1 - slow)
+        self.add("Forces and contacts concentrate on the leading side (|φ| < π/2) at high V", "13, 14",
+                 "leading-side share of contacts > 95 % at 309 cm/s and larger than at 10.3 cm/s", "; ".join(numbers),
+                 None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+
+    def flat_plateau(self):
+        numbers, runs, ok = [], [], []
+        for shape in HALVES:
+            vals = []
+            for depth in (0.0375, 0.075, 0.15):
+                v, m, s, n = self.t.series(shape, SPEED_BED, "speed", "lift_flat", depth=depth)
+                fast = v >= 2.266
+                if fast.sum() >= 3:
+                    vals.append(m[fast].mean())
+                    runs += list(n[fast])
+            if len(vals) >= 2:
+                spread = max(vals) - min(vals)
+                numbers.append(f"{shape}: flat-side lift over V ≥ 227 cm/s {', '.join(f'{x:.3g}' for x in vals)} N "
+                               "at D = 3.75, 7.5, 15 cm")
+                ok.append(spread < 0.2 * max(abs(x) for x in vals))
+        self.add("The flat side's lift falls with V to a common plateau at high V, independent of depth", "20",
+                 "the mean flat-side lift over V ≥ 227 cm/s differs between depths by < 20 %", "; ".join(numbers),
+                 None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+
+    def sides(self):
+        v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "lift_top", depth=0.0375)
+        if len(v) >= 8:
+            q = eigen_fit(v, m, s, 2)
+            self.add("Top lift on the circle is roughly quadratic in V (D = 3.75 cm)", "17",
+                     "degree-2 fit R² > 0.95", f"R² = {q['r2']:.4f}, coefficients {q['coefficients']}",
+                     "reproduced" if q["r2"] > 0.95 else "not reproduced", n)
+        else:
+            self.add("Top lift on the circle is roughly quadratic in V", "17", "", "", None, [])
+        numbers, runs, ok = [], [], []
+        for speed in (0.618, 1.648, 2.472):
+            d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift_bottom", speed=speed)
+            if len(d) >= 5:
+                f = eigen_fit(d, m, s, 1)
+                runs += list(n)
+                numbers.append(f"V = {speed * 100:.1f}: R² = {f['r2']:.4f}, slope {f['coefficients'][1]:.3g} N/m")
+                ok.append(f["r2"] > 0.98)
+        self.add("Bottom lift on the circle is linear in D at every speed, with a smaller slope when fast", "23",
+                 "linear fit R² > 0.98 at each speed", "; ".join(numbers),
+                 None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+
+    def write(self, path):
+        lines = ["# Reproduction of Potiguar & Ding, claim by claim", "",
+                 "Generated by `/usr/bin/python3 results/paper/claims.py` from `results/paper-figures.{csv,h5}` "
+                 "(the figures campaign, `results/paper/run.sh`; the figures: `results/paper/figures.py` → "
+                 "`results/figures/`). Numbers are means over seeds ± their standard error; each verdict applies "
+                 "the test in its row to those numbers and is marked provisional below 3 seeds. Readings of the "
+                 "paper: docs/model.md; the top/bottom split of a half-circle is about its flat side's line (the "
+                 "flat side is the bottom of the half-circle and the top of the inverted one).", "",
+                 f"Campaign state: {int((self.t.c['runs'] > 0).sum())} of {len(self.t.c['runs'])} table rows "
+                 f"measured, {int(self.t.c['runs'].sum())} of {int(self.t.c['planned'].sum())} replicas.", "",
+                 "| claim | figure | test | our numbers | verdict |", "|---|---|---|---|---|"]
+        for claim, figure, test, numbers, verdict in self.rows:
+            lines.append(f"| {claim} | {figure} | {test} | {numbers} | {verdict} |")
+        lines += ["", "Beyond the paper (drag against d_I at three diameters): not run yet.", ""]
+        with open(path + ".tmp", "w") as fh:
+            fh.write("\n".join(lines))
+        os.replace(path + ".tmp", path)
+
+
+def main():
+    c = Claims(Table(os.path.join(ROOT, "results", "paper-figures.csv")))
+    for step in (c.drag_quadratic, c.drag_low_speed_deviation, c.drag_linear_in_depth, c.shapes_compared, c.lift,
+                 c.lift_depth, c.contacts, c.trail, c.flat_plateau, c.sides):
+        step()
+    c.write(os.path.join(ROOT, "results", "REPRODUCTION.md"))
+    print(f"claims: {len(c.rows)} rows in results/REPRODUCTION.md")
+
+
+if __name__ == "__main__":
+    main()
