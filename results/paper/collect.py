@@ -3,7 +3,7 @@
 sweep directory that results/paper/digests does not hold yet, fields kept for the cells whose fields the paper
 draws (the velocity field and packing around the circle at V = 268 cm/s, D = 15 cm) and the time series of the
 replicas whose series it draws (fig. 2: seed 1, circle, D = 3.75 cm, V = 10.3, 103, 206, 309 cm/s); then the table
-results/paper-figures.{csv,h5} rebuilt from the digests (tables.sh).
+results/paper-figures.{csv,h5}, the figures and REPRODUCTION.md rebuilt from what is committed (rebuild.sh).
     /usr/bin/python3 results/paper/collect.py runs/figures
 """
 import glob
@@ -44,7 +44,7 @@ def main(sweep_dir):
                         timeseries=matches(result, SERIES_CELLS, seed=1))
             made += 1
     print(f"collect: {made} new digests, {len(glob.glob(os.path.join(out, 'r*.h5')))} in all")
-    subprocess.run(["sh", os.path.join(HERE, "tables.sh")], check=True)
+    subprocess.run(["sh", os.path.join(HERE, "rebuild.sh")], check=True)
 
 
 if __name__ == "__main__":
