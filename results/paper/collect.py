@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""After a slice of the figures campaign: a digest (python/graindrag/digest.py) of every finished result of the
-sweep directory that results/paper/digests does not hold yet, fields kept for the cells whose fields the paper
+"""After a slice of campaign NAME (figures, drag-size): a digest (python/graindrag/digest.py) of every finished
+result of runs/NAME that results/paper/NAME/digests does not hold yet, fields kept for the cells whose fields the paper
 draws (the velocity field and packing around the circle at V = 268 cm/s, D = 15 cm) and the time series of the
 replicas whose series it draws (fig. 2: seed 1, circle, D = 3.75 cm, V = 10.3, 103, 206, 309 cm/s); then the table
 results/paper-figures.{csv,h5}, the figures and REPRODUCTION.md rebuilt from what is committed (rebuild.sh).
-    /usr/bin/python3 results/paper/collect.py runs/figures
+    /usr/bin/python3 results/paper/collect.py [NAME]
 """
 import glob
 import os
@@ -33,8 +33,9 @@ def matches(path, cells, seed=None):
                    for c, v, d in cells)
 
 
-def main(sweep_dir):
-    out = os.path.join(HERE, "digests")
+def main(name):
+    sweep_dir = os.path.join(ROOT, "runs", name)
+    out = os.path.join(HERE, name, "digests")
     os.makedirs(out, exist_ok=True)
     made = 0
     for result in sorted(glob.glob(os.path.join(sweep_dir, "results", "r*.h5"))):
@@ -48,4 +49,4 @@ def main(sweep_dir):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "runs", "figures"))
+    main(sys.argv[1] if len(sys.argv) > 1 else "figures")

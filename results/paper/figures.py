@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Every figure panel of the paper (Potiguar & Ding) from the committed campaign data alone:
-results/paper-figures.{csv,h5} (the seed-averaged table, profiles and fields), results/paper/digests (the time
+results/paper-figures.{csv,h5} (the seed-averaged table, profiles and fields), results/paper/figures/digests (the time
 series of fig. 2) and results/paper/snapshots (the frames of figs. 1, 16 and 19). One PNG per panel in
 results/figures/, named after the paper's figure number; the fits are Eigen's (`graindrag fit`), their
 coefficients written on the panel and into results/figures/fits.csv for REPRODUCTION.md.
@@ -350,6 +350,27 @@ class Figures:
                          fontsize=10)
             self.save(fig, "fig19-snapshots")
 
+    # Beyond the paper: drag against the intruder's diameter (config/sweep-paper-drag-size.toml).
+    def drag_size(self, table):
+        if not os.path.exists(table):
+            return
+        c = load_results(table).columns
+        fig, ax = self.plt.subplots(figsize=(6, 4.6))
+        runs = []
+        for i, (speed, depth) in enumerate((v, d) for v in (0.618, 2.472) for d in (0.075, 0.15)):
+            r = np.flatnonzero(np.isclose(c["speed"], speed) & np.isclose(c["depth"], depth) & (c["runs"] > 0))
+            r = r[np.argsort(c["intruder.diameter"][r])]
+            if not len(r):
+                continue
+            d_i, m, s = c["intruder.diameter"][r], c["drag_mean"][r], c["drag_sem"][r]
+            runs += list(c["runs"][r])
+            ax.errorbar(d_i * 100, m, yerr=s, marker=MARKERS[i], ms=5, capsize=2, ls="none", color=f"C{i}",
+                        label=f"V = {speed * 100:.1f} cm/s, D = {depth * 100:.1f} cm")
+            self.fit(ax, "drag-size", f"V={speed} D={depth}", d_i, m, s, 1, "--", 100, color=f"C{i}")
+        has = self.finish(ax, "d_I (cm)", "drag <R> (N)", "beyond the paper: drag on the circle against its "
+                          "diameter (lines: linear fits)", runs, zero=False)
+        self.save(fig, "beyond-drag-vs-diameter", has)
+
     def write_fits(self):
         path = os.path.join(self.out, "fits.csv")
         with open(path + ".tmp", "w", newline="") as fh:
@@ -368,7 +389,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     F = Figures(Table(args.table), args.out)
     F.snapshots(os.path.join(HERE, "snapshots"))
-    F.force_displacement(2, os.path.join(HERE, "digests"))
+    F.force_displacement(2, os.path.join(HERE, "figures", "digests"))
     for n, shape in zip((3, 4, 5), SHAPES):
         F.against_speed(n, shape, "drag")
     F.against_depth(6, ("circle",), (0.618, 1.648, 2.472), "drag", fit="all")
@@ -391,6 +412,7 @@ def main():
     F.sides(24, "circle", "depth", "contacts", (0.618, 1.648, 2.472), DEPTH_BED)
     F.sides(25, "half-circle", "depth", "lift", (0.618, 2.472), DEPTH_BED)
     F.sides(25, "inverted-half-circle", "depth", "lift", (0.618, 2.472), DEPTH_BED)
+    F.drag_size(os.path.join(ROOT, "results", "paper-drag-size.csv"))
     F.write_fits()
     print(f"figures: {len(F.made)} panels and fits.csv ({len(F.fits)} fits) in {args.out}")
 

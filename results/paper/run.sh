@@ -1,16 +1,19 @@
 #!/bin/sh
-# The paper's figures (issue 10) in slices that a session can finish: the sweep config/sweep-paper-figures.toml
-# runs in runs/figures for at most HOURS (then it is killed: the sweep manager resumes after a kill), starting
-# from the digests committed in results/paper/digests; then every finished result is digested there, the snapshot
-# runs not made yet are made (results/paper/snapshots), and the table, the figures and REPRODUCTION.md rebuilt
-# (rebuild.sh). Commit results/ after each slice; run again to go on.
-#   sh results/paper/run.sh [HOURS] [THREADS]        (from nothing: the same command, slice after slice)
+# A campaign of the reproduction (issue 10) in slices that a session can finish: the sweep
+# config/sweep-paper-NAME.toml runs in runs/NAME for at most HOURS (then it is killed: the sweep manager resumes
+# after a kill), starting from the digests committed in results/paper/NAME/digests; then every finished result
+# is digested there, the snapshot runs not made yet are made (figures only: results/paper/snapshots), and the
+# tables, the figures and REPRODUCTION.md rebuilt (rebuild.sh). Commit results/ after each slice; run again to
+# go on. NAME: figures (the paper's figures, default) or drag-size (drag against d_I, beyond the paper).
+#   sh results/paper/run.sh [HOURS] [THREADS] [NAME]   (from nothing: the same command, slice after slice)
 set -eu
 cd "$(dirname "$0")/../.."
 hours=${1:-2}
 threads=${2:-$(nproc)}
-mkdir -p results/paper/digests
-timeout --signal=KILL "${hours}h" build/graindrag sweep config/sweep-paper-figures.toml --dir runs/figures \
-  --threads "$threads" --results-from results/paper/digests || true
-/usr/bin/python3 results/paper/snapshots.py
-/usr/bin/python3 results/paper/collect.py runs/figures
+name=${3:-figures}
+[ -f "config/sweep-paper-$name.toml" ] || { echo "run.sh: no campaign $name (config/sweep-paper-$name.toml)" >&2; exit 2; }
+mkdir -p "results/paper/$name/digests"
+timeout --signal=KILL "${hours}h" build/graindrag sweep "config/sweep-paper-$name.toml" --dir "runs/$name" \
+  --threads "$threads" --results-from "results/paper/$name/digests" || true
+[ "$name" = figures ] && /usr/bin/python3 results/paper/snapshots.py
+/usr/bin/python3 results/paper/collect.py "$name"

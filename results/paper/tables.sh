@@ -1,9 +1,15 @@
 #!/bin/sh
-# results/paper-figures.{csv,h5} from the committed digests alone (nothing runs), in a scratch sweep directory.
+# results/paper-NAME.{csv,h5} from the committed digests of campaign NAME alone (nothing runs), in a scratch
+# sweep directory; every campaign that has digests when NAME is not given.
+#   sh results/paper/tables.sh [NAME]
 set -eu
 cd "$(dirname "$0")/../.."
-rm -rf runs/figures-from-digests
-build/graindrag sweep config/sweep-paper-figures.toml --dir runs/figures-from-digests --no-run \
-  --results-from results/paper/digests
-cp runs/figures-from-digests/results.csv results/paper-figures.csv.tmp && mv results/paper-figures.csv.tmp results/paper-figures.csv
-cp runs/figures-from-digests/results.h5 results/paper-figures.h5.tmp && mv results/paper-figures.h5.tmp results/paper-figures.h5
+for name in ${1:-$(ls results/paper | while read -r d; do [ -d "results/paper/$d/digests" ] && echo "$d"; done)}; do
+  scratch="runs/$name-from-digests"
+  rm -rf "$scratch"
+  build/graindrag sweep "config/sweep-paper-$name.toml" --dir "$scratch" --no-run \
+    --results-from "results/paper/$name/digests"
+  for ext in csv h5; do
+    cp "$scratch/results.$ext" "results/paper-$name.$ext.tmp" && mv "results/paper-$name.$ext.tmp" "results/paper-$name.$ext"
+  done
+done
