@@ -250,7 +250,8 @@ TEST(SweepPlan, ShippedPresets) {
   };
   for (const Preset& p : {Preset{"config/sweep-demo.toml", 36, 12, 18},
                           Preset{"config/sweep-paper-full.toml", 2400, 150, 480},
-                          Preset{"config/sweep-paper-figures.toml", 720 + 450, 45 + 150, 144 + 90}}) {
+                          Preset{"config/sweep-paper-figures.toml", 720 + 450, 45 + 150, 144 + 90},
+                          Preset{"config/sweep-paper-drag-size.toml", 4 * 20, 4 * 10, 4 * 4}}) {
     const cfg::Sweep s = cfg::load_sweep(replica_schema(), source_path(p.file));
     const Plan plan = sweep::make_plan(s, p.file);
     EXPECT_EQ(plan.table.replicas.size(), p.replicas) << p.file;
