@@ -218,6 +218,34 @@ class Claims:
         else:
             self.add("Fast half-circle (247 cm/s): lift minimum at D = 18.8 cm", "12", "", "", None, [])
 
+    def lift_depth_onset(self):
+        """The circle's lift over the first depths: rising at 61.8, flat at 165, falling at 247 cm/s."""
+        numbers, runs, ok = [], [], []
+        want = {0.618: 1, 1.648: 0, 2.472: -1}
+        for speed, sign in want.items():
+            d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift", speed=speed)
+            first = d <= 0.1125 + 1e-9
+            if first.sum() < 3:
+                continue
+            runs += list(n[first])
+            f = eigen_fit(d[first], m[first], s[first], 1)
+            slope, err = f["coefficients"][1], f["errors"][1]
+            numbers.append(f"V = {speed * 100:.1f}: slope over D = 3.75-11.25 cm {slope:.3g} ± {err:.2g} N/m")
+            ok.append(slope > 2 * err if sign > 0 else slope < -2 * err if sign < 0 else abs(slope) < 2 * err)
+        self.add("Circle lift over the first depths: rising at 61.8 cm/s, a plateau at 165, falling at 247", "11",
+                 "sign of the slope of a linear fit over D = 3.75-11.25 cm: > 2 s.e., within 2 s.e. of 0, < -2 s.e.",
+                 "; ".join(numbers), None if not ok else "reproduced" if all(ok) else "partly" if any(ok)
+                 else "not reproduced", runs)
+        d, m, s, n = self.t.series("inverted-half-circle", DEPTH_BED, "depth", "lift", speed=0.618)
+        if len(d) >= 6:
+            rest = m[d >= 0.075 - 1e-9]
+            spread = (rest.max() - rest.min()) / abs(rest.mean())
+            self.add("Inverted half-circle lift at 61.8 cm/s is not much affected by depth, except at low D", "12",
+                     "lift over D ≥ 7.5 cm within ±25 % of its mean", f"spread {100 * spread:.0f} % of "
+                     f"{rest.mean():.3g} N over D ≥ 7.5 cm", "reproduced" if spread < 0.5 else "not reproduced", n)
+        else:
+            self.add("Inverted half-circle lift at 61.8 cm/s is not much affected by depth", "12", "", "", None, [])
+
     # ---- contacts, profiles, the trail ----
     def contacts(self):
         numbers, runs, ok = [], [], []
@@ -283,6 +311,25 @@ class Claims:
         self.add("Forces and contacts concentrate on the leading side (|φ| < π/2) at high V", "13, 14",
                  "leading-side share of contacts > 95 % at 309 cm/s and larger than at 10.3 cm/s", "; ".join(numbers),
                  None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+
+    def detachment_suppressed(self):
+        """Fig. 22's inset: at 165 cm/s the deep circle keeps contacts on its rear, the shallow one does not."""
+        shares, runs = [], []
+        for depth in DEPTHS:
+            f, n = self.rear_fraction("circle", 1.648, depth, DEPTH_BED)
+            if f is not None:
+                shares.append((depth, f))
+                runs.append(n)
+        if len(shares) >= 6:
+            shallow, deep = shares[0][1], shares[-1][1]
+            self.add("Flow detachment is suppressed by depth at an intermediate speed (165 cm/s): contacts all round "
+                     "the deep circle, on its leading side only when shallow", "22 (inset)",
+                     "rear share of contacts < 5 % at the shallowest depth and > 10 % at the deepest",
+                     ", ".join(f"{d * 100:.2f} cm: {100 * f:.0f} %" for d, f in shares),
+                     "reproduced" if shallow < 0.05 and deep > 0.10 else "partly" if deep > shallow else
+                     "not reproduced", runs)
+        else:
+            self.add("Flow detachment is suppressed by depth at 165 cm/s", "22 (inset)", "", "", None, [])
 
     def flat_plateau(self):
         numbers, runs, ok = [], [], []
@@ -375,7 +422,8 @@ class Claims:
 def main():
     c = Claims(Table(os.path.join(ROOT, "results", "paper-figures.csv")))
     for step in (c.drag_quadratic, c.drag_low_speed_deviation, c.drag_linear_in_depth, c.shapes_compared, c.lift,
-                 c.lift_depth, c.contacts, c.trail, c.flat_plateau, c.sides):
+                 c.lift_depth, c.lift_depth_onset, c.contacts, c.trail, c.detachment_suppressed, c.flat_plateau,
+                 c.sides):
         step()
     c.drag_size(os.path.join(ROOT, "results", "paper-drag-size.csv"))
     c.write(os.path.join(ROOT, "results", "REPRODUCTION.md"))

@@ -340,8 +340,11 @@ class Figures:
         names = [n for n in ("fig19a", "fig19b", "fig19c", "fig19d") if n in frames]
         if names:
             fig, axes = self.plt.subplots(2, 2, figsize=(10, 6.2))
-            for ax, name in zip(axes.flat, names):
-                a = frames[name]
+            for ax, letter in zip(axes.flat, "abcd"):
+                name = "fig19" + letter
+                if name not in frames:
+                    ax.set_axis_off()
+                    continue
                 a = panel(ax, name, None)
                 ax.set_xlim(a["intruder_x"] - 0.15, a["intruder_x"] + 0.1)
                 ax.set_ylim(a["intruder_y"] - 0.06, a["surface"] + 0.06)
