@@ -410,6 +410,13 @@ class Claims:
                  "flat side is the bottom of the half-circle and the top of the inverted one).", "",
                  f"Campaign state: {int((self.t.c['runs'] > 0).sum())} of {len(self.t.c['runs'])} table rows "
                  f"measured, {int(self.t.c['runs'].sum())} of {int(self.t.c['planned'].sum())} replicas.", "",
+                 "Where the paper is ambiguous, the reading used: fig. 2 does not name its shape (the circle); "
+                 "the speeds quoted as 10.2, 61.7, 81.3, 168 cm/s are the grid's 10.3, 61.8, 82.4, 164.8; the "
+                 "depths 22.00-33.25 cm of figs. 21-22 are the grid's 22.5-33.75 cm; the speed studies run on the "
+                 "31276-grain bed and the depth studies on the 46900-grain bed, as the paper's "
+                 "\"Simulation design\" says; fig. 15's field (268 cm/s) and fig. 16's packing (247 cm/s) are "
+                 "each at the speed of its caption; \"rear\" contacts are those with |φ| > π/2, φ measured from "
+                 "the leading point. Fig. 1 is a schematic in the paper, a frame of our bed here.", "",
                  "| claim | figure | test | our numbers | verdict |", "|---|---|---|---|---|"]
         for claim, figure, test, numbers, verdict in self.rows:
             lines.append(f"| {claim} | {figure} | {test} | {numbers} | {verdict} |")
