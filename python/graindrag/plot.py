@@ -173,19 +173,26 @@ def plot_sweep(directory, out, fmt="png"):
     os.makedirs(out, exist_ok=True)
     made = []
     shapes = [s for s in SHAPE_LABEL if s in set(c["shape"])]
+    extra = [k for k in c if "." in k]  # the grids' own keys (docs/sweep.md), numeric
     for against, series, unit_x, unit_s in (("speed", "depth", "V (cm/s)", "D = {:.2f} cm"),
                                             ("depth", "speed", "D (cm)", "V = {:.1f} cm/s")):
         for q in ("drag", "lift"):
             fig, axes = plt.subplots(1, len(shapes), figsize=(5 * len(shapes), 4), squeeze=False)
             for ax, shape in zip(axes[0], shapes):
                 rows = res.rows(shape=shape)
-                for i, v in enumerate(sorted(set(c[series][rows]))):
-                    r = rows[np.isclose(c[series][rows], v)]
+                # A sweep of several grids (the figures preset: two beds) has extra key columns, such as
+                # bed.grains; a series is one value of each, so the grids' points never join in one line.
+                groups = sorted({tuple(c[k][r] for k in extra) for r in rows})
+                for i, (g, v) in enumerate((g, v) for g in groups for v in sorted(set(c[series][rows]))):
+                    r = rows[np.isclose(c[series][rows], v) & np.all([np.isclose(c[k][rows], x)
+                                                                       for k, x in zip(extra, g)], axis=0)]
                     if len(r) < 2:
                         continue
                     r = r[np.argsort(c[against][r])]
+                    label = unit_s.format(v * 100) + "".join(f", {k} = {x:g}" for k, x in zip(extra, g)
+                                                             if len(groups) > 1)
                     ax.errorbar(c[against][r] * 100, c[f"{q}_mean"][r], yerr=c[f"{q}_sem"][r], marker="os^vD<>"[i % 7],
-                                ms=4, capsize=2, label=unit_s.format(v * 100))
+                                ms=4, capsize=2, label=label)
                 ax.axhline(0, color="k", lw=0.5)
                 ax.set_title(SHAPE_LABEL[shape])
                 ax.set_xlabel(unit_x)
