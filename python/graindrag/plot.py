@@ -172,7 +172,7 @@ def plot_sweep(directory, out, fmt="png"):
     c = res.columns
     os.makedirs(out, exist_ok=True)
     made = []
-    shapes = [s for s in SHAPE_LABEL if s in set(c["shape"])]
+    shapes = [s for s in SHAPE_LABEL if s in set(c["shape"][c["runs"] > 0])] or list(SHAPE_LABEL)[:1]
     extra = [k for k in c if "." in k]  # the grids' own keys (docs/sweep.md), numeric
     for against, series, unit_x, unit_s in (("speed", "depth", "V (cm/s)", "D = {:.2f} cm"),
                                             ("depth", "speed", "D (cm)", "V = {:.1f} cm/s")):
@@ -180,17 +180,19 @@ def plot_sweep(directory, out, fmt="png"):
             fig, axes = plt.subplots(1, len(shapes), figsize=(5 * len(shapes), 4), squeeze=False)
             for ax, shape in zip(axes[0], shapes):
                 rows = res.rows(shape=shape)
+                rows = rows[c["runs"][rows] > 0]
                 # A sweep of several grids (the figures preset: two beds) has extra key columns, such as
                 # bed.grains; a series is one value of each, so the grids' points never join in one line.
                 groups = sorted({tuple(c[k][r] for k in extra) for r in rows})
+                told = [i for i, k in enumerate(extra) if len({g[i] for g in groups}) == len(groups)][:1] or \
+                    [i for i, k in enumerate(extra) if len({g[i] for g in groups}) > 1]
                 for i, (g, v) in enumerate((g, v) for g in groups for v in sorted(set(c[series][rows]))):
                     r = rows[np.isclose(c[series][rows], v) & np.all([np.isclose(c[k][rows], x)
                                                                        for k, x in zip(extra, g)], axis=0)]
                     if len(r) < 2:
                         continue
                     r = r[np.argsort(c[against][r])]
-                    label = unit_s.format(v * 100) + "".join(f", {k} = {x:g}" for k, x in zip(extra, g)
-                                                             if len(groups) > 1)
+                    label = unit_s.format(v * 100) + "".join(f", {extra[i]} = {g[i]:g}" for i in told)
                     ax.errorbar(c[against][r] * 100, c[f"{q}_mean"][r], yerr=c[f"{q}_sem"][r], marker="os^vD<>"[i % 7],
                                 ms=4, capsize=2, label=label)
                 ax.axhline(0, color="k", lw=0.5)
