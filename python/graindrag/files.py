@@ -157,7 +157,12 @@ class Results:
     """A sweep's results table (DIR/results.csv and .h5): one row per shape, speed and depth."""
     path: str
     columns: dict   # name -> numpy array (shape: array of str; complete: array of bool)
-    cells: dict     # (shape, speed, depth) -> {"profiles": {...}, "fields": {...}}
+    cells: dict     # (shape, speed, depth) -> {"profiles": {...}, "fields": {...}}; one grid's cell per key
+    row_cells: list = field(default_factory=list)  # row i's cell (/cells/c000i), {} without profiles
+
+    def cell(self, row):
+        """The seed-averaged profiles and fields of table row `row` (right for sweeps of several grids too)."""
+        return self.row_cells[row] if row < len(self.row_cells) else {}
 
     def rows(self, **where):
         """Indices of the rows whose columns equal the given values, e.g. rows(shape="circle", depth=0.075)."""
@@ -187,7 +192,10 @@ def load_results(path):
     h5_path = path if path.endswith(".h5") else os.path.splitext(csv_path)[0] + ".h5"  # X.csv beside X.h5
     if os.path.exists(h5_path):
         with h5py.File(h5_path, "r") as f:
-            for name, c in f.get("cells", {}).items():
+            row_cells = []
+            for name, c in sorted(f.get("cells", {}).items()):  # cNNNN: row NNNN of the table
                 key = (_text(c.attrs["shape"]), float(c.attrs["speed"]), float(c.attrs["depth"]))
-                cells[key] = {g: {k: c[g][k][:] for k in c[g]} for g in ("profiles", "fields") if g in c}
+                row_cells.append({g: {k: c[g][k][:] for k in c[g]} for g in ("profiles", "fields") if g in c})
+                cells[key] = row_cells[-1]
+            return Results(csv_path, columns, cells, row_cells)
     return Results(csv_path, columns, cells)

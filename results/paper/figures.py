@@ -59,12 +59,10 @@ class Table:
                 self.c["runs"][r].astype(int))
 
     def cell(self, shape, speed, depth, bed):
-        for (s, v, d), data in self.res.cells.items():
-            if s == shape and np.isclose(v, speed) and np.isclose(d, depth) and data.get("profiles"):
-                r = self.rows(shape, bed, speed=speed, depth=depth)
-                if len(r):
-                    return data, int(self.c["runs"][r[0]])
-        return None, 0
+        """The seed-averaged profiles (and fields) of one row, with the number of seeds behind them."""
+        r = self.rows(shape, bed, speed=speed, depth=depth)
+        data = self.res.cell(r[0]) if len(r) else {}
+        return (data, int(self.c["runs"][r[0]])) if data.get("profiles") else (None, 0)
 
 
 def eigen_fit(x, y, s, degree):
