@@ -33,6 +33,13 @@ class Readers(unittest.TestCase):
             self.assertAlmostEqual(statistics.fmean(drags), table.columns["drag_mean"][i], places=12)
             self.assertAlmostEqual(statistics.stdev(drags) / math.sqrt(len(drags)), table.columns["drag_sem"][i],
                                    places=12)
+            # The row's seed-averaged profile is the element-wise mean of its replicas' profiles.
+            for key in ("lift", "contacts"):
+                want = [statistics.fmean(p) for p in zip(*(r.profiles[key] for r in mine))]
+                got = table.cell(i)["profiles"][key]
+                self.assertEqual(len(got), len(want))
+                for a, b in zip(got, want):
+                    self.assertAlmostEqual(a, b, places=12)
 
     def test_replica_arrays_are_consistent(self):
         r = graindrag.load_replica(sorted(glob.glob(os.path.join(SWEEP, "results", "*.h5")))[0])
