@@ -345,7 +345,7 @@ class Figures:
                     continue
                 a = panel(ax, name, None)
                 ax.set_xlim(a["intruder_x"] - 0.15, a["intruder_x"] + 0.1)
-                ax.set_ylim(a["intruder_y"] - 0.06, a["surface"] + 0.06)
+                ax.set_ylim(a["intruder_y"] - 0.06, a["surface"] + 0.09)
                 ax.set_title(f"({name[-1]}) V = {a['speed'] * 100:.1f} cm/s", fontsize=9)
             fig.suptitle("fig. 19: the bed around the circle at D = 3.75 cm (seed 1, intruder 40 cm from its start)",
                          fontsize=10)
