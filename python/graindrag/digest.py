@@ -1,7 +1,8 @@
 """Digests of replica results: what a results table needs, small enough to commit.
 
-A digest is a result file (docs/results.md) keeping /config, /provenance, /summary, /settle and /profiles, and
-/fields and /timeseries only when asked: ~10 kB instead of ~200 kB. `graindrag sweep ... --results-from DIR` takes digests
+A digest is a result file (docs/results.md) keeping /config, /provenance, /summary, /settle, /profiles and
+/timeseries_blocks (the series in at most 256 block means), and /fields and /timeseries only when asked: ~20 kB
+instead of ~200 kB-1 MB. `graindrag sweep ... --results-from DIR` takes digests
 (DIR/<replica id>.h5) into a sweep directory as finished results, and `graindrag aggregate` builds the table from
 them (the fields of a cell average the runs that kept theirs). So a campaign run in slices over several sessions
 commits digests as replicas finish, and a later session, on any machine, goes on from them.
@@ -14,6 +15,10 @@ import sys
 import h5py
 
 KEEP = ("config", "provenance", "summary", "settle", "profiles")
+# Every digest also keeps the time series in at most BLOCKS consecutive block means (/timeseries_blocks): enough
+# to ask how the error of a mean falls with the averaging length (docs/accuracy.md), at ~10 kB.
+BLOCKS = 256
+BLOCK_COLUMNS = ("time", "x", "drag", "lift", "lift_top", "lift_bottom", "contacts")
 
 
 def make_digest(result, out, fields=False, timeseries=False):
@@ -25,7 +30,22 @@ def make_digest(result, out, fields=False, timeseries=False):
             src.copy(src[name], dst, name=name)
         for k, v in src.attrs.items():
             dst.attrs[k] = v
+        write_blocks(src["timeseries"], dst)
     os.replace(tmp, out)
+
+
+def write_blocks(ts, dst):
+    """/timeseries_blocks: the means of `rows_per_block` consecutive rows (the last partial block dropped), one
+    float32 dataset [block][column] (for error analysis, not for the means themselves: /summary has those)."""
+    import numpy as np
+    names = [c for c in BLOCK_COLUMNS if c in ts]
+    rows = len(ts["time"])
+    per = max(1, -(-rows // BLOCKS))
+    n = rows // per
+    blocks = np.stack([ts[c][: n * per].reshape(n, per).mean(axis=1) for c in names], axis=1)
+    d = dst.create_dataset("timeseries_blocks", data=blocks.astype(np.float32))
+    d.attrs["columns"] = names
+    d.attrs["rows_per_block"] = per
 
 
 if __name__ == "__main__":

@@ -68,8 +68,10 @@ class Claims:
                 continue
             runs += list(n)
             fast = v >= 0.6
-            q = eigen_fit(v[fast], m[fast], s[fast], 2)
             slow = ~fast
+            if slow.sum() < 2 or fast.sum() < 5:
+                continue
+            q = eigen_fit(v[fast], m[fast], s[fast], 2)
             pred = np.polyval(q["coefficients"][::-1], v[slow])
             rel = (m[slow] - pred) / pred
             dev[depth] = np.max(np.abs(rel))
@@ -148,7 +150,8 @@ class Claims:
             runs += list(n)
             text, ok = decide(v, m, s)
             numbers.append(f"D = {depth * 100:.2f} cm: {text}")
-            verdicts.append(ok)
+            if ok is not None:
+                verdicts.append(ok)
         verdict = None if not verdicts else ("reproduced" if all(verdicts) else "partly" if any(verdicts) else
                                              "not reproduced")
         self.add(claim, figure, test, "; ".join(numbers), verdict, runs)
@@ -168,6 +171,8 @@ class Claims:
                         lambda v, m, s: (f"min {m.min():.3g} N ({self.sign_runs(v, m)})", bool(np.all(m > 0))))
 
         def regimes(v, m, s):
+            if (v <= 1.03).sum() < 3:
+                return "too few speeds below 103 cm/s yet", None
             k = int(np.argmax(m[v <= 1.03]))
             fast = v >= 2.266
             slope = eigen_fit(v[fast], m[fast], s[fast], 1) if fast.sum() >= 3 else None
@@ -355,7 +360,8 @@ class Claims:
         if len(v) >= 8:
             q = eigen_fit(v, m, s, 2)
             self.add("Top lift on the circle is roughly quadratic in V (D = 3.75 cm)", "17",
-                     "degree-2 fit R² > 0.95", f"R² = {q['r2']:.4f}, coefficients {q['coefficients']}",
+                     "degree-2 fit R² > 0.95", f"L_top = {q['coefficients'][0]:.3g} + {q['coefficients'][1]:.3g} V + {q['coefficients'][2]:.3g} V², "
+                     f"R² = {q['r2']:.4f}",
                      "reproduced" if q["r2"] > 0.95 else "not reproduced", n)
         else:
             self.add("Top lift on the circle is roughly quadratic in V", "17", "", "", None, [])
@@ -427,14 +433,19 @@ class Claims:
 
 
 def main():
-    c = Claims(Table(os.path.join(ROOT, "results", "paper-figures.csv")))
+    import argparse
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--table", default=os.path.join(ROOT, "results", "paper-figures.csv"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "REPRODUCTION.md"))
+    args = ap.parse_args()
+    c = Claims(Table(args.table))
     for step in (c.drag_quadratic, c.drag_low_speed_deviation, c.drag_linear_in_depth, c.shapes_compared, c.lift,
                  c.lift_depth, c.lift_depth_onset, c.contacts, c.trail, c.detachment_suppressed, c.flat_plateau,
                  c.sides):
         step()
     c.drag_size(os.path.join(ROOT, "results", "paper-drag-size.csv"))
-    c.write(os.path.join(ROOT, "results", "REPRODUCTION.md"))
-    print(f"claims: {len(c.rows)} rows in results/REPRODUCTION.md")
+    c.write(args.out)
+    print(f"claims: {len(c.rows)} rows in {args.out}")
 
 
 if __name__ == "__main__":
