@@ -165,6 +165,47 @@ void BM_TwoReplicasOverOne(benchmark::State& state) {
 }
 BENCHMARK(BM_TwoReplicasOverOne)->Unit(benchmark::kMillisecond)->MinTime(4.0);
 
+// Sleeping grains (engine/sleep.hpp, issue 9): the drag step with sleep on against the same scene with every
+// grain awake, turn by turn, after 0.1 s of drag (the bed away from the intruder has had five sleep windows to
+// fall asleep). The awake count beside the ratio is the abscissa of the step time against the awake grains.
+// args: speed in mm/s, sleep.intruder_margin in mm.
+void BM_SleepOverAwake(benchmark::State& state) {
+  const double speed = 1e-3 * static_cast<double>(state.range(0));
+  SystemParams p = params_for(Kernel::Simd, true, SystemParams{}.skin);
+  const int warm_steps = static_cast<int>(0.1 / p.dt);
+  System awake = drag_system(31276, p, warm_steps, speed);
+  p.sleep.enabled = true;
+  p.sleep.intruder_margin = 1e-3 * static_cast<double>(state.range(1));
+  System asleep = drag_system(31276, p, warm_steps, speed);
+  double t_awake = 0.0, t_asleep = 0.0, awake_grain_steps = 0.0;
+  for (auto _ : state) {
+    t_awake += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) awake.step();
+    });
+    t_asleep += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) {
+        asleep.step();
+        awake_grain_steps += static_cast<double>(asleep.awake());
+      }
+    });
+    if (asleep.intruder()->x > far_x) state.SkipWithError("the intruder reached the far wall: lower MinTime");
+  }
+  const double steps = static_cast<double>(state.iterations() * steps_per_turn);
+  state.counters["ratio"] = t_awake / t_asleep;
+  state.counters["awake_fraction"] = awake_grain_steps / (steps * 31276.0);
+  state.counters["asleep_particle_steps_per_s"] = steps * 31276.0 / t_asleep;
+  state.counters["awake_grain_steps_per_s"] = awake_grain_steps / t_asleep;  // the cost per grain integrated
+  state.counters["awake_particle_steps_per_s"] = steps * 31276.0 / t_awake;
+}
+BENCHMARK(BM_SleepOverAwake)
+    ->ArgNames({"speed_mm_s", "margin_mm"})
+    ->Args({206, 50})
+    ->Args({206, 100})
+    ->Args({1030, 50})
+    ->Args({1030, 100})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(100);  // 2000 steps, 0.035 s of drag after the warm-up
+
 }  // namespace
 }  // namespace gd::bench
 

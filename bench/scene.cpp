@@ -124,10 +124,10 @@ const Scene& settled_bed(std::size_t n) {
   return beds.emplace(n, std::move(s)).first->second;
 }
 
-System drag_system(std::size_t n, const SystemParams& params, int warmup) {
+System drag_system(std::size_t n, const SystemParams& params, int warmup, double speed) {
   const Scene& s = settled_bed(n);
   Intruder in = s.intruder;
-  in.vx = 1.03;
+  in.vx = speed;
   System sys(s.grains, in, params);
   for (int k = 0; k < warmup; ++k) sys.step();
   return sys;

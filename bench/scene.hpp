@@ -19,9 +19,9 @@ struct Scene {
 // The settled bed of n grains (31276 or 46900), from the cache or settled now (and cached).
 const Scene& settled_bed(std::size_t n);
 
-// The drag phase: the settled bed with the intruder moving at 1.03 m/s, advanced by `warmup` steps so that
-// the flow around the intruder (and the rate of list rebuilds it causes) is developed.
-System drag_system(std::size_t n, const SystemParams& params, int warmup);
+// The drag phase: the settled bed with the intruder moving at `speed` (1.03 m/s unless said), advanced by
+// `warmup` steps so that the flow around the intruder (and the rate of list rebuilds it causes) is developed.
+System drag_system(std::size_t n, const SystemParams& params, int warmup, double speed = 1.03);
 
 // Where the cached beds live.
 std::string cache_dir();
