@@ -137,8 +137,7 @@ int sweep_command(const Commands::SweepArgs& a) {
     const std::size_t threads = a.threads ? a.threads : static_cast<std::size_t>(tbb::info::default_concurrency());
     print_plan(sweep, plan, a.config);
     if (a.dry_run) {
-      if (fs::exists(layout.manifest())) {
-        check_manifest(layout, plan, source);
+      if (check_directory(layout, plan, source)) {
         std::printf("  %s: %s\n", layout.dir().string().c_str(), census_text(take_census(layout, plan.table)).c_str());
       }
       return kOk;

@@ -20,7 +20,7 @@ void Layout::create_directories() const {
 }
 
 bool Layout::has_foreign_entries() const {
-  const std::array<fs::path, 4> files{manifest(), base(), table_csv(), table_h5()};
+  const std::array<fs::path, 5> files{manifest(), base(), table_csv(), table_h5(), logs()};
   for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
     const std::string name = e.path().filename().string();
     const bool ours =

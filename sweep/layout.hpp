@@ -10,6 +10,7 @@
 //   locks/<id>.lock         held while a process settles a bed or runs a replica
 //   journal/<host>.<pid>.log  what each process did, appended as it happened
 //   results.csv, results.h5 the results table (graindrag aggregate)
+//   logs/                   the output of batch jobs (sweep/slurm/submit.sh); graindrag does not write it
 #include <filesystem>
 #include <string>
 
@@ -30,6 +31,7 @@ class Layout {
   std::filesystem::path journal() const { return dir_ / "journal"; }
   std::filesystem::path table_csv() const { return dir_ / "results.csv"; }
   std::filesystem::path table_h5() const { return dir_ / "results.h5"; }
+  std::filesystem::path logs() const { return dir_ / "logs"; }
 
   void create_directories() const;
   // True when the directory holds something a sweep does not write (so it is not one of ours).

@@ -88,7 +88,7 @@ void check_manifest(const Layout& layout, const Plan& plan, const fs::path& sour
 
 std::string manifest_text(const PlanTable& t, const fs::path& source) {
   std::string out(kHeader);
-  out += "source\t" + source.string() + "\n";
+  out += "source\t" + escaped_field(source.string()) + "\n";
   out += "extra_keys";
   for (const std::string& k : t.extra_keys) out += "\t" + k;
   out += "\n#bed\tid\tfirst\tgrains\tsettle_steps_estimate\n";
@@ -174,13 +174,21 @@ PlanTable read_manifest(const Layout& layout) {
   }
 }
 
-void create_or_check(const Layout& layout, const Plan& plan, const fs::path& source) {
+bool check_directory(const Layout& layout, const Plan& plan, const fs::path& source) {
   if (fs::exists(layout.dir()) && !fs::is_directory(layout.dir()))
     throw cfg::Error(layout.dir().string(), "", "is not a directory: choose a new or empty --dir");
-  if (fs::exists(layout.manifest())) return check_manifest(layout, plan, source);
+  if (fs::exists(layout.manifest())) {
+    check_manifest(layout, plan, source);
+    return true;
+  }
   if (fs::exists(layout.dir()) && layout.has_foreign_entries())
     throw cfg::Error(layout.dir().string(), "",
                      "not a sweep directory (it holds other files and no manifest.tsv): choose a new or empty --dir");
+  return false;
+}
+
+void create_or_check(const Layout& layout, const Plan& plan, const fs::path& source) {
+  if (check_directory(layout, plan, source)) return;
   layout.create_directories();
   // base.toml first: a manifest in place means the directory is complete. Two processes making the same
   // directory at once write the same bytes; the check below catches two different sweeps racing.

@@ -46,4 +46,22 @@ inline std::string one_field(std::string text) {
   return text;
 }
 
+// Text as one field that a reader can still follow back to the original: backslash, tab, line breaks and
+// other control characters escaped C-style (\\, \t, \n, \r, \xHH), so that a path holding them stays on
+// its line.
+inline std::string escaped_field(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\\') out += "\\\\";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (u < 0x20 || u == 0x7f) out += std::string("\\x") + kHex[u >> 4] + kHex[u & 0xf];
+    else out += c;
+  }
+  return out;
+}
+
 }  // namespace gd::sweep

@@ -332,6 +332,60 @@ TEST(SweepCli, BadInputExitsWith2InOneLineAndMakesNothing) {
   EXPECT_NE(o.err.find("no manifest.tsv"), std::string::npos) << o.err;
 }
 
+// --dry-run refuses what the run refuses, and changes nothing either.
+TEST(SweepCli, DryRunRefusesTheDirectoriesTheRunRefuses) {
+  const fs::path work = scratch("sweep-dry-run"), foreign = work / "foreign", file = work / "a-file";
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine\n";
+  std::ofstream(file) << "x\n";
+  for (const auto& [dir, must_mention] : {std::pair{foreign, "not a sweep directory"}, {file, "not a directory"}})
+    for (const char* dry : {" --dry-run", ""}) {
+      const Outcome o = graindrag("sweep " + kSmallSweep.string() + " --dir " + dir.string() + dry);
+      EXPECT_EQ(o.status, 2) << dir << dry << ": " << o.err;
+      EXPECT_NE(o.err.find(must_mention), std::string::npos) << o.err;
+      EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    }
+  EXPECT_EQ(std::distance(fs::directory_iterator(foreign), fs::directory_iterator{}), 1);
+  EXPECT_EQ(text_of(file), "x\n");
+  // A new directory and the batch jobs' logs/ in it (sweep/slurm/submit.sh makes it first) are accepted.
+  const fs::path fresh = work / "fresh";
+  EXPECT_EQ(graindrag("sweep " + kSmallSweep.string() + " --dir " + fresh.string() + " --dry-run").status, 0);
+  EXPECT_FALSE(fs::exists(fresh));
+  fs::create_directories(fresh / "logs");
+  for (const char* dry : {" --dry-run", " --no-run"}) {
+    const Outcome o = graindrag("sweep " + kSmallSweep.string() + " --dir " + fresh.string() + dry);
+    EXPECT_EQ(o.status, 0) << dry << ": " << o.err;
+  }
+}
+
+// A newline, a tab or another control character in the sweep file's path: the manifest keeps it escaped on
+// its one line, and every command reads the directory.
+TEST(SweepCli, ControlCharactersInTheSweepFilePath) {
+  const fs::path work = scratch("sweep-control"), weird = work / "we\nird\tna\x01me", sweep = weird / "s\nweep.toml";
+  fs::create_directories(weird);
+  const std::string base = "base = \"" + source_path("tests/data/replica/small.toml").string() + "\"\n";
+  std::ofstream(sweep) << base << "[axes]\nseed = [3, 4]\n";
+  const std::string dir = (work / "run").string();
+  const Outcome made = graindrag("sweep '" + sweep.string() + "' --dir " + dir + " --no-run");
+  ASSERT_EQ(made.status, 0) << made.err;
+  const std::string escaped = work.string() + "/we\\nird\\tna\\x01me/s\\nweep.toml";
+  EXPECT_NE(text_of(work / "run" / "manifest.tsv").find("\nsource\t" + escaped + "\n"), std::string::npos)
+      << text_of(work / "run" / "manifest.tsv");
+  for (const std::string cmd : {"status ", "aggregate "}) {
+    const Outcome o = graindrag(cmd + dir);
+    EXPECT_EQ(o.status, 0) << cmd << o.err;
+    EXPECT_EQ(o.err, "") << cmd;
+  }
+  EXPECT_NE(graindrag("status " + dir).out.find("0 done, 0 failed, 0 running, 0 checkpointed, 2 pending"),
+            std::string::npos);
+  // Another sweep on it is refused in one line naming the first one's file.
+  std::ofstream(weird / "other.toml") << base;
+  const Outcome other = graindrag("sweep '" + (weird / "other.toml").string() + "' --dir " + dir + " --dry-run");
+  EXPECT_EQ(other.status, 2) << other.err;
+  EXPECT_NE(other.err.find("(" + escaped + ")"), std::string::npos) << other.err;
+  EXPECT_EQ(std::count(other.err.begin(), other.err.end(), '\n'), 1) << other.err;
+}
+
 TEST(SweepCli, StatusOfTheReference) {
   const Outcome o = graindrag("status " + reference().string());
   ASSERT_EQ(o.status, 0) << o.err;
