@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <optional>
+#include <stdexcept>
+#include <utility>
 
 #include "atomic.hpp"
 #include "bed_file.hpp"
@@ -25,13 +28,39 @@ void remove_leftover_checkpoint(const Layout& layout, const std::string& id) {
   if (const std::optional<Lock> lock = Lock::try_acquire(layout.lock(id))) fs::remove(layout.checkpoint(id));
 }
 
-// Runs r to its next Settled or Done, writing a checkpoint at every boundary on the way.
-Replica::Stop advance_checkpointed(Replica& r, const fs::path& checkpoint, const cfg::Config& config,
-                                   const ProgressFn& progress) {
+// The work this process did on one job since it last journaled it. The journal credits every process with
+// its own steps only: a resumed job's totals include what killed processes did before, in time `status`
+// does not see (a killed process's span ends at its last event), which made its throughput about twice the
+// real one after kills.
+class Credit {
+ public:
+  explicit Credit(const Replica& r) : grains_(r.system().grains().size()), steps_(r.system().steps()) {}
+  // Particle-steps and wall seconds since the last take.
+  std::pair<double, double> take(const Replica& r) {
+    const std::uint64_t steps = r.system().steps();
+    const auto now = std::chrono::steady_clock::now();
+    const std::pair<double, double> out{static_cast<double>((steps - steps_) * grains_),
+                                        std::chrono::duration<double>(now - since_).count()};
+    steps_ = steps;
+    since_ = now;
+    return out;
+  }
+
+ private:
+  std::uint64_t grains_, steps_;
+  std::chrono::steady_clock::time_point since_ = std::chrono::steady_clock::now();
+};
+
+// Runs r to its next Settled or Done, writing a checkpoint at every boundary on the way, each journaled with
+// the work that led to it (after the write: a kill between the two loses credit, never counts work twice).
+Replica::Stop advance_checkpointed(Replica& r, const Context& ctx, const std::string& id, const cfg::Config& config,
+                                   Credit& credit, const ProgressFn& progress) {
   for (;;) {
     const Replica::Stop stop = r.advance(progress);
     if (stop != Replica::Stop::Checkpoint) return stop;
-    store::write_checkpoint(checkpoint, r.state(), config);
+    store::write_checkpoint(ctx.layout.checkpoint(id), r.state(), config);
+    const auto [particle_steps, seconds] = credit.take(r);
+    ctx.journal.record("checkpoint", id, particle_steps, seconds);
   }
 }
 
@@ -66,10 +95,12 @@ Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
     const bool resumed = fs::exists(checkpoint);
     Replica r = resumed ? Replica::resume(spec, store::read_checkpoint(checkpoint, config)) : Replica::fresh(spec);
     job = ctx.monitor.begin(bed.id, Phase::Settle, bed.grains, r.system().steps(), bed.settle_steps);
-    advance_checkpointed(r, checkpoint, config, ctx.monitor.progress(*job));  // to Stop::Settled
+    Credit credit(r);
+    advance_checkpointed(r, ctx, bed.id, config, credit, ctx.monitor.progress(*job));  // to Stop::Settled
     store::write_bed(file, r.bed(), config);
     const SettleReport& s = r.settle_report();
-    ctx.journal.record("settled", bed.id, static_cast<double>(s.steps * bed.grains), s.wall_seconds);
+    const auto [particle_steps, seconds] = credit.take(r);
+    ctx.journal.record("settled", bed.id, particle_steps, seconds);
     fs::remove(checkpoint);
     ctx.monitor.end(*job, Monitor::End::Settled,
                     fmt::format("{} settled in {:.3f} s of simulated time ({} steps, {:.1f} s wall{})", bed.id, s.time,
@@ -110,11 +141,13 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
     r.set_executor(&exec);
     job = ctx.monitor.begin(threads > 1 ? fmt::format("{}x{}", id, threads) : id, Phase::Drag, planned.grains,
                             r.system().steps(), planned.drag_steps);
-    advance_checkpointed(r, checkpoint, config, ctx.monitor.progress(*job));  // to Stop::Done
+    Credit credit(r);
+    advance_checkpointed(r, ctx, id, config, credit, ctx.monitor.progress(*job));  // to Stop::Done
     store::write_replica(result, r, config);
     const std::vector<SummaryEntry> s = r.summary();
     const auto v = [&](std::string_view name) { return summary_value(s, name); };
-    ctx.journal.record("completed", id, v("particle_steps"), v("wall_seconds"));
+    const auto [particle_steps, seconds] = credit.take(r);
+    ctx.journal.record("completed", id, particle_steps, seconds);
     fs::remove(checkpoint);
     ctx.monitor.end(*job, Monitor::End::Completed,
                     fmt::format("{} done: drag {:.4g} N, lift {:.4g} N ({:.1f} s wall{})", who, v("drag_mean"),

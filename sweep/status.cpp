@@ -20,26 +20,29 @@ struct Throughput {
 };
 
 // Work recorded in the journal over the time processes were at it: the union of each process's span from
-// its start to its last event (so the gaps between interrupted runs do not count).
+// its start to its last event (so the gaps between interrupted runs do not count). Each process's events
+// credit it with the work it did itself (jobs.cpp): a killed process's checkpoints, a resumed job's steps
+// from its checkpoint on; the work a killed process lost after its last event is outside its span too.
 Throughput throughput(const Layout& layout, const PlanTable& t) {
   std::map<std::string, std::size_t> bed_of;
   for (std::size_t b = 0; b < t.beds.size(); ++b) bed_of[t.beds[b].id] = b;
   std::map<std::string, std::pair<double, double>> spans;
   Throughput out;
-  double settled_steps = 0, settled_grains = 0;
+  std::map<std::string, double> credited;  // id -> the work every process did on it
+  std::vector<std::size_t> settled;        // beds
   for (const JournalEntry& e : read_journal(layout.journal())) {
     auto [span, fresh] = spans.try_emplace(e.process, e.time, e.time);
     if (!fresh) span->second.second = e.time;
-    if (e.event == "completed") {
-      out.particle_steps += e.particle_steps;
-      ++out.completed;
-    } else if (e.event == "settled") {
-      out.particle_steps += e.particle_steps;
-      if (const auto b = bed_of.find(e.id); b != bed_of.end()) {
-        settled_steps += e.particle_steps;
-        settled_grains += static_cast<double>(t.beds[b->second].grains);
-      }
-    }
+    if (e.event != "checkpoint" && e.event != "settled" && e.event != "completed") continue;
+    out.particle_steps += e.particle_steps;
+    credited[e.id] += e.particle_steps;
+    if (e.event == "completed") ++out.completed;
+    if (const auto b = bed_of.find(e.id); e.event == "settled" && b != bed_of.end()) settled.push_back(b->second);
+  }
+  double settled_steps = 0, settled_grains = 0;
+  for (std::size_t b : settled) {
+    settled_steps += credited[t.beds[b].id];
+    settled_grains += static_cast<double>(t.beds[b].grains);
   }
   std::vector<std::pair<double, double>> intervals;
   for (const auto& [_, s] : spans) intervals.push_back(s);

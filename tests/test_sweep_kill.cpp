@@ -9,11 +9,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <map>
 #include <random>
 #include <regex>
 #include <set>
 #include <thread>
 
+#include "h5.hpp"
 #include "sweep/support.hpp"
 
 namespace gd::test {
@@ -176,6 +178,19 @@ TEST(SweepKill, ResumesAfterSigkillsToTheReferenceTable) {
   EXPECT_TRUE(fs::is_empty(dir / "checkpoints"));
   // Killed work continued from its checkpoints rather than from the start.
   EXPECT_NE((text_of(log) + last.err).find("resumed"), std::string::npos);
+  // No process is credited with work it did not do (status's throughput): a replica's credits over every
+  // process add up to at most its particle-steps (less by what kills lost, which nobody is credited with).
+  std::map<std::string, double> credited;
+  for (const sweep::JournalEntry& e : sweep::read_journal(dir / "journal"))
+    if (e.event == "checkpoint" || e.event == "completed") credited[e.id] += e.particle_steps;
+  for (const char* id : {"r0000", "r0001", "r0002", "r0003"}) {
+    const double total = h5::File::open((dir / "results" / (std::string(id) + ".h5")).string())
+                             .root()
+                             .open_group("summary")
+                             .attr_f64("particle_steps");
+    EXPECT_LE(credited[id], total) << id;
+    EXPECT_GT(credited[id], 0) << id;
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "sweep/lock.hpp"
 #include "sweep/manifest.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/status.hpp"
 
 namespace gd::test {
 namespace {
@@ -264,6 +265,37 @@ TEST(SweepPlan, ShippedPresets) {
   EXPECT_NE(std::find(figures.table.extra_keys.begin(), figures.table.extra_keys.end(), "bed.grains"),
             figures.table.extra_keys.end());
 }
+
+// status's throughput from a journal with a kill in it, against the sum worked out by hand. Process 100 settled
+// b0000, checkpointed r0000 and was killed: its span is 1000-1015 s. Processes 200 and 300 ran at once, 1100-1110
+// and 1102-1120 s: together 20 s. Each event credits the work its process did itself (200 finished r0000 from
+// 100's checkpoint): 3e7 + 1e7 + 1.5e7 + 5e6 + 5e6 + 5e6 = 7e7 particle-steps over 35 s, 2.00 M particle-steps/s;
+// 2 replicas completed in 35 s, 205.7 an hour.
+TEST(SweepStatus, ThroughputAfterAKillIsTheWorkOverTheTimeSpentOnIt) {
+  const sweep::Layout layout(scratch("sweep-throughput") / "run");
+  sweep::create_or_check(layout, plan_of("[axes]\nseed = [1, 2]\n"), "s.toml");
+  const auto journal = [&](const char* process, const std::string& lines) {
+    std::ofstream(layout.journal() / (std::string("host.") + process + ".log")) << lines;
+  };
+  journal("100",
+          "1000.000\tstart\t-\t0\t0.000\tsweep s.toml\n"
+          "1010.000\tsettled\tb0000\t3e+07\t10.000\t\n"
+          "1015.000\tcheckpoint\tr0000\t1e+07\t5.000\t\n");
+  journal("200",
+          "1100.000\tstart\t-\t0\t0.000\tsweep s.toml\n"
+          "1105.000\tcheckpoint\tr0000\t1.5e+07\t5.000\t\n"
+          "1110.000\tcompleted\tr0000\t5e+06\t5.000\t\n");
+  journal("300",
+          "1102.000\tstart\t-\t0\t0.000\tsweep s.toml\n"
+          "1108.000\tsettled\tb0001\t5e+06\t6.000\t\n"
+          "1120.000\tcompleted\tr0001\t5e+06\t12.000\t\n");
+  const std::string report = sweep::status_report(layout);
+  EXPECT_NE(report.find("throughput: 2.00 M particle-steps/s, 205.7 replicas/hour, over 35s of running by 3 "
+                        "process(es)"),
+            std::string::npos)
+      << report;
+}
+
 
 }  // namespace
 }  // namespace gd::test

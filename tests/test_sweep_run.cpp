@@ -4,6 +4,7 @@
 // Failures are recorded and named while the others finish; bad input changes nothing.
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -126,6 +127,34 @@ TEST(SweepRun, ResumingAFinishedSweepRunsNothing) {
   EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
   for (const char* event : {"completed", "settled"})
     for (const auto& [id, n] : journal_count(dir, event)) EXPECT_EQ(n, 1) << event << " " << id;
+}
+
+// The journal credits each process with the work it did itself: over an uninterrupted sweep, the checkpoint,
+// settled and completed entries of a bed or replica add up to its particle-steps as its file records them.
+TEST(SweepRun, JournalCreditsAddUpToEachFilesParticleSteps) {
+  const fs::path ref = reference();
+  const sweep::PlanTable t = sweep::read_manifest(sweep::Layout(ref));
+  std::map<std::string, double> credited;
+  std::map<std::string, int> checkpoints;
+  for (const sweep::JournalEntry& e : sweep::read_journal(ref / "journal"))
+    if (e.event == "checkpoint" || e.event == "settled" || e.event == "completed") {
+      credited[e.id] += e.particle_steps;
+      checkpoints[e.id] += e.event == "checkpoint";
+    }
+  for (const sweep::PlannedBed& b : t.beds) {
+    const double steps = static_cast<double>(
+        h5::File::open((ref / "beds" / (b.id + ".h5")).string()).root().open_group("settle").attr_u64("steps"));
+    EXPECT_EQ(credited[b.id], steps * static_cast<double>(b.grains)) << b.id;
+    EXPECT_GT(checkpoints[b.id], 0) << b.id;
+  }
+  for (const sweep::PlannedReplica& r : t.replicas) {
+    EXPECT_EQ(credited[r.id], h5::File::open((ref / "results" / (r.id + ".h5")).string())
+                                  .root()
+                                  .open_group("summary")
+                                  .attr_f64("particle_steps"))
+        << r.id;
+    EXPECT_GT(checkpoints[r.id], 0) << r.id;
+  }
 }
 
 // Damaged results (truncated, emptied, garbage, a file of another kind) are not trusted: status does not count
