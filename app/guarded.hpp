@@ -3,6 +3,7 @@
 // (app/exit_codes.hpp). The one place where exceptions become exit statuses.
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 
 #include "mismatch.hpp"
 #include "config/error.hpp"
@@ -27,6 +28,10 @@ int guarded(F&& body) {
   } catch (const SettleTimeout& e) {
     std::fprintf(stderr, "\ngraindrag: %s\n", e.what());
     return kNoRest;
+  } catch (const std::logic_error& e) {
+    std::fprintf(stderr, "graindrag: internal error (a bug in graindrag, not in its input; please report it): %s\n",
+                 e.what());
+    return kFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "graindrag: %s\n", e.what());
     return kFailed;

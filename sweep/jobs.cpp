@@ -106,10 +106,12 @@ Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
                     fmt::format("{} settled in {:.3f} s of simulated time ({} steps, {:.1f} s wall{})", bed.id, s.time,
                                 s.steps, s.wall_seconds, resumed ? ", resumed from its checkpoint" : ""));
     return Outcome::Done;
-  } catch (const std::exception& e) {
+  } catch (const std::runtime_error& e) {  // what a bed can meet (jobs.hpp); anything else is a bug
     why = e.what();
     if (job) ctx.monitor.end(*job, Monitor::End::Failed, fmt::format("{} failed to settle: {}", bed.id, why));
     return Outcome::Failed;
+  } catch (const std::logic_error& e) {
+    throw std::logic_error(fmt::format("settling {}: {}", bed.id, e.what()));
   }
 }
 
@@ -153,7 +155,7 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
                     fmt::format("{} done: drag {:.4g} N, lift {:.4g} N ({:.1f} s wall{})", who, v("drag_mean"),
                                 v("lift_mean"), v("wall_seconds"), resumed ? ", resumed" : ""));
     return Outcome::Done;
-  } catch (const std::exception& e) {
+  } catch (const std::runtime_error& e) {  // what a replica can meet (jobs.hpp); anything else is a bug
     record_failure(ctx, i, e.what());
     if (job)
       ctx.monitor.end(*job, Monitor::End::Failed, fmt::format("{} failed: {}", who, e.what()));
@@ -161,6 +163,8 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
       ctx.monitor.failed_unstarted(1, static_cast<double>(planned.drag_particle_steps()),
                                    fmt::format("{} failed: {}", who, e.what()));
     return Outcome::Failed;
+  } catch (const std::logic_error& e) {
+    throw std::logic_error(fmt::format("running {}: {}", who, e.what()));
   }
 }
 

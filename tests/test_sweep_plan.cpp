@@ -14,6 +14,7 @@
 #include "sweep/lock.hpp"
 #include "sweep/manifest.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/scheduler.hpp"
 #include "sweep/status.hpp"
 
 namespace gd::test {
@@ -296,6 +297,30 @@ TEST(SweepStatus, ThroughputAfterAKillIsTheWorkOverTheTimeSpentOnIt) {
       << report;
 }
 
+// A programming error inside a job (here a config of another schema, read by to_spec for keys it does not
+// declare: std::out_of_range) is no failure of the work: it stops the run, and nothing is recorded as failed.
+TEST(SweepJobs, ABugStopsTheRunInsteadOfFailingTheWork) {
+  cfg::Schema other;
+  other.integer("seed", 1, "a seed");
+  Plan plan = plan_of("[axes]\nseed = [1, 2]\n");
+  for (cfg::Config& c : plan.configs) c = cfg::defaults(other);
+  const sweep::Layout layout(scratch("sweep-bug") / "run");
+  sweep::create_or_check(layout, plan, "s.toml");
+  sweep::Journal journal(layout.journal(), "test");
+  sweep::Monitor monitor(2, 0, 0, 1.0);
+  const sweep::Context ctx{plan, layout, journal, monitor};
+  std::string why;
+  EXPECT_THROW(sweep::settle_bed(ctx, 0, why), std::logic_error);
+  EXPECT_THROW(sweep::run_replica(ctx, 0, 1), std::logic_error);
+  try {
+    sweep::run_replicas(ctx, {0, 1}, 2);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("settling b000"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(layout.dir() / "failed"));
+  for (const sweep::JournalEntry& e : sweep::read_journal(layout.journal())) EXPECT_NE(e.event, "failed") << e.id;
+}
 
 }  // namespace
 }  // namespace gd::test
