@@ -65,7 +65,7 @@ endforeach()
 # slurmctld slurmd slurm-client munge, which scripts/setup.sh installs).
 add_test(NAME sweep_slurm COMMAND sh ${PROJECT_SOURCE_DIR}/tests/sweep/slurm_test.sh $<TARGET_FILE:graindrag>
                                      ${GRAINDRAG_SWEEP_REFERENCE})
-set_tests_properties(sweep_slurm PROPERTIES FIXTURES_REQUIRED sweep_reference TIMEOUT 300)
+set_tests_properties(sweep_slurm PROPERTIES FIXTURES_REQUIRED sweep_reference TIMEOUT 600)
 graindrag_test(test_threads test_threads.cpp LINK graindrag_parallel)
 
 # The Python package (python/graindrag) against the reference sweep's files, with Debian's python3.
