@@ -14,6 +14,8 @@
 #include "sweep/lock.hpp"
 #include "sweep/manifest.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/scheduler.hpp"
+#include "sweep/status.hpp"
 
 namespace gd::test {
 namespace {
@@ -264,6 +266,61 @@ TEST(SweepPlan, ShippedPresets) {
       sweep::make_plan(cfg::load_sweep(replica_schema(), source_path("config/sweep-paper-figures.toml")), "f");
   EXPECT_NE(std::find(figures.table.extra_keys.begin(), figures.table.extra_keys.end(), "bed.grains"),
             figures.table.extra_keys.end());
+}
+
+// status's throughput from a journal with a kill in it, against the sum worked out by hand. Process 100 settled
+// b0000, checkpointed r0000 and was killed: its span is 1000-1015 s. Processes 200 and 300 ran at once, 1100-1110
+// and 1102-1120 s: together 20 s. Each event credits the work its process did itself (200 finished r0000 from
+// 100's checkpoint): 3e7 + 1e7 + 1.5e7 + 5e6 + 5e6 + 5e6 = 7e7 particle-steps over 35 s, 2.00 M particle-steps/s;
+// 2 replicas completed in 35 s, 205.7 an hour.
+TEST(SweepStatus, ThroughputAfterAKillIsTheWorkOverTheTimeSpentOnIt) {
+  const sweep::Layout layout(scratch("sweep-throughput") / "run");
+  sweep::create_or_check(layout, plan_of("[axes]\nseed = [1, 2]\n"), "s.toml");
+  const auto journal = [&](const char* process, const std::string& lines) {
+    std::ofstream(layout.journal() / (std::string("host.") + process + ".log")) << lines;
+  };
+  journal("100",
+          "1000.000\tstart\t-\t0\t0.000\tsweep s.toml\n"
+          "1010.000\tsettled\tb0000\t3e+07\t10.000\t\n"
+          "1015.000\tcheckpoint\tr0000\t1e+07\t5.000\t\n");
+  journal("200",
+          "1100.000\tstart\t-\t0\t0.000\tsweep s.toml\n"
+          "1105.000\tcheckpoint\tr0000\t1.5e+07\t5.000\t\n"
+          "1110.000\tcompleted\tr0000\t5e+06\t5.000\t\n");
+  journal("300",
+          "1102.000\tstart\t-\t0\t0.000\tsweep s.toml\n"
+          "1108.000\tsettled\tb0001\t5e+06\t6.000\t\n"
+          "1120.000\tcompleted\tr0001\t5e+06\t12.000\t\n");
+  const std::string report = sweep::status_report(layout);
+  EXPECT_NE(report.find("throughput: 2.00 M particle-steps/s, 205.7 replicas/hour, over 35s of running by 3 "
+                        "process(es)"),
+            std::string::npos)
+      << report;
+}
+
+// A programming error inside a job (here a config of another schema, read by to_spec for keys it does not
+// declare: std::out_of_range) is no failure of the work: it stops the run, and nothing is recorded as failed.
+TEST(SweepJobs, ABugStopsTheRunInsteadOfFailingTheWork) {
+  cfg::Schema other;
+  other.integer("seed", 1, "a seed");
+  Plan plan = plan_of("[axes]\nseed = [1, 2]\n");
+  for (cfg::Config& c : plan.configs) c = cfg::defaults(other);
+  const sweep::Layout layout(scratch("sweep-bug") / "run");
+  sweep::create_or_check(layout, plan, "s.toml");
+  sweep::Journal journal(layout.journal(), "test");
+  sweep::Monitor monitor(2, 0, 0, 1.0);
+  const sweep::Context ctx{plan, layout, journal, monitor};
+  std::string why;
+  EXPECT_THROW(sweep::settle_bed(ctx, 0, why), std::logic_error);
+  EXPECT_THROW(sweep::run_replica(ctx, 0, 1), std::logic_error);
+  try {
+    sweep::run_replicas(ctx, {0, 1}, 2);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("settling b000"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(layout.dir() / "failed"));
+  for (const sweep::JournalEntry& e : sweep::read_journal(layout.journal())) EXPECT_NE(e.event, "failed") << e.id;
 }
 
 }  // namespace
