@@ -336,6 +336,40 @@ class Claims:
         else:
             self.add("Flow detachment is suppressed by depth at 165 cm/s", "22 (inset)", "", "", None, [])
 
+    def surface_and_trail(self, snapshots):
+        """Fig. 19's mechanism, from its frames: the free surface's bump ahead of the intruder at low V, above it
+        at higher V, then grains thrown up and a trail left empty behind it."""
+        import h5py
+        found = []
+        for letter in "abcd":
+            path = os.path.join(snapshots, f"fig19{letter}.h5")
+            if not os.path.exists(path):
+                continue
+            with h5py.File(path, "r") as f:
+                a, x, y, r = dict(f.attrs), f["x"][:], f["y"][:], f["radius"][:]
+            ix, iy = a["intruder_x"], a["intruder_y"]
+            edges = np.arange(ix - 0.2, ix + 0.2 + 1e-9, 0.01)
+            tops = [y[(x >= lo) & (x < lo + 0.01)].max() if np.any((x >= lo) & (x < lo + 0.01)) else -np.inf
+                    for lo in edges[:-1]]
+            k = int(np.argmax(tops))
+            behind = (x > ix - 0.10) & (x < ix - 0.02) & (np.abs(y - iy) < 0.01)
+            filled = np.sum(np.pi * r[behind] ** 2) / (0.08 * 0.02)  # packing fraction of the strip behind
+            found.append((a["speed"], edges[k] + 0.005 - ix, tops[k] - a["surface"], filled))
+        if len(found) < 4:
+            self.add("The free surface bulges ahead of the intruder at low V, above it at higher V, then grains are "
+                     "thrown up and leave a trail behind", "19", "", "", None, [])
+            return
+        (v1, x1, _, f1), (v2, x2, _, f2), (v3, _, _, f3), (v4, _, _, f4) = found
+        ok = x1 > 0.02 and abs(x2) < 0.0254 and f1 > 0.6 and f2 > 0.6 and f4 < 0.2 and f3 < f2
+        self.add("The free surface bulges ahead of the intruder at low V, above it at higher V, then grains are "
+                 "thrown up and leave a trail behind (the paper's mechanism for the bottom lift)", "19",
+                 "highest surface point > 2 cm ahead at 10.3 cm/s and within d_I of the intruder at 61.8 cm/s; the "
+                 "strip 2-10 cm behind the intruder at its height packed (> 0.6) at 10.3 and 61.8 cm/s, emptier at "
+                 "103, empty (< 0.2) at 165 cm/s",
+                 "; ".join(f"V = {v * 100:.1f}: bump {100 * xb:+.1f} cm from the intruder, {100 * h:.1f} cm above "
+                           f"the surface, strip behind packed {fb:.2f}" for v, xb, h, fb in found),
+                 "reproduced" if ok else "not reproduced", [1] * 4)
+
     def flat_plateau(self):
         numbers, runs, ok = [], [], []
         for shape in HALVES:
@@ -443,6 +477,7 @@ def main():
                  c.lift_depth, c.lift_depth_onset, c.contacts, c.trail, c.detachment_suppressed, c.flat_plateau,
                  c.sides):
         step()
+    c.surface_and_trail(os.path.join(HERE, "snapshots"))
     c.drag_size(os.path.join(ROOT, "results", "paper-drag-size.csv"))
     c.write(args.out)
     print(f"claims: {len(c.rows)} rows in {args.out}")
