@@ -7,6 +7,7 @@
 #include "exit_codes.hpp"
 #include "provenance.hpp"
 #include "fit_command.hpp"
+#include "lammps_command.hpp"
 #include "plot_command.hpp"
 #include "presets_command.hpp"
 #include "replica_commands.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   CLI::App* settle = app.add_subcommand("settle", "generate and settle a bed, write it for later runs");
   add_config(settle);
   settle->add_option("--out", ra.out, "settled bed (HDF5)")->required();
+  settle->add_option("--bed", ra.bed, "settle these grains (a LAMMPS data file, or a bed) instead of a random gas");
   // CLI11's own range check prints "Value 0 not in range 0.000000 to 1.79e308"; say what is allowed.
   const CLI::Validator threads_check(
       [](std::string& v) {
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "one replica: settle (or reuse a bed), drag, measure");
   add_config(run);
   run->add_option("--out", ra.out, "result (HDF5; snapshots add an .xdmf beside it)")->required();
-  run->add_option("--bed", ra.bed, "start from this settled bed instead of settling");
+  run->add_option("--bed", ra.bed, "start from this settled bed (HDF5, or a LAMMPS data file) instead of settling");
   run->add_option("--checkpoint", ra.checkpoint, "write checkpoints here; resume from it if it exists");
   run->add_option("--threads", ra.threads, "threads for this replica")->check(threads_check);
 
@@ -72,6 +74,13 @@ int main(int argc, char** argv) {
   plot->add_option("--out", pa.out, "directory for the pictures")->required();
   plot->add_option("--format", pa.format, "png, svg or pdf")->check(CLI::IsMember({"png", "svg", "pdf"}));
   plot->add_option("--color-by", pa.color_by, "snapshots: species or speed")->check(CLI::IsMember({"species", "speed"}));
+
+  ExportLammpsArgs la;
+  CLI::App* lammps = app.add_subcommand("export-lammps", "a bed, or a result's snapshot frame, as a LAMMPS data file and input deck");
+  lammps->add_option("file", la.file, "a bed (graindrag settle) or a result with snapshots (graindrag run)")->required()
+      ->check(CLI::ExistingFile);
+  lammps->add_option("--out", la.out, "directory for NAME.data and NAME.in (made if missing)")->required();
+  lammps->add_option("--frame", la.frame, "a result: the snapshot frame to export (0-based)");
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
@@ -107,6 +116,7 @@ int main(int argc, char** argv) {
   if (plot->parsed()) return plot_command(pa);
   if (presets->parsed()) return presets_command();
   if (fit->parsed()) return fit_command(fa);
+  if (lammps->parsed()) return export_lammps_command(la);
   if (keys->parsed()) {
     const auto& schema = gd::replica_schema();
     std::fputs((keys_json ? gd::cfg::schema_json(schema) : gd::cfg::schema_markdown(schema)).c_str(), stdout);

@@ -14,6 +14,8 @@
 #include "config/load.hpp"
 #include "exit_codes.hpp"
 #include "guarded.hpp"
+#include "lammps_bed.hpp"
+#include "lammps_data.hpp"
 #include "progress.hpp"
 #include "replica_file.hpp"
 #include "schema.hpp"
@@ -73,6 +75,15 @@ void check_outputs(const ReplicaArgs& a, const std::vector<std::pair<fs::path, c
   }
 }
 
+// --bed: one of our beds (its settling config checked against this run's), or a LAMMPS data file of disks in the
+// container taken as it is (docs/lammps.md).
+Bed load_bed(const ReplicaArgs& a, const Loaded& l) {
+  if (!std::filesystem::exists(*a.bed))
+    throw cfg::Error("--bed", "", fmt::format("{}: no such file", a.bed->string()));
+  if (store::is_lammps_data(*a.bed)) return store::read_lammps_bed(*a.bed, l.spec);
+  return store::read_bed(*a.bed, l.config);
+}
+
 void print_settle(const SettleReport& s) {
   std::printf("settled in %.3f s (%llu steps, %.1f s wall): KE %.3g J per grain, median speed %.3g m/s, max %.3g m/s, "
               "surface at %.4f m\n",
@@ -121,7 +132,7 @@ int settle_command(const ReplicaArgs& a) {
     const Loaded l = load(a, false);
     check_outputs(a, {{a.out, "--out"}});
     io::remove_temporaries_of_dead_writers(a.out);
-    Replica r = Replica::fresh(l.spec);
+    Replica r = a.bed ? Replica::settle_from(l.spec, load_bed(a, l).grains) : Replica::fresh(l.spec);
     drive(r, a, l.config, [&](const Replica& settled) {
       store::write_bed(a.out, settled.bed(), l.config);
       std::printf("bed written to %s\n", a.out.string().c_str());
@@ -145,9 +156,7 @@ int run_command(const ReplicaArgs& a) {
       r.emplace(Replica::resume(l.spec, store::read_checkpoint(*a.checkpoint, l.config)));
       std::fprintf(stderr, "resuming from %s\n", a.checkpoint->string().c_str());
     } else if (a.bed) {
-      if (!std::filesystem::exists(*a.bed))
-        throw cfg::Error("--bed", "", fmt::format("{}: no such file", a.bed->string()));
-      r.emplace(Replica::from_bed(l.spec, store::read_bed(*a.bed, l.config)));
+      r.emplace(Replica::from_bed(l.spec, load_bed(a, l)));
     } else {
       r.emplace(Replica::fresh(l.spec));
     }

@@ -11,7 +11,7 @@ struct ReplicaArgs {
   std::filesystem::path config;
   std::vector<std::string> sets;
   std::filesystem::path out;
-  std::optional<std::filesystem::path> bed;         // run: start from this settled bed
+  std::optional<std::filesystem::path> bed;         // run: start from this settled bed; settle: settle these grains
   std::optional<std::filesystem::path> checkpoint;  // run: checkpoint file, resumed from if present
   int threads = 1;
 };

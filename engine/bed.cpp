@@ -20,9 +20,9 @@ double grain_area(const BedSpec& s) {
   return static_cast<double>(s.grains - large) * a_small + static_cast<double>(large) * a_large;
 }
 
-double inertia_factor(Inertia i) { return i == Inertia::Disk ? 0.5 : 0.4; }
-
 }  // namespace
+
+double inertia_factor(Inertia i) { return i == Inertia::Disk ? 0.5 : 0.4; }
 
 double expected_surface_height(const BedSpec& spec) {
   return grain_area(spec) / (spec.packing_fraction * spec.width);

@@ -8,6 +8,7 @@
 namespace gd {
 
 enum class Inertia { Disk, Sphere };  // I = 1/2 m a^2 or 2/5 m a^2 (docs/model.md)
+double inertia_factor(Inertia i);      // 1/2 or 2/5
 
 struct BedSpec {
   std::size_t grains = 31276;

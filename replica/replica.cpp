@@ -45,11 +45,26 @@ SystemParams params_of(const ReplicaSpec& spec, Phase phase) {
 
 }  // namespace
 
+Bed bed_from_grains(const ReplicaSpec& spec, Particles grains) {
+  Bed b;
+  const SpeedStats v = speed_stats(grains);
+  b.settle.ke_per_grain = v.ke_per_grain;
+  b.settle.median_speed = v.median;
+  b.settle.max_speed = v.max;
+  b.settle.surface_height = free_surface_height(grains, spec.bed.width, spec.bed.d_large);
+  b.grains = std::move(grains);
+  b.intruder = held_intruder(spec);
+  return b;
+}
+
 Replica Replica::fresh(const ReplicaSpec& spec) {
-  Replica r(spec);
   const Intruder in = held_intruder(spec);
-  Particles gas = generate_bed(spec.bed, spec.seed, Exclusion{in.x, in.y, in.radius});
-  r.sys_.emplace(std::move(gas), in, params_of(spec, Phase::Settle));
+  return settle_from(spec, generate_bed(spec.bed, spec.seed, Exclusion{in.x, in.y, in.radius}));
+}
+
+Replica Replica::settle_from(const ReplicaSpec& spec, Particles grains) {
+  Replica r(spec);
+  r.sys_.emplace(std::move(grains), held_intruder(spec), params_of(spec, Phase::Settle));
   r.phase_ = Phase::Settle;
   return r;
 }

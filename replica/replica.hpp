@@ -39,6 +39,10 @@ struct Bed {
   SettleReport settle;
 };
 
+// A bed made elsewhere (e.g. a LAMMPS data file) taken as it is: the spec's held intruder, and the rest
+// criterion's quantities and the free surface measured on the grains (time and steps 0: nothing was settled here).
+Bed bed_from_grains(const ReplicaSpec& spec, Particles grains);
+
 // Everything a checkpoint must hold to continue a replica exactly.
 struct ReplicaState {
   Phase phase = Phase::Settle;
@@ -85,6 +89,7 @@ class Replica {
   enum class Stop { Checkpoint, Settled, Done };
 
   static Replica fresh(const ReplicaSpec& spec);                  // a new random gas, to settle
+  static Replica settle_from(const ReplicaSpec& spec, Particles grains);  // these grains, to settle
   static Replica from_bed(const ReplicaSpec& spec, Bed bed);      // straight to the drag
   static Replica resume(const ReplicaSpec& spec, ReplicaState state);
 

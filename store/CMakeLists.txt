@@ -3,6 +3,10 @@ add_library(graindrag_store STATIC
   bed_file.cpp
   checkpoint_file.cpp
   contents_check.cpp
+  frame_file.cpp
+  lammps_bed.cpp
+  lammps_data.cpp
+  lammps_deck.cpp
   particles_io.cpp
   replica_file.cpp
   settle_io.cpp
