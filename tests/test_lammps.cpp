@@ -1,0 +1,349 @@
+// Interchange with LAMMPS (docs/lammps.md): data files round trip exactly, a hand-written file reads as its
+// numbers say, bad files are refused with exit 2 naming the file and the line, the deck's coefficients give back
+// the config's kappa, sigma, mu and dt through LAMMPS's own formulas, a run from the exported data file is the
+// run from the bed, and, where `lmp` is installed, LAMMPS reads and runs the deck with our masses.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "bed_file.hpp"
+#include "h5.hpp"
+#include "lammps_data.hpp"
+#include "mismatch.hpp"
+#include "replica_support.hpp"
+
+namespace gd::test {
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out;
+};
+
+Outcome shell(const std::string& cmd) {
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+Outcome graindrag(const std::string& args) {
+  return shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag " + args + " 2>&1");
+}
+
+const std::string small = source_path("tests/data/replica/small.toml").string();
+
+void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+std::string read(const std::filesystem::path& p) {
+  std::ostringstream s;
+  s << std::ifstream(p).rdbuf();
+  return s.str();
+}
+
+// Rows of the paper's two species under the held intruder of small.toml, every grain moving and spinning: not
+// settled, but a valid bed (no overlap, inside the container).
+Particles lattice() {
+  Particles p;
+  const double d1 = 0.003, d2 = 0.0034, m1 = 34.9e-6, m2 = 50.8e-6;
+  for (int row = 0; row < 6; ++row)
+    for (int col = 0; col < 40; ++col) {
+      const bool large = (row + col) % 3 == 0;
+      const double d = large ? d2 : d1, m = large ? m2 : m1, a = 0.5 * d;
+      p.add(0.002 + col * 0.0036 + 0.0003 * (row % 2), 0.0018 + row * 0.0035, a, m, 0.4 * m * a * a);
+      p.vx.back() = 1e-3 * std::sin(row + 0.1 * col);
+      p.vy.back() = -2e-3 * std::cos(0.3 * row * col);
+      p.omega.back() = 0.7 * std::sin(col * 1.3);
+    }
+  // Ids in another order than the slots, as after the engine's sorting.
+  for (std::size_t i = 0; i < p.size(); ++i) p.id[i] = static_cast<std::uint32_t>((i * 7) % p.size());
+  return p;
+}
+
+TEST(LammpsData, RoundTripIsExactForEveryGrain) {
+  const auto dir = scratch("lammps-roundtrip");
+  const Particles p = lattice();
+  std::vector<int> types(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) types[i] = p.radius[i] < 0.0016 ? 1 : 2;
+  write(dir / "bed.data", store::lammps_data_text(p, types, 2, {0, 0.15, 0, 0.1, -0.0034, 0.0034}, "round trip"));
+  const Particles q = store::read_lammps_data(dir / "bed.data", 0.4, 0.15);
+  ASSERT_EQ(q.size(), p.size());
+  std::map<std::uint32_t, std::size_t> slot;  // read back in id order
+  for (std::size_t i = 0; i < p.size(); ++i) slot[p.id[i]] = i;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const std::size_t i = slot.at(q.id[k]);
+    EXPECT_EQ(q.id[k], k);
+    EXPECT_EQ(q.x[k], p.x[i]);
+    EXPECT_EQ(q.y[k], p.y[i]);
+    EXPECT_EQ(q.vx[k], p.vx[i]);
+    EXPECT_EQ(q.vy[k], p.vy[i]);
+    EXPECT_EQ(q.omega[k], p.omega[i]);
+    EXPECT_EQ(q.radius[k], p.radius[i]);
+    EXPECT_EQ(q.mass[k], p.mass[i]) << "the density must give the mass back bit for bit";
+    EXPECT_EQ(q.inertia[k], p.inertia[i]);
+  }
+}
+
+TEST(LammpsData, AHandWrittenFileReadsAsItsNumbersSay) {
+  const auto dir = scratch("lammps-hand");
+  write(dir / "hand.lmp",
+        "hand-written, ids out of order, comments, image flags\n"
+        "\n"
+        "  3 atoms   # three\n"
+        "2 atom types\n"
+        "0 bonds\n"
+        "-0.01 0.2 xlo xhi\n"
+        "0 0.1 ylo yhi\n"
+        "-0.5 0.5 zlo zhi\n"
+        "\n"
+        "Atoms # sphere\n"
+        "\n"
+        "7 2 0.004 1000 0.05 0.02 0 0 0 0\n"
+        "2 1 0.002 2500 0.01 0.001 0\n"
+        "5 1 0.002 2500 0.1 0.05 0   # the last\n"
+        "\n"
+        "Velocities\n"
+        "\n"
+        "5 0.5 -0.25 0 0 0 3\n"
+        "7 -1 2 0 0 0 -4\n"
+        "2 0 0 0 0 0 0\n");
+  const Particles p = store::read_lammps_data(dir / "hand.lmp", 0.5, 0.2);
+  ASSERT_EQ(p.size(), 3u);
+  // In id order: 2, 5, 7.
+  const double pi = std::numbers::pi;
+  const std::array<double, 3> x{0.01, 0.1, 0.05}, y{0.001, 0.05, 0.02}, a{0.001, 0.001, 0.002},
+      rho{2500, 2500, 1000}, vx{0, 0.5, -1}, vy{0, -0.25, 2}, w{0, 3, -4};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(p.id[k], k);
+    EXPECT_EQ(p.x[k], x[k]);
+    EXPECT_EQ(p.y[k], y[k]);
+    EXPECT_EQ(p.radius[k], a[k]);
+    EXPECT_DOUBLE_EQ(p.mass[k], rho[k] * 4.0 / 3.0 * pi * a[k] * a[k] * a[k]);
+    EXPECT_DOUBLE_EQ(p.inertia[k], 0.5 * p.mass[k] * a[k] * a[k]);
+    EXPECT_EQ(p.vx[k], vx[k]);
+    EXPECT_EQ(p.vy[k], vy[k]);
+    EXPECT_EQ(p.omega[k], w[k]);
+  }
+  EXPECT_TRUE(store::is_lammps_data(dir / "hand.lmp"));
+  std::filesystem::copy_file(dir / "hand.lmp", dir / "hand.txt");
+  EXPECT_TRUE(store::is_lammps_data(dir / "hand.txt")) << "by content";
+}
+
+// A valid file, with one line (1-based number `line`) replaced; the error names line `reported`.
+struct BadFile {
+  std::string name;
+  std::size_t line;
+  std::string text, must_mention;
+  std::size_t reported = line;
+};
+
+std::string with_line(std::size_t line, const std::string& text) {
+  std::istringstream in(
+      "bad\n\n2 atoms\n2 atom types\n0 0.15 xlo xhi\n0 0.1 ylo yhi\n-0.01 0.01 zlo zhi\n\nAtoms # sphere\n\n"
+      "1 1 0.003 2470 0.02 0.0015 0\n2 2 0.0034 2470 0.03 0.0017 0\n\nVelocities\n\n1 0 0 0 0 0 0\n2 0 0 0 0 0 0\n");
+  std::string out, l;
+  for (std::size_t k = 1; std::getline(in, l); ++k) out += (k == line ? text : l) + "\n";
+  return out;
+}
+
+class BadLammpsFile : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(BadLammpsFile, RunAndSettleExitWith2NamingTheFileAndTheLineAndWriteNothing) {
+  const auto dir = scratch("lammps-bad-" + GetParam().name);
+  const std::filesystem::path bed = dir / "bed.data";
+  write(bed, with_line(GetParam().line, GetParam().text));
+  for (const char* command : {"run", "settle"}) {
+    const Outcome o = graindrag(std::string(command) + " " + small + " --bed " + bed.string() + " --out " +
+                                (dir / "out.h5").string());
+    EXPECT_EQ(o.status, 2) << o.out;
+    EXPECT_NE(o.out.find(bed.string() + ":" + std::to_string(GetParam().reported) + ":"), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find(GetParam().must_mention), std::string::npos) << o.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.h5"));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadLammpsFile,
+    ::testing::Values(BadFile{"negative_diameter", 11, "1 1 -0.003 2470 0.02 0.0015 0", "diameter"},
+                      BadFile{"not_a_number", 12, "2 2 0.0034 dense 0.03 0.0017 0", "density 'dense'"},
+                      BadFile{"out_of_plane", 12, "2 2 0.0034 2470 0.03 0.0017 0.001", "z = 0.001"},
+                      BadFile{"columns", 11, "1 1 0.003 2470 0.02 0.0015", "7 values"},
+                      BadFile{"same_id", 12, "1 2 0.0034 2470 0.03 0.0017 0", "appears twice"},
+                      BadFile{"type_beyond", 12, "2 3 0.0034 2470 0.03 0.0017 0", "atom type 3"},
+                      BadFile{"outside", 12, "2 2 0.0034 2470 0.3 0.0017 0", "outside the container"},
+                      BadFile{"other_style", 9, "Atoms # atomic", "atom_style sphere"},
+                      BadFile{"unknown_header", 4, "2 atom kinds", "header line"},
+                      BadFile{"spinning_out_of_plane", 17, "2 0 0 0 1 0 0", "wx and wy"},
+                      BadFile{"too_few_atoms", 3, "3 atoms", "section Atoms has 2 lines", 14}),
+    [](const ::testing::TestParamInfo<BadFile>& i) { return i.param.name; });
+
+// The numbers of a deck's lines that start with `head`, as words.
+std::vector<std::vector<std::string>> lines_of(const std::string& deck, const std::string& head) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(deck);
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind(head, 0) != 0) continue;
+    std::istringstream w(l);
+    out.emplace_back();
+    for (std::string s; w >> s;) out.back().push_back(s);
+  }
+  return out;
+}
+std::size_t at(const std::vector<std::string>& w, const std::string& word) {
+  return static_cast<std::size_t>(std::find(w.begin(), w.end(), word) - w.begin());
+}
+
+class Exported : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = scratch("lammps-export-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+
+    spec = to_spec(config, "small.toml");
+    bed = bed_from_grains(spec, lattice());
+    store::write_bed(dir / "bed.h5", bed, config);
+    const Outcome o = graindrag("export-lammps " + (dir / "bed.h5").string() + " --out " + (dir / "lmp").string());
+    ASSERT_EQ(o.status, 0) << o.out;
+    deck = read(dir / "lmp" / "bed.in");
+  }
+  std::filesystem::path dir;
+  cfg::Config config = small_config();
+  ReplicaSpec spec;
+  Bed bed;
+  std::string deck;
+};
+
+TEST_F(Exported, TheDataFileHoldsTheBedExactly) {
+  const Particles q = store::read_lammps_data(dir / "lmp" / "bed.data", 0.4, spec.bed.width);
+  ASSERT_EQ(q.size(), bed.grains.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::size_t k = bed.grains.id[i];
+    EXPECT_EQ(q.x[k], bed.grains.x[i]);
+    EXPECT_EQ(q.y[k], bed.grains.y[i]);
+    EXPECT_EQ(q.vx[k], bed.grains.vx[i]);
+    EXPECT_EQ(q.vy[k], bed.grains.vy[i]);
+    EXPECT_EQ(q.omega[k], bed.grains.omega[i]);
+    EXPECT_EQ(q.radius[k], bed.grains.radius[i]);
+    EXPECT_EQ(q.mass[k], bed.grains.mass[i]);
+  }
+}
+
+TEST_F(Exported, TheDeckGivesBackTheConfigsContactLawTimeStepGravityAndWalls) {
+  const double kappa = config.real("contact.kappa"), sigma = config.real("contact.sigma");
+  // Types by increasing radius: 1 small, 2 large (docs/lammps.md).
+  const std::array<double, 3> a{0, 0.5 * config.real("bed.d_small"), 0.5 * config.real("bed.d_large")},
+      m{0, config.real("bed.m_small"), config.real("bed.m_large")};
+  const auto pairs = lines_of(deck, "pair_coeff");
+  ASSERT_EQ(pairs.size(), 3u);
+  for (const auto& w : pairs) {
+    const int i = std::stoi(w[1]), j = std::stoi(w[2]);
+    const std::size_t h = at(w, "hertz");
+    ASSERT_LT(h + 2, w.size());
+    // LAMMPS: F = k_n sqrt(R_eff delta) delta + eta_n m_eff sqrt(R_eff delta) v_n (pair granular's documentation).
+    const double r_eff = a[i] * a[j] / (a[i] + a[j]), m_eff = m[i] * m[j] / (m[i] + m[j]);
+    EXPECT_NEAR(std::stod(w[h + 1]) * std::sqrt(r_eff), kappa, 1e-12 * kappa);
+    EXPECT_NEAR(std::stod(w[h + 2]) * m_eff * std::sqrt(r_eff), sigma, 1e-12 * sigma);
+    EXPECT_EQ(w[h + 3], "damping");
+    EXPECT_EQ(w[h + 4], "viscoelastic");
+    const std::size_t t = at(w, "linear_nohistory");
+    ASSERT_LT(t + 2, w.size());
+    EXPECT_EQ(std::stod(w[t + 2]), config.real("contact.mu_pp"));
+    EXPECT_EQ(w.back(), "limit_damping") << "contact.clamp_normal = true";
+  }
+  EXPECT_EQ(std::stod(lines_of(deck, "timestep").at(0).at(1)), config.real("time.dt"));
+  const auto gravity = lines_of(deck, "fix             gravity").at(0);
+  EXPECT_EQ(std::stod(gravity.at(4)), config.real("gravity.g"));
+  EXPECT_EQ(std::stoull(lines_of(deck, "run").at(0).at(1)), spec.drag_steps());
+  // Walls: flat (R_eff = a, m_eff = m); the intruder: LAMMPS's cylinder curvature 2R, mu_pi.
+  const double R = 0.5 * config.real("intruder.diameter");
+  int walls = 0, intruders = 0;
+  for (const auto& w : lines_of(deck, "fix")) {
+    if (w.size() < 4 || (w[3] != "wall/gran" && w[3] != "wall/gran/region")) continue;
+    const int type = std::stoi(w[2].substr(4));
+    const bool intruder = w[3] == "wall/gran/region";
+    const double r_eff = intruder ? a[type] * 2 * R / (a[type] + 2 * R) : a[type];
+    const std::size_t h = at(w, "hertz"), t = at(w, "linear_nohistory");
+    EXPECT_NEAR(std::stod(w[h + 1]) * std::sqrt(r_eff), kappa, 1e-12 * kappa) << w[1];
+    EXPECT_NEAR(std::stod(w[h + 2]) * m[type] * std::sqrt(r_eff), sigma, 1e-12 * sigma) << w[1];
+    EXPECT_EQ(std::stod(w[t + 2]), config.real(intruder ? "contact.mu_pi" : "contact.mu_pw")) << w[1];
+    if (const std::size_t x = at(w, "xplane"); x + 2 < w.size()) {
+      EXPECT_EQ(w[x + 1], "0");
+      EXPECT_EQ(std::stod(w[x + 2]), config.real("bed.width"));
+    }
+    (intruder ? intruders : walls)++;
+  }
+  EXPECT_EQ(walls, 4);
+  EXPECT_EQ(intruders, 2);
+  const auto region = lines_of(deck, "region").at(0);
+  EXPECT_EQ(std::stod(region.at(4)), spec.start_x);
+  EXPECT_EQ(std::stod(region.at(5)), spec.intruder_height());
+  EXPECT_EQ(std::stod(region.at(6)), R);
+  const std::string travel = lines_of(deck, "variable        travel").at(0).at(3);  // "V*time"
+  EXPECT_EQ(std::stod(travel.substr(0, travel.find('*'))), config.real("drag.speed"));
+}
+
+TEST_F(Exported, ARunFromTheDataFileIsTheRunFromTheBed) {
+  const std::string data = (dir / "lmp" / "bed.data").string();
+  for (const auto& [bed_file, out] : {std::pair{(dir / "bed.h5").string(), (dir / "a.h5").string()},
+                                      std::pair{data, (dir / "b.h5").string()}}) {
+    const Outcome o = graindrag("run " + small + " --bed " + bed_file + " --out " + out);
+    ASSERT_EQ(o.status, 0) << o.out;
+  }
+  const h5::File a = h5::File::open((dir / "a.h5").string()), b = h5::File::open((dir / "b.h5").string());
+  for (const char* name : {"drag_mean", "lift_mean", "contacts_mean", "surface_height"})
+    EXPECT_EQ(a.root().open_group("summary").attr_f64(name), b.root().open_group("summary").attr_f64(name)) << name;
+}
+
+TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
+  const auto other = scratch("lammps-half");
+  const cfg::Config half = small_config({"intruder.shape=half-circle"});
+  store::write_bed(other / "bed.h5", bed_from_grains(to_spec(half, "small.toml"), lattice()), half);
+  const Outcome o = graindrag("export-lammps " + (other / "bed.h5").string() + " --out " + (other / "lmp").string());
+  EXPECT_EQ(o.status, 2) << o.out;
+  EXPECT_NE(o.out.find("intruder.shape"), std::string::npos) << o.out;
+  EXPECT_TRUE(!std::filesystem::exists(other / "lmp") || std::filesystem::is_empty(other / "lmp"));
+}
+
+// LAMMPS itself (Debian's `lammps`), when installed: it reads the data file and the deck, runs a few steps, and
+// its per-atom masses are ours.
+TEST_F(Exported, LammpsRunsAFewStepsOfTheDeckWithOurMasses) {
+  if (shell("command -v lmp >/dev/null 2>&1").status != 0) GTEST_SKIP() << "lmp (Debian package lammps) is not installed";
+  std::string few = deck.substr(0, deck.find("\nrun "));
+  few += "\ndump masses all custom 5 masses.txt id mass radius x y\ndump_modify masses format float %.17g\nrun 5\n";
+  write(dir / "lmp" / "few.in", few);
+  const Outcome o = shell("cd " + (dir / "lmp").string() + " && lmp -in few.in -log none 2>&1");
+  ASSERT_EQ(o.status, 0) << o.out;
+  EXPECT_NE(o.out.find("5 steps with " + std::to_string(bed.grains.size()) + " atoms"), std::string::npos) << o.out;
+  std::istringstream in(read(dir / "lmp" / "masses.txt"));
+  std::string l;
+  std::size_t rows = 0;
+  for (bool atoms = false; std::getline(in, l);) {  // the first frame (step 0) only
+    if (l.rfind("ITEM:", 0) == 0) {
+      if (atoms) break;
+      atoms = l.rfind("ITEM: ATOMS", 0) == 0;
+      continue;
+    }
+    if (!atoms) continue;
+    std::istringstream w(l);
+    std::uint32_t id;
+    double mass, radius;
+    w >> id >> mass >> radius;
+    for (std::size_t i = 0; i < bed.grains.size(); ++i)
+      if (bed.grains.id[i] + 1 == id) {
+        EXPECT_EQ(mass, bed.grains.mass[i]) << "atom " << id;
+        EXPECT_EQ(radius, bed.grains.radius[i]) << "atom " << id;
+        ++rows;
+      }
+  }
+  EXPECT_EQ(rows, bed.grains.size());
+}
+
+}  // namespace
+}  // namespace gd::test
