@@ -8,32 +8,10 @@
 #include <cstdio>
 #include <fstream>
 
-#include "replica_support.hpp"
+#include "cli_support.hpp"
 
 namespace gd::test {
 namespace {
-
-struct Outcome {
-  int status;
-  std::string err;
-};
-
-// A shell command's exit status (-1: killed by a signal) and standard output.
-Outcome shell(const std::string& cmd) {
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-// graindrag ARGS: its exit status and what it printed on stderr.
-Outcome graindrag(const std::string& args) {
-  return shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag " + args + " 2>&1 >/dev/null");
-}
-
-const std::string small = source_path("tests/data/replica/small.toml").string();
 
 struct Bad {
   std::string name, args, must_mention;

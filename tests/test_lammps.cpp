@@ -3,7 +3,6 @@
 // the config's kappa, sigma, mu and dt through LAMMPS's own formulas, a run from the exported data file is the
 // run from the bed, and, where `lmp` is installed, LAMMPS reads and runs the deck with our masses.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
@@ -14,33 +13,12 @@
 #include <sstream>
 
 #include "bed_file.hpp"
+#include "cli_support.hpp"
 #include "h5.hpp"
 #include "lammps_data.hpp"
-#include "mismatch.hpp"
-#include "replica_support.hpp"
 
 namespace gd::test {
 namespace {
-
-struct Outcome {
-  int status;
-  std::string out;
-};
-
-Outcome shell(const std::string& cmd) {
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-Outcome graindrag(const std::string& args) {
-  return shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag " + args + " 2>&1");
-}
-
-const std::string small = source_path("tests/data/replica/small.toml").string();
 
 void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 std::string read(const std::filesystem::path& p) {
@@ -163,9 +141,9 @@ TEST_P(BadLammpsFile, RunAndSettleExitWith2NamingTheFileAndTheLineAndWriteNothin
   for (const char* command : {"run", "settle"}) {
     const Outcome o = graindrag(std::string(command) + " " + small + " --bed " + bed.string() + " --out " +
                                 (dir / "out.h5").string());
-    EXPECT_EQ(o.status, 2) << o.out;
-    EXPECT_NE(o.out.find(bed.string() + ":" + std::to_string(GetParam().reported) + ":"), std::string::npos) << o.out;
-    EXPECT_NE(o.out.find(GetParam().must_mention), std::string::npos) << o.out;
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_NE(o.err.find(bed.string() + ":" + std::to_string(GetParam().reported) + ":"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find(GetParam().must_mention), std::string::npos) << o.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.h5"));
   }
 }
@@ -210,7 +188,7 @@ class Exported : public ::testing::Test {
     bed = bed_from_grains(spec, lattice());
     store::write_bed(dir / "bed.h5", bed, config);
     const Outcome o = graindrag("export-lammps " + (dir / "bed.h5").string() + " --out " + (dir / "lmp").string());
-    ASSERT_EQ(o.status, 0) << o.out;
+    ASSERT_EQ(o.status, 0) << o.err;
     deck = read(dir / "lmp" / "bed.in");
   }
   std::filesystem::path dir;
@@ -294,7 +272,7 @@ TEST_F(Exported, ARunFromTheDataFileIsTheRunFromTheBed) {
   for (const auto& [bed_file, out] : {std::pair{(dir / "bed.h5").string(), (dir / "a.h5").string()},
                                       std::pair{data, (dir / "b.h5").string()}}) {
     const Outcome o = graindrag("run " + small + " --bed " + bed_file + " --out " + out);
-    ASSERT_EQ(o.status, 0) << o.out;
+    ASSERT_EQ(o.status, 0) << o.err;
   }
   const h5::File a = h5::File::open((dir / "a.h5").string()), b = h5::File::open((dir / "b.h5").string());
   for (const char* name : {"drag_mean", "lift_mean", "contacts_mean", "surface_height"})
@@ -306,8 +284,8 @@ TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
   const cfg::Config half = small_config({"intruder.shape=half-circle"});
   store::write_bed(other / "bed.h5", bed_from_grains(to_spec(half, "small.toml"), lattice()), half);
   const Outcome o = graindrag("export-lammps " + (other / "bed.h5").string() + " --out " + (other / "lmp").string());
-  EXPECT_EQ(o.status, 2) << o.out;
-  EXPECT_NE(o.out.find("intruder.shape"), std::string::npos) << o.out;
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("intruder.shape"), std::string::npos) << o.err;
   EXPECT_TRUE(!std::filesystem::exists(other / "lmp") || std::filesystem::is_empty(other / "lmp"));
 }
 
@@ -318,9 +296,9 @@ TEST_F(Exported, LammpsRunsAFewStepsOfTheDeckWithOurMasses) {
   std::string few = deck.substr(0, deck.find("\nrun "));
   few += "\ndump masses all custom 5 masses.txt id mass radius x y\ndump_modify masses format float %.17g\nrun 5\n";
   write(dir / "lmp" / "few.in", few);
-  const Outcome o = shell("cd " + (dir / "lmp").string() + " && lmp -in few.in -log none 2>&1");
-  ASSERT_EQ(o.status, 0) << o.out;
-  EXPECT_NE(o.out.find("5 steps with " + std::to_string(bed.grains.size()) + " atoms"), std::string::npos) << o.out;
+  const Outcome o = shell("cd " + (dir / "lmp").string() + " && lmp -in few.in -log none 2>&1");  // err: all of it
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.err.find("5 steps with " + std::to_string(bed.grains.size()) + " atoms"), std::string::npos) << o.err;
   std::istringstream in(read(dir / "lmp" / "masses.txt"));
   std::string l;
   std::size_t rows = 0;
