@@ -16,6 +16,7 @@
 #include "cli_support.hpp"
 #include "h5.hpp"
 #include "lammps_data.hpp"
+#include "lammps_deck.hpp"
 
 namespace gd::test {
 namespace {
@@ -279,6 +280,38 @@ TEST_F(Exported, ARunFromTheDataFileIsTheRunFromTheBed) {
     EXPECT_EQ(a.root().open_group("summary").attr_f64(name), b.root().open_group("summary").attr_f64(name)) << name;
 }
 
+TEST_F(Exported, AFrameOfAResultIsExportedWithTheIntruderWhereItWasAndTheRestOfTheDrag) {
+  const Outcome run = graindrag("run " + small + " --bed " + (dir / "bed.h5").string() + " --out " + (dir / "r.h5").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Outcome o = graindrag("export-lammps " + (dir / "r.h5").string() + " --out " + (dir / "f").string() + " --frame 1");
+  ASSERT_EQ(o.status, 0) << o.err;
+  // The frame as the result holds it (H5MD, docs/results.md).
+  const h5::File f = h5::File::open((dir / "r.h5").string());
+  const h5::Group all = f.root().open_group("particles/all");
+  const std::vector<double> position = all.open_group("position").read<double>("value"),
+                            velocity = all.open_group("velocity").read<double>("value"),
+                            radius = all.open_group("radius").read<double>("value"),
+                            times = all.open_group("position").read<double>("time");
+  const std::vector<std::int64_t> steps = all.open_group("position").read<std::int64_t>("step");
+  const std::size_t n = bed.grains.size();
+  const Particles q = store::read_lammps_data(dir / "f" / "r-frame1.data", 0.4, spec.bed.width);
+  ASSERT_EQ(q.size(), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(q.x[i], position[2 * (n + i)]);
+    EXPECT_EQ(q.y[i], position[2 * (n + i) + 1]);
+    EXPECT_EQ(q.vx[i], velocity[2 * (n + i)]);
+    EXPECT_EQ(q.vy[i], velocity[2 * (n + i) + 1]);
+    EXPECT_EQ(q.radius[i], radius[n + i]);
+    EXPECT_EQ(q.mass[i], q.radius[i] < 0.0016 ? config.real("bed.m_small") : config.real("bed.m_large"));
+  }
+  const std::string frame_deck = read(dir / "f" / "r-frame1.in");
+  EXPECT_DOUBLE_EQ(std::stod(lines_of(frame_deck, "region").at(0).at(4)), spec.start_x + spec.drag.speed * times[1]);
+  EXPECT_EQ(std::stoll(lines_of(frame_deck, "run").at(0).at(1)), static_cast<long long>(spec.drag_steps()) - steps[1]);
+  const Outcome no_frame = graindrag("export-lammps " + (dir / "r.h5").string() + " --out " + (dir / "g").string());
+  EXPECT_EQ(no_frame.status, 2);
+  EXPECT_NE(no_frame.err.find("--frame 0 .. 1"), std::string::npos) << no_frame.err;
+}
+
 TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
   const auto other = scratch("lammps-half");
   const cfg::Config half = small_config({"intruder.shape=half-circle"});
@@ -287,6 +320,55 @@ TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_NE(o.err.find("intruder.shape"), std::string::npos) << o.err;
   EXPECT_TRUE(!std::filesystem::exists(other / "lmp") || std::filesystem::is_empty(other / "lmp"));
+}
+
+// LAMMPS's forces at step 0 of a deck written for two grains meeting head on (no slip, so no friction) and a grain
+// pressed on the intruder at rest (LAMMPS has no wall velocity yet at step 0): our law, evaluated by hand.
+TEST(LammpsForces, TheDecksNormalForceIsOursGrainOnGrainAndGrainOnIntruder) {
+  if (shell("command -v lmp >/dev/null 2>&1").status != 0) GTEST_SKIP() << "lmp (Debian package lammps) is not installed";
+  const auto dir = scratch("lammps-forces");
+  const cfg::Config config = small_config();
+  const ReplicaSpec spec = to_spec(config, "small.toml");
+  const double kappa = config.real("contact.kappa"), sigma = config.real("contact.sigma");
+  const double a1 = 0.5 * config.real("bed.d_small"), a2 = 0.5 * config.real("bed.d_large"), R = 0.0127;
+  const double delta = 2e-5, v = 0.3, delta_i = 3e-5;
+  Particles p;
+  p.add(0.09, 0.06, a1, config.real("bed.m_small"), 0.4 * config.real("bed.m_small") * a1 * a1);
+  p.add(0.09 + a1 + a2 - delta, 0.06, a2, config.real("bed.m_large"), 0.4 * config.real("bed.m_large") * a2 * a2);
+  p.vx[0] = v;  // towards grain 1
+  p.add(spec.start_x + R + a1 - delta_i, spec.intruder_height(), a1, config.real("bed.m_small"),
+        0.4 * config.real("bed.m_small") * a1 * a1);
+  std::vector<int> type_of;
+  const store::LammpsScene scene{"s.data", "two grains", store::lammps_types(p, type_of), spec.start_x, 1, 1e-5};
+  write(dir / "s.data", store::lammps_data_text(p, type_of, 2, {0, 0.15, 0, 0.1, -0.01, 0.01}, "forces"));
+  std::string deck = store::lammps_deck_text(spec, scene);
+  deck = deck.substr(0, deck.find("\nrun ")) +
+         "\ndump f all custom 1 forces.txt id fx\ndump_modify f format float %.17g sort id\nrun 0\n";
+  write(dir / "s.in", deck);
+  const Outcome o = shell("cd " + dir.string() + " && lmp -in s.in -log none 2>&1");  // err: all of it
+  ASSERT_EQ(o.status, 0) << o.err;
+  std::istringstream in(read(dir / "forces.txt"));
+  std::map<int, double> fx;
+  bool atoms = false;
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("ITEM:", 0) == 0) {
+      atoms = l.rfind("ITEM: ATOMS", 0) == 0;
+      continue;
+    }
+    if (!atoms) continue;
+    std::istringstream w(l);
+    int id;
+    double f;
+    w >> id >> f;
+    fx[id] = f;
+  }
+  ASSERT_EQ(fx.size(), 3u);
+  // n from 1 to 0 is -x; v_n = (v_0 - v_1) . n_01 = -v: approaching, the damping adds to the repulsion.
+  const double pair = kappa * std::pow(delta, 1.5) + sigma * v * std::sqrt(delta);
+  EXPECT_NEAR(fx[1], -pair, 1e-12 * pair);
+  EXPECT_NEAR(fx[2], pair, 1e-12 * pair);
+  const double intruder = kappa * std::pow(delta_i, 1.5);
+  EXPECT_NEAR(fx[3], intruder, 1e-12 * intruder);
 }
 
 // LAMMPS itself (Debian's `lammps`), when installed: it reads the data file and the deck, runs a few steps, and
