@@ -66,7 +66,10 @@ int export_lammps_command(const ExportLammpsArgs& a) {
     }
     if (fs::exists(a.out) && !fs::is_directory(a.out))
       throw cfg::Error("--out", "", a.out.string() + " exists and is not a directory");
-    if (!fs::exists(a.out)) fs::create_directory(a.out);  // its parent must exist: a typo is not made a tree
+    // Its parent must exist: a typo is not made into a tree.
+    const fs::path parent = a.out.has_parent_path() ? a.out.parent_path() : ".";
+    if (!fs::exists(a.out) && !fs::is_directory(parent))
+      throw cfg::Error("--out", "", fmt::format("{}: directory {} does not exist", a.out.string(), parent.string()));
 
     std::vector<int> type_of;
     store::LammpsScene scene{name + ".data", source, store::lammps_types(grains, type_of), intruder_x, steps,
@@ -78,8 +81,9 @@ int export_lammps_command(const ExportLammpsArgs& a) {
     }
     const store::LammpsBox box{0.0, spec.bed.width, 0.0, top, -d_max, d_max};
     const fs::path data = a.out / scene.data_file, deck = a.out / (name + ".in");
-    // Both texts before either file, so that a scene LAMMPS cannot run leaves nothing behind.
+    // Both texts before either file (and the directory), so that a scene LAMMPS cannot run leaves nothing behind.
     const std::string deck_text = store::lammps_deck_text(spec, scene);
+    fs::create_directory(a.out);
     io::write_text_atomically(
         data, store::lammps_data_text(grains, type_of, static_cast<int>(scene.types.size()), box,
                                       "LAMMPS data file written by graindrag export-lammps from " + source));

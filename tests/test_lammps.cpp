@@ -319,7 +319,14 @@ TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
   const Outcome o = graindrag("export-lammps " + (other / "bed.h5").string() + " --out " + (other / "lmp").string());
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_NE(o.err.find("intruder.shape"), std::string::npos) << o.err;
-  EXPECT_TRUE(!std::filesystem::exists(other / "lmp") || std::filesystem::is_empty(other / "lmp"));
+  EXPECT_FALSE(std::filesystem::exists(other / "lmp"));
+}
+
+TEST_F(Exported, AnOutputInAMissingDirectoryIsRefused) {
+  const Outcome o = graindrag("export-lammps " + (dir / "bed.h5").string() + " --out " + (dir / "no" / "lmp").string());
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("--out"), std::string::npos) << o.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
 }
 
 // LAMMPS's forces at step 0 of a deck written for two grains meeting head on (no slip, so no friction) and a grain
