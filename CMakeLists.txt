@@ -15,7 +15,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 find_package(hwy REQUIRED)

@@ -31,13 +31,18 @@ Table read_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path.string() + ": cannot read");
   Table t;
+  constexpr std::string_view kUnits = "# units: ";
   for (std::string line; std::getline(in, line);) {
+    if (line.starts_with(kUnits)) t.units = split(line.substr(kUnits.size()));
     if (line.empty() || line[0] == '#') continue;
     (t.header.empty() ? t.header : t.rows.emplace_back()) = split(line);
   }
   if (t.header.empty()) throw std::invalid_argument(path.string() + ": no header line");
+  if (t.units.size() != t.header.size()) t.units.clear();
   return t;
 }
+
+std::string Table::unit(const std::string& name) const { return units.empty() ? "" : units[column(name)]; }
 
 std::size_t Table::column(const std::string& name) const {
   for (std::size_t c = 0; c < header.size(); ++c)

@@ -25,9 +25,12 @@ int fit_command(const FitArgs& a) {
     const std::vector<double> x = t.numbers(a.x, rows), y = t.numbers(a.y, rows);
     const std::vector<double> s = a.sigma.empty() ? std::vector<double>{} : t.numbers(a.sigma, rows);
     const analysis::PolyFit f = analysis::fit_polynomial(x, y, s, a.degree);
-    std::printf("{\"points\": %zu, \"coefficients\": [%s], \"errors\": [%s], \"chi2\": %.9g, \"dof\": %d, \"r2\": %.9g}\n",
+    // The units of x and y as the table states them: coefficient k is in y_unit / x_unit^k.
+    std::printf("{\"points\": %zu, \"coefficients\": [%s], \"errors\": [%s], \"chi2\": %.9g, \"dof\": %d, "
+                "\"r2\": %.9g, \"x_unit\": \"%s\", \"y_unit\": \"%s\"}\n",
                 rows.size(), fmt::format("{:.9g}", fmt::join(f.coefficients, ", ")).c_str(),
-                fmt::format("{:.9g}", fmt::join(f.errors, ", ")).c_str(), f.chi2, f.dof, f.r2);
+                fmt::format("{:.9g}", fmt::join(f.errors, ", ")).c_str(), f.chi2, f.dof, f.r2, t.unit(a.x).c_str(),
+                t.unit(a.y).c_str());
     return kOk;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "graindrag fit: %s\n", e.what());

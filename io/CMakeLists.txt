@@ -4,12 +4,13 @@ add_library(graindrag_io STATIC
   compare.cpp
   h5.cpp
   h5_attributes.cpp
+  h5md.cpp
   h5_detail.cpp
   provenance.cpp
   snapshots.cpp
 )
 target_include_directories(graindrag_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(graindrag_io PRIVATE HDF5::HDF5 fmt::fmt)
+target_link_libraries(graindrag_io PRIVATE HDF5::HDF5 ${HDF5_HL_LIBRARIES} fmt::fmt)  # HL: dimension scales
 
 # The commit is read at every build (io/commit.cmake), so a result names the commit its binary was built
 # from, not the one the build directory was configured at.

@@ -23,10 +23,10 @@ class Comparison {
   std::string groups(const h5::Group& a, const h5::Group& b, const std::string& path) const {
     if (std::string d = attributes(a.id(), b.id(), path); !d.empty()) return d;
     std::vector<std::string> names = a.children(), names_b = b.children();
-    if (path == "/") {
-      std::erase(names, "provenance");
-      std::erase(names_b, "provenance");
-    }
+    // Who ran it, where and when: H5MD's author is the person, as /provenance holds the machine.
+    for (const char* who : {"/provenance", "/h5md/author"})
+      for (std::vector<std::string>* n : {&names, &names_b})
+        std::erase_if(*n, [&](const std::string& name) { return join(path, name) == who; });
     if (std::string d = same_names(names, names_b, path, "member"); !d.empty()) return d;
     for (const std::string& name : names) {
       const std::string child = join(path, name);
@@ -56,13 +56,56 @@ class Comparison {
     return "";
   }
 
-  // The stored bytes of a dataset or attribute, read in the type it has in the file.
+  // The stored bytes of a dataset or attribute, read in the type it has in the file. Object references (the
+  // dimension scales' DIMENSION_LIST and REFERENCE_LIST) become the paths they point to: their bytes are
+  // addresses, which differ between files that hold the same objects.
   template <class Read>
   static std::string bytes(Id type, Id space, Id object, std::string_view name, Read read) {
+    if (H5Tdetect_class(type, H5T_REFERENCE) > 0) return references(type, space, object, name, read);
     if (H5Tdetect_class(type, H5T_VLEN) > 0 || H5Tis_variable_str(type) > 0)
       fail_at(object, name, "holds variable-length data: cannot compare bytes");
     std::string out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)) * H5Tget_size(type), '\0');
     if (!out.empty()) check(read(out.data()), object, name, "cannot read for comparison");
+    return out;
+  }
+
+  static std::string path_of(Id object, const hobj_ref_t& ref) {
+    char name[1024] = "";
+    H5Rget_name(object, H5R_OBJECT, &ref, name, sizeof name);
+    return name;
+  }
+
+  // A vlen of object references (DIMENSION_LIST) or a compound holding them (REFERENCE_LIST), as text.
+  template <class Read>
+  static std::string references(Id type, Id space, Id object, std::string_view name, Read read) {
+    const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
+    std::string out;
+    if (H5Tget_class(type) == H5T_VLEN) {
+      std::vector<hvl_t> lists(n);
+      if (n > 0) check(read(lists.data()), object, name, "cannot read for comparison");
+      for (const hvl_t& l : lists) {
+        for (std::size_t k = 0; k < l.len; ++k) out += path_of(object, static_cast<const hobj_ref_t*>(l.p)[k]) + ";";
+        out += "\n";
+      }
+      H5Dvlen_reclaim(type, space, H5P_DEFAULT, lists.data());
+      return out;
+    }
+    if (H5Tget_class(type) != H5T_COMPOUND) fail_at(object, name, "holds references in a form not compared");
+    const std::size_t size = H5Tget_size(type);
+    std::string raw(n * size, '\0');
+    if (n > 0) check(read(raw.data()), object, name, "cannot read for comparison");
+    for (std::size_t i = 0; i < n; ++i)
+      for (unsigned m = 0; m < static_cast<unsigned>(H5Tget_nmembers(type)); ++m) {
+        const char* at = raw.data() + i * size + H5Tget_member_offset(type, m);
+        Handle member(H5Tget_member_type(type, m));
+        if (H5Tget_class(member.get()) == H5T_REFERENCE) {
+          hobj_ref_t ref;
+          std::memcpy(&ref, at, sizeof ref);
+          out += path_of(object, ref) + ";";
+        } else {
+          out += std::string(at, H5Tget_size(member.get())) + ";";
+        }
+      }
     return out;
   }
 
@@ -73,6 +116,8 @@ class Comparison {
       return fmt::format("{}: types differ ({} vs {})", where, describe_type(ta), describe_type(tb));
     const h5::Dims da = extent(sa), db = extent(sb);
     if (da != db) return fmt::format("{}: dims differ ([{}] vs [{}])", where, fmt::join(da, ", "), fmt::join(db, ", "));
+    if (H5Tdetect_class(ta, H5T_REFERENCE) > 0)
+      return bytes_a == bytes_b ? "" : fmt::format("{}: refers to other objects", where);
     const auto mismatch = std::mismatch(bytes_a.begin(), bytes_a.end(), bytes_b.begin()).first;
     if (mismatch != bytes_a.end())
       return fmt::format("{}: values differ at element {} (row-major)", where,

@@ -1,5 +1,6 @@
 // Files, groups and datasets.
 #include <fmt/format.h>
+#include <hdf5_hl.h>
 
 #include <cstring>
 #include <functional>
@@ -146,21 +147,31 @@ std::vector<std::string> Group::children() const {
 
 namespace {
 
+void write_unit(Id dataset, std::string_view unit) {
+  if (!unit.empty()) write_string_attr(dataset, "unit", unit, H5T_CSET_ASCII);
+}
+
+Handle create_dataset(Id loc, std::string_view name, Id type, const Dims& dims) {
+  return own(H5Dcreate2(loc, str(name).c_str(), type, dataspace(dims, loc, name).get(), H5P_DEFAULT,
+                        creation_plist(H5P_DATASET_CREATE, loc, name).get(), H5P_DEFAULT),
+             loc, name, "cannot create the dataset");
+}
+
+void check_fills(Id loc, std::string_view name, std::size_t values, const Dims& dims) {
+  const std::size_t n = std::accumulate(dims.begin(), dims.end(), std::size_t{1}, std::multiplies<>());
+  if (n != values) fail_at(loc, name, fmt::format("{} values do not fill dims [{}]", values, fmt::join(dims, ", ")));
+}
+
 template <Element T>
 void write_numeric(const Group& g, std::string_view name, std::span<const T> values, const Dims& dims,
-                   std::string_view units) {
+                   std::string_view unit) {
   const Id loc = g.id();
-  const std::size_t n = std::accumulate(dims.begin(), dims.end(), std::size_t{1}, std::multiplies<>());
-  if (n != values.size())
-    fail_at(loc, name, fmt::format("{} values do not fill dims [{}]", values.size(), fmt::join(dims, ", ")));
-  const std::string key(name);
-  Handle ds = own(H5Dcreate2(loc, key.c_str(), file_type<T>(), dataspace(dims, loc, name).get(), H5P_DEFAULT,
-                             creation_plist(H5P_DATASET_CREATE, loc, name).get(), H5P_DEFAULT),
-                  loc, name, "cannot create the dataset");
-  if (n > 0)
+  check_fills(loc, name, values.size(), dims);
+  Handle ds = create_dataset(loc, name, file_type<T>(), dims);
+  if (!values.empty())
     check(H5Dwrite(ds.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), loc, name,
           "cannot write the dataset");
-  write_string_attr(ds.get(), "units", units);
+  write_unit(ds.get(), unit);
 }
 
 Handle open_dataset(Id loc, std::string_view name) {
@@ -169,38 +180,80 @@ Handle open_dataset(Id loc, std::string_view name) {
 
 }  // namespace
 
-void Group::write(std::string_view name, std::span<const double> v, const Dims& dims, std::string_view units) const {
-  write_numeric(*this, name, v, dims, units);
+void Group::write(std::string_view name, std::span<const double> v, const Dims& dims, std::string_view unit) const {
+  write_numeric(*this, name, v, dims, unit);
 }
-void Group::write(std::string_view name, std::span<const float> v, const Dims& dims, std::string_view units) const {
-  write_numeric(*this, name, v, dims, units);
+void Group::write(std::string_view name, std::span<const float> v, const Dims& dims, std::string_view unit) const {
+  write_numeric(*this, name, v, dims, unit);
 }
 void Group::write(std::string_view name, std::span<const std::int64_t> v, const Dims& dims,
-                  std::string_view units) const {
-  write_numeric(*this, name, v, dims, units);
+                  std::string_view unit) const {
+  write_numeric(*this, name, v, dims, unit);
 }
 void Group::write(std::string_view name, std::span<const std::uint64_t> v, const Dims& dims,
-                  std::string_view units) const {
-  write_numeric(*this, name, v, dims, units);
+                  std::string_view unit) const {
+  write_numeric(*this, name, v, dims, unit);
 }
 void Group::write(std::string_view name, std::span<const std::uint32_t> v, const Dims& dims,
-                  std::string_view units) const {
-  write_numeric(*this, name, v, dims, units);
+                  std::string_view unit) const {
+  write_numeric(*this, name, v, dims, unit);
 }
 void Group::write(std::string_view name, std::span<const std::uint8_t> v, const Dims& dims,
-                  std::string_view units) const {
-  write_numeric(*this, name, v, dims, units);
+                  std::string_view unit) const {
+  write_numeric(*this, name, v, dims, unit);
 }
 
-void Group::write_string(std::string_view name, std::string_view text, std::string_view units) const {
+void Group::write_string(std::string_view name, std::string_view text) const {
   const Id loc = id();
   Handle type = string_type(text.size() + 1, loc, name);
-  Handle ds = own(H5Dcreate2(loc, str(name).c_str(), type.get(), dataspace({}, loc, name).get(), H5P_DEFAULT,
-                             creation_plist(H5P_DATASET_CREATE, loc, name).get(), H5P_DEFAULT),
-                  loc, name, "cannot create the dataset");
+  Handle ds = create_dataset(loc, name, type.get(), {});
   check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, str(text).c_str()), loc, name,
         "cannot write the dataset");
-  write_string_attr(ds.get(), "units", units);
+}
+
+void Group::write_strings(std::string_view name, std::span<const std::string> texts, std::string_view unit) const {
+  const Id loc = id();
+  std::size_t size = 1;
+  for (const std::string& t : texts) size = std::max(size, t.size() + 1);
+  std::string packed(texts.size() * size, '\0');
+  for (std::size_t i = 0; i < texts.size(); ++i) texts[i].copy(packed.data() + i * size, texts[i].size());
+  Handle type = string_type(size, loc, name);
+  Handle ds = create_dataset(loc, name, type.get(), {texts.size()});
+  if (!texts.empty())
+    check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), loc, name,
+          "cannot write the dataset");
+  write_unit(ds.get(), unit);
+}
+
+void Group::write_enum(std::string_view name, std::span<const std::int8_t> values, const Dims& dims,
+                       const std::vector<std::string>& labels) const {
+  const Id loc = id();
+  check_fills(loc, name, values.size(), dims);
+  Handle type = own(H5Tenum_create(H5T_NATIVE_INT8), loc, name, "cannot create the enumeration type");
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const auto value = static_cast<std::int8_t>(k);
+    check(H5Tenum_insert(type.get(), labels[k].c_str(), &value), loc, name, "cannot name an enumeration value");
+  }
+  Handle ds = create_dataset(loc, name, type.get(), dims);
+  if (!values.empty())
+    check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), loc, name,
+          "cannot write the dataset");
+}
+
+void Group::make_scale(std::string_view scale, std::string_view label) const {
+  Handle ds = open_dataset(id(), scale);
+  check(H5DSset_scale(ds.get(), str(label).c_str()), id(), scale, "cannot make a dimension scale");
+}
+
+void Group::attach_scale(std::string_view dataset, std::string_view scale, unsigned dim) const {
+  Handle ds = open_dataset(id(), dataset), sc = open_dataset(id(), scale);
+  check(H5DSattach_scale(ds.get(), sc.get(), dim), id(), dataset,
+        fmt::format("cannot attach the dimension scale {} to dimension {}", scale, dim));
+}
+
+void Group::link(std::string_view target, std::string_view name) const {
+  check(H5Lcreate_hard(id(), str(target).c_str(), id(), str(name).c_str(), H5P_DEFAULT, H5P_DEFAULT), id(), name,
+        fmt::format("cannot link to {}", target));
 }
 
 template <Element T>
@@ -226,6 +279,23 @@ template std::vector<std::uint64_t> Group::read(std::string_view, Dims*) const;
 template std::vector<std::uint32_t> Group::read(std::string_view, Dims*) const;
 template std::vector<std::uint8_t> Group::read(std::string_view, Dims*) const;
 
+std::vector<double> Group::read_reals(std::string_view name, Dims* dims) const {
+  const Id loc = id();
+  Handle ds = open_dataset(loc, name);
+  Handle type = own(H5Dget_type(ds.get()), loc, name, "cannot get the type");
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_INTEGER && cls != H5T_FLOAT)
+    fail_at(loc, name, fmt::format("holds {}, read as numbers", describe_type(type.get())));
+  Handle space = own(H5Dget_space(ds.get()), loc, name, "cannot get the dataspace");
+  const hssize_t n = check(H5Sget_simple_extent_npoints(space.get()), loc, name, "cannot count the elements");
+  std::vector<double> out(static_cast<std::size_t>(n));
+  if (n > 0)
+    check(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), loc, name,
+          "cannot read the dataset");
+  if (dims) *dims = extent(space.get());
+  return out;
+}
+
 std::string Group::read_string(std::string_view name) const {
   const Id loc = id();
   Handle ds = open_dataset(loc, name);
@@ -241,11 +311,15 @@ std::string Group::read_string(std::string_view name) const {
   return text;
 }
 
-std::string Group::units(std::string_view dataset) const {
+std::string Group::unit(std::string_view dataset) const {
   Handle ds = open_dataset(id(), dataset);
-  const std::vector<std::string> u = read_string_attr(ds.get(), "units");
-  if (u.size() != 1) fail_at(id(), dataset, "attribute 'units' is not a single string");
-  return u.front();
+  for (const char* attribute : {"unit", "units"}) {  // "units": files written before the H5MD notation
+    if (check(H5Aexists(ds.get(), attribute), id(), dataset, "cannot look up the unit") <= 0) continue;
+    const std::vector<std::string> u = read_string_attr(ds.get(), attribute);
+    if (u.size() != 1) fail_at(id(), dataset, fmt::format("attribute '{}' is not a single string", attribute));
+    return u.front();
+  }
+  return "";
 }
 
 }  // namespace gd::h5

@@ -1,6 +1,9 @@
 #pragma once
-// A thin RAII layer over the HDF5 C API: files, groups, row-major datasets that carry their units, and
+// A thin RAII layer over the HDF5 C API: files, groups, row-major datasets that carry their unit, and
 // attributes. Files are deterministic: the same calls give the same bytes (no time stamps, pinned format).
+// Units are strings in H5MD's notation (its units module: "m s-1", "kg m+2", "1" for a pure number); a dataset
+// holds its unit in the scalar ASCII attribute `unit`, a group of scalar attributes holds theirs in one compound
+// attribute `unit` with a member per attribute (set_units).
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -56,24 +59,42 @@ class Group {
   std::vector<std::string> children() const;  // names of the direct members, sorted
   std::string path() const;                   // this group's path in its file
 
-  // Datasets hold values.size() == product(dims) elements in row-major order; empty dims make a scalar.
-  void write(std::string_view name, std::span<const double> values, const Dims& dims, std::string_view units) const;
-  void write(std::string_view name, std::span<const float> values, const Dims& dims, std::string_view units) const;
+  // Datasets hold values.size() == product(dims) elements in row-major order; empty dims make a scalar. An empty
+  // unit writes no `unit` attribute: for what is not a quantity (H5MD's step, id, species; text).
+  void write(std::string_view name, std::span<const double> values, const Dims& dims, std::string_view unit) const;
+  void write(std::string_view name, std::span<const float> values, const Dims& dims, std::string_view unit) const;
   void write(std::string_view name, std::span<const std::int64_t> values, const Dims& dims,
-             std::string_view units) const;
+             std::string_view unit) const;
   void write(std::string_view name, std::span<const std::uint64_t> values, const Dims& dims,
-             std::string_view units) const;
+             std::string_view unit) const;
   void write(std::string_view name, std::span<const std::uint32_t> values, const Dims& dims,
-             std::string_view units) const;
+             std::string_view unit) const;
   void write(std::string_view name, std::span<const std::uint8_t> values, const Dims& dims,
-             std::string_view units) const;
-  void write_string(std::string_view name, std::string_view text, std::string_view units) const;
+             std::string_view unit) const;
+  void write_string(std::string_view name, std::string_view text) const;
+  // A 1-D dataset of fixed-length UTF-8 strings, each padded with NULs to the longest (with the unit of the
+  // numbers they spell, if they do).
+  void write_strings(std::string_view name, std::span<const std::string> texts, std::string_view unit = "") const;
+  // An HDF5 enumeration over int8: labels[k] names the value k. With the labels {"FALSE", "TRUE"} it is what
+  // h5py reads as numpy booleans.
+  void write_enum(std::string_view name, std::span<const std::int8_t> values, const Dims& dims,
+                  const std::vector<std::string>& labels) const;
+
+  // Dimension scales (HDF5's H5DS, as h5py's Dataset.dims and netCDF-4 read them): `scale` becomes the scale
+  // named `label`, then is attached to dimension `dim` of `dataset` (both members of this group).
+  void make_scale(std::string_view scale, std::string_view label) const;
+  void attach_scale(std::string_view dataset, std::string_view scale, unsigned dim) const;
+  // A second name, `name`, in this group for the existing object at `target` (a hard link: no copy).
+  void link(std::string_view target, std::string_view name) const;
 
   // The element type must match the stored one exactly: no silent conversions.
   template <Element T>
   std::vector<T> read(std::string_view name, Dims* dims = nullptr) const;
+  // Any integer or real dataset as doubles (integers beyond 2^53 would round: counts here never are).
+  std::vector<double> read_reals(std::string_view name, Dims* dims = nullptr) const;
   std::string read_string(std::string_view name) const;
-  std::string units(std::string_view dataset) const;
+  // The dataset's `unit`, or in a file written before it, its `units`; "" when it has neither.
+  std::string unit(std::string_view dataset) const;
 
   // Attributes of this group; setting an existing one replaces it.
   void set_attr(std::string_view name, double value) const;
@@ -92,6 +113,16 @@ class Group {
   std::vector<std::string> attr_strs(std::string_view name) const;
   bool has_attr(std::string_view name) const;
   std::vector<std::string> attr_names() const;  // sorted
+
+  // The units of this group's scalar attributes: the compound attribute `unit`, one fixed-length ASCII string
+  // member per attribute, in the order given.
+  struct NamedUnit {
+    std::string name, unit;
+  };
+  void set_units(std::span<const NamedUnit> units) const;
+  // The unit of each attribute that has one: from `unit`, or in a file written before it, from the list of
+  // "name: unit" strings `units`.
+  std::vector<NamedUnit> attr_units() const;
 
   // The raw identifier, for io/ code that needs the C API directly.
   Id id() const;

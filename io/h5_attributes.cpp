@@ -57,8 +57,8 @@ void write_attr(Id object, std::string_view name, Id type_in_file, Id type_in_me
   if (!empty) check(H5Awrite(a.get(), type_in_memory, data), object, "", about(name, "cannot write"));
 }
 
-void write_string_attr(Id object, std::string_view name, std::string_view value) {
-  Handle type = string_type(value.size() + 1, object, "");
+void write_string_attr(Id object, std::string_view name, std::string_view value, H5T_cset_t cset) {
+  Handle type = string_type(value.size() + 1, object, "", cset);
   write_attr(object, name, type.get(), type.get(), {}, std::string(value).c_str());
 }
 
@@ -143,5 +143,50 @@ bool Group::has_attr(std::string_view name) const {
   return check(H5Aexists(id(), std::string(name).c_str()), id(), "", about(name, "cannot look up")) > 0;
 }
 std::vector<std::string> Group::attr_names() const { return attribute_names(id()); }
+
+void Group::set_units(std::span<const NamedUnit> units) const {
+  std::size_t size = 0;
+  for (const NamedUnit& u : units) size += u.unit.size() + 1;
+  Handle type = own(H5Tcreate(H5T_COMPOUND, std::max<std::size_t>(size, 1)), id(), "", about("unit", "cannot create"));
+  std::string packed(size, '\0');
+  std::size_t offset = 0;
+  for (const NamedUnit& u : units) {
+    Handle member = string_type(u.unit.size() + 1, id(), "", H5T_CSET_ASCII);
+    check(H5Tinsert(type.get(), u.name.c_str(), offset, member.get()), id(), "",
+          about("unit", fmt::format("cannot add the member {}", u.name)));
+    u.unit.copy(packed.data() + offset, u.unit.size());
+    offset += u.unit.size() + 1;
+  }
+  write_attr(id(), "unit", type.get(), type.get(), {}, packed.data());
+}
+
+std::vector<Group::NamedUnit> Group::attr_units() const {
+  std::vector<NamedUnit> out;
+  if (!has_attr("unit")) {
+    // Files written before the H5MD notation: "name: unit" strings.
+    if (!has_attr("units")) return out;
+    for (const std::string& item : attr_strs("units")) {
+      const std::size_t colon = item.find(": ");
+      if (colon != std::string::npos) out.push_back({item.substr(0, colon), item.substr(colon + 2)});
+    }
+    return out;
+  }
+  Handle a = open_attr(id(), "unit");
+  Handle type = own(H5Aget_type(a.get()), id(), "", about("unit", "cannot get the type"));
+  if (H5Tget_class(type.get()) != H5T_COMPOUND)
+    fail_at(id(), "", about("unit", fmt::format("holds {}, read as a compound of units", describe_type(type.get()))));
+  std::string packed(H5Tget_size(type.get()), '\0');
+  check(H5Aread(a.get(), type.get(), packed.data()), id(), "", about("unit", "cannot read"));
+  const int members = H5Tget_nmembers(type.get());
+  for (int m = 0; m < members; ++m) {
+    char* name = H5Tget_member_name(type.get(), static_cast<unsigned>(m));
+    const std::size_t offset = H5Tget_member_offset(type.get(), static_cast<unsigned>(m));
+    Handle member = own(H5Tget_member_type(type.get(), static_cast<unsigned>(m)), id(), "", about("unit", name));
+    const std::size_t size = H5Tget_size(member.get());
+    out.push_back({name, std::string(packed.data() + offset, strnlen(packed.data() + offset, size))});
+    H5free_memory(name);
+  }
+  return out;
+}
 
 }  // namespace gd::h5

@@ -107,11 +107,11 @@ Handle dataspace(const Dims& dims, Id loc, std::string_view name) {
   return own(H5Screate_simple(static_cast<int>(d.size()), d.data(), nullptr), loc, name, "cannot create a dataspace");
 }
 
-Handle string_type(std::size_t size, Id loc, std::string_view name) {
+Handle string_type(std::size_t size, Id loc, std::string_view name, H5T_cset_t cset) {
   Handle t = own(H5Tcopy(H5T_C_S1), loc, name, "cannot copy the string type");
   check(H5Tset_size(t.get(), size), loc, name, "cannot size the string type");
   check(H5Tset_strpad(t.get(), H5T_STR_NULLTERM), loc, name, "cannot set the string padding");
-  check(H5Tset_cset(t.get(), H5T_CSET_UTF8), loc, name, "cannot set the string encoding");
+  check(H5Tset_cset(t.get(), cset), loc, name, "cannot set the string encoding");
   return t;
 }
 

@@ -37,12 +37,14 @@ inline Handle own(Id id, Id loc, std::string_view name, std::string_view what) {
 std::string describe_type(Id type);  // e.g. "float64", "uint8", "string[12]"
 Dims extent(Id space);
 Handle dataspace(const Dims& dims, Id loc, std::string_view name);
-Handle string_type(std::size_t size, Id loc, std::string_view name);  // fixed length, NUL-terminated, UTF-8
+// Fixed length, NUL-terminated, UTF-8 (ASCII where a standard asks for it: H5MD's unit strings).
+Handle string_type(std::size_t size, Id loc, std::string_view name, H5T_cset_t cset = H5T_CSET_UTF8);
 
 // Attributes of any object (group or dataset); errors name the object and the attribute.
 void write_attr(Id object, std::string_view name, Id type_in_file, Id type_in_memory, const Dims& dims,
                 const void* data);
-void write_string_attr(Id object, std::string_view name, std::string_view value);  // scalar
+void write_string_attr(Id object, std::string_view name, std::string_view value,
+                       H5T_cset_t cset = H5T_CSET_UTF8);  // scalar
 void write_string_attr(Id object, std::string_view name, std::span<const std::string> values);
 std::vector<std::string> read_string_attr(Id object, std::string_view name);  // a scalar gives one
 std::vector<std::string> attribute_names(Id object);                          // sorted

@@ -52,7 +52,7 @@ void write_provenance(h5::Group root, const Provenance& p, std::string_view reso
   g.set_attr("date_utc", p.date_utc);
   g.set_attr("host", p.host);
   g.set_attr("seed", seed);
-  root.write_string("/config", resolved_config_toml, "1");
+  root.write_string("/config", resolved_config_toml);
 }
 
 }  // namespace gd::io

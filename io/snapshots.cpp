@@ -4,7 +4,6 @@
 
 #include <stdexcept>
 
-#include "provenance.hpp"
 
 namespace gd::io {
 
@@ -22,28 +21,24 @@ void check_frames(const std::vector<Snapshot>& frames, std::size_t grains, std::
 
 // An H5MD time-dependent element: the samples, and the step and time at which each was taken.
 void write_element(const h5::Group& particles, std::string_view name, const std::vector<double>& value,
-                   const h5::Dims& dims, std::string_view units, const std::vector<std::int64_t>& steps,
+                   const h5::Dims& dims, std::string_view unit, const std::vector<std::int64_t>& steps,
                    const std::vector<double>& times) {
   const h5::Group g = particles.group(name);
-  g.write("value", value, dims, units);
-  g.write("step", steps, {steps.size()}, "1");
+  g.write("value", value, dims, unit);
+  g.write("step", steps, {steps.size()}, "");
   g.write("time", times, {times.size()}, "s");
 }
 
 }  // namespace
 
-void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, double box_width, double box_height) {
+void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, const Grains& grains, double box_width,
+                          double box_height) {
   if (frames.empty()) return;
   const std::size_t n = frames.front().x.size(), nf = frames.size();
   check_frames(frames, n, "write_h5md_snapshots");
-
-  const h5::Group h5md = root.group("h5md");
-  const std::vector<std::int64_t> version{1, 1};
-  h5md.set_attr("version", version);
-  h5md.group("author").set_attr("name", "graindrag");
-  const h5::Group creator = h5md.group("creator");
-  creator.set_attr("name", "graindrag");
-  creator.set_attr("version", project_version());
+  if (grains.id.size() != n || grains.species.size() != n || grains.mass.size() != n)
+    throw std::invalid_argument(fmt::format("write_h5md_snapshots: the grains' id, species and mass do not hold {} "
+                                            "values each", n));
 
   const h5::Group all = root.group("particles/all");
   const h5::Group box = all.group("box");
@@ -65,8 +60,11 @@ void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, d
     radius.insert(radius.end(), s.radius.begin(), s.radius.end());
   }
   write_element(all, "position", position, {nf, n, 2}, "m", steps, times);
-  write_element(all, "velocity", velocity, {nf, n, 2}, "m/s", steps, times);
+  write_element(all, "velocity", velocity, {nf, n, 2}, "m s-1", steps, times);
   write_element(all, "radius", radius, {nf, n}, "m", steps, times);
+  all.write("id", grains.id, {n}, "");
+  all.write_enum("species", grains.species, {n}, grains.species_names);
+  all.write("mass", grains.mass, {n}, "kg");
 }
 
 namespace {

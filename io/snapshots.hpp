@@ -17,10 +17,20 @@ struct Snapshot {
   std::vector<double> x, y, vx, vy, radius;
 };
 
-// Writes /h5md (version, author, creator) and /particles/all: box (dimension 2, walls, edges [width, height])
-// and the time-dependent elements position and velocity (value [frames, grains, 2]) and radius
-// (value [frames, grains]), each with its step and time. Writes nothing for no frames.
-void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, double box_width, double box_height);
+// What does not change from frame to frame, by grain id (the order of the frames' arrays): H5MD's time-independent
+// elements id, species (an enumeration over species_names) and mass.
+struct Grains {
+  std::vector<std::int64_t> id;
+  std::vector<std::int8_t> species;
+  std::vector<std::string> species_names;
+  std::vector<double> mass;
+};
+
+// Writes /particles/all (with /h5md: write_h5md_metadata): box (dimension 2, walls, edges [width, height]), the
+// time-dependent elements position and velocity (value [frames, grains, 2]) and radius (value [frames, grains]),
+// each with its step and time, and the time-independent id, species and mass. Writes nothing for no frames.
+void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, const Grains& grains, double box_width,
+                          double box_height);
 
 // An XDMF 2 temporal collection over the frames written by write_h5md_snapshots into `h5_file_name`
 // (as the XDMF file will name it, normally relative to it): one point cloud per frame, with radius, vx and

@@ -3,20 +3,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "result_schema.hpp"
+
 namespace gd {
 
-std::string_view TimeSeries::name(int c) {
-  static constexpr std::array<std::string_view, kColumns> names = {
-      "time", "x", "drag", "lift", "lift_top", "lift_bottom", "lift_flat", "torque",
-      "contacts", "contacts_top", "contacts_bottom", "contacts_flat", "awake_fraction"};
-  return names[c];
-}
+static_assert(result::kSeries.size() == TimeSeries::kColumns);
+static_assert(result::kSeries[TimeSeries::Drag].name == "drag" && result::kSeries[TimeSeries::AwakeFraction].name ==
+              "awake_fraction");
 
-std::string_view TimeSeries::units(int c) {
-  static constexpr std::array<std::string_view, kColumns> units = {"s", "m", "N", "N", "N", "N", "N", "N m",
-                                                                    "1", "1", "1", "1", "1"};
-  return units[c];
-}
+std::string_view TimeSeries::name(int c) { return result::kSeries[static_cast<std::size_t>(c)].name; }
+std::string_view TimeSeries::unit(int c) { return result::kSeries[static_cast<std::size_t>(c)].unit; }
 
 void TimeSeries::add_step(const ForceResult& f) {
   double top = 0, bottom = 0, flat = 0, n_top = 0, n_bottom = 0, n_flat = 0;

@@ -19,8 +19,8 @@ struct TimeSeries {
     Time, X, Drag, Lift, LiftTop, LiftBottom, LiftFlat, Torque, Contacts, ContactsTop, ContactsBottom,
     ContactsFlat, AwakeFraction, kColumns
   };
-  static std::string_view name(int c);
-  static std::string_view units(int c);
+  static std::string_view name(int c);  // result::kSeries
+  static std::string_view unit(int c);
 
   std::array<std::vector<double>, kColumns> columns;
   std::array<double, kColumns> pending{};  // sums over the open interval

@@ -244,6 +244,14 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
   return Stop::Done;
 }
 
+std::vector<std::int64_t> Replica::series_steps() const {
+  const std::uint64_t sample = spec_.steps_per(spec_.drag.sample_interval), total = spec_.drag_steps();
+  std::vector<std::int64_t> steps;
+  for (std::uint64_t r = 0; r < series_.rows(); ++r)
+    steps.push_back(static_cast<std::int64_t>(std::min((r + 1) * sample, total)));
+  return steps;
+}
+
 double summary_value(const std::vector<SummaryEntry>& summary, std::string_view name) {
   for (const SummaryEntry& e : summary)
     if (e.name == name) return e.value;
@@ -266,27 +274,30 @@ std::vector<SummaryEntry> Replica::summary() const {
   for (int c = TimeSeries::Drag; c < TimeSeries::kColumns; ++c) {
     const MeanSem m = stat(c);
     const std::string name(TimeSeries::name(c));
-    const std::string units(TimeSeries::units(c));
-    out.push_back({name + "_mean", m.mean, units});
-    out.push_back({name + "_sem", m.sem, units});
+    out.push_back({name + "_mean", m.mean, TimeSeries::unit(c)});
+    out.push_back({name + "_sem", m.sem, TimeSeries::unit(c)});
   }
+  const auto add = [&](const result::Field& f, double value) {
+    out.push_back({std::string(f.name), value, f.unit, f.kind});
+  };
   const double V = spec_.drag.speed, g = spec_.system.g;
   const double H = spec_.intruder_height();
   const double steps = static_cast<double>(sys_->steps());
-  out.push_back({"speed", V, "m/s"});
-  out.push_back({"froude", V * V / (g * spec_.intruder_diameter), "1"});
-  out.push_back({"surface_height", settle_.surface_height, "m"});
-  out.push_back({"intruder_height", H, "m"});
-  out.push_back({"depth", settle_.surface_height - H, "m"});
-  out.push_back({"depth_nominal", spec_.depth, "m"});
-  out.push_back({"window_start", spec_.drag.skip_start, "m"});
-  out.push_back({"window_end", spec_.drag.distance - spec_.drag.skip_end, "m"});
-  out.push_back({"window_samples", static_cast<double>(rows.size()), "1"});
-  out.push_back({"grains", static_cast<double>(sys_->grains().size()), "1"});
-  out.push_back({"steps", steps, "1"});
-  out.push_back({"particle_steps", steps * static_cast<double>(sys_->grains().size()), "1"});
-  out.push_back({"wall_seconds", wall_seconds_, "s"});
-  out.push_back({"settle_time", settle_.time, "s"});
+  namespace s = result::summary;
+  add(s::speed, V);
+  add(s::froude, V * V / (g * spec_.intruder_diameter));
+  add(s::surface_height, settle_.surface_height);
+  add(s::intruder_height, H);
+  add(s::depth, settle_.surface_height - H);
+  add(s::depth_nominal, spec_.depth);
+  add(s::window_start, spec_.drag.skip_start);
+  add(s::window_end, spec_.drag.distance - spec_.drag.skip_end);
+  add(s::window_samples, static_cast<double>(rows.size()));
+  add(s::grains, static_cast<double>(sys_->grains().size()));
+  add(s::steps, steps);
+  add(s::particle_steps, steps * static_cast<double>(sys_->grains().size()));
+  add(s::wall_seconds, wall_seconds_);
+  add(s::settle_time, settle_.time);
   return out;
 }
 

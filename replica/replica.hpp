@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "observables.hpp"
+#include "result_schema.hpp"
 #include "statistics.hpp"
 #include "spec.hpp"
 #include "system.hpp"
@@ -72,10 +73,12 @@ class SettleTimeout : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One value of /summary (result_schema.hpp): a count holds an integer, exactly (they stay below 2^53).
 struct SummaryEntry {
   std::string name;
   double value;
-  std::string units;
+  std::string_view unit;
+  result::Kind kind = result::Kind::real;
 };
 // The value of the entry `name` (std::logic_error if the summary has none).
 double summary_value(const std::vector<SummaryEntry>& summary, std::string_view name);
@@ -100,6 +103,8 @@ class Replica {
   Bed bed() const;  // after Stop::Settled (and during the drag: the bed it started from is not kept)
   std::vector<SummaryEntry> summary() const;  // after Stop::Done
   const TimeSeries& series() const { return series_; }
+  // The drag step at the end of each row of series(): a row closes every drag.sample_interval and at the end.
+  std::vector<std::int64_t> series_steps() const;
   const Profiles& profiles() const { return profiles_; }
   const Fields& fields() const { return fields_; }
   const std::vector<Frame>& frames() const { return frames_; }

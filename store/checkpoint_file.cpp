@@ -18,7 +18,7 @@ namespace {
 
 void write_series(const h5::Group& g, const TimeSeries& s) {
   for (int c = 0; c < TimeSeries::kColumns; ++c)
-    g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::units(c));
+    g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
   g.write("pending", std::span<const double>(s.pending), {s.pending.size()}, "1");
   g.set_attr("pending_steps", static_cast<std::uint64_t>(s.pending_steps));
 }
@@ -43,8 +43,8 @@ void write_frames(const h5::Group& g, const std::vector<Frame>& frames) {
     const h5::Dims d{f.x.size()};
     fg.write("x", std::span<const double>(f.x), d, "m");
     fg.write("y", std::span<const double>(f.y), d, "m");
-    fg.write("vx", std::span<const double>(f.vx), d, "m/s");
-    fg.write("vy", std::span<const double>(f.vy), d, "m/s");
+    fg.write("vx", std::span<const double>(f.vx), d, "m s-1");
+    fg.write("vy", std::span<const double>(f.vy), d, "m s-1");
     fg.write("radius", std::span<const double>(f.radius), d, "m");
   }
 }
@@ -88,6 +88,7 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     c.set_attr("time", st.time);
     c.set_attr("steps", static_cast<std::uint64_t>(st.steps));
     c.set_attr("wall_seconds", st.wall_seconds);
+    c.set_units(std::vector<h5::Group::NamedUnit>{{"time", "s"}, {"steps", "1"}, {"wall_seconds", "s"}});
     write_particles(c.group("grains"), st.grains);
     write_intruder(c.group("intruder"), st.intruder);
     write_settle(c.group("settle"), st.settle);
@@ -102,8 +103,9 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     fi.set_attr("cells", static_cast<std::int64_t>(st.fields.cells));
     fi.set_attr("window", st.fields.window);
     fi.set_attr("frames", static_cast<std::uint64_t>(st.fields.frames));
-    for (const auto& [name, v, u] : {std::tuple{"count", &st.fields.count, "1"}, {"vx", &st.fields.vx, "m/s"},
-                                     {"vy", &st.fields.vy, "m/s"}, {"area", &st.fields.area, "m^2"}})
+    fi.set_units(std::vector<h5::Group::NamedUnit>{{"cells", "1"}, {"window", "m"}, {"frames", "1"}});
+    for (const auto& [name, v, u] : {std::tuple{"count", &st.fields.count, "1"}, {"vx", &st.fields.vx, "m s-1"},
+                                     {"vy", &st.fields.vy, "m s-1"}, {"area", &st.fields.area, "m+2"}})
       fi.write(name, std::span<const double>(*v), {v->size()}, u);
     write_frames(c.group("frames"), st.frames);
     if (st.sleep.size()) {

@@ -27,14 +27,14 @@ auto arrays(P& p) {
                                                     {"inertia", &p.inertia}}};
 }
 
-const char* units(std::string_view name) {
+const char* unit(std::string_view name) {
   if (name == "x" || name == "y" || name == "radius") return "m";
-  if (name == "vx" || name == "vy") return "m/s";
-  if (name == "omega") return "rad/s";
+  if (name == "vx" || name == "vy") return "m s-1";
+  if (name == "omega") return "rad s-1";
   if (name == "fx" || name == "fy") return "N";
   if (name == "torque") return "N m";
   if (name == "mass") return "kg";
-  return "kg m^2";
+  return "kg m+2";
 }
 
 Shape shape_from(std::string_view name) {
@@ -47,8 +47,8 @@ Shape shape_from(std::string_view name) {
 
 void write_particles(const h5::Group& g, const Particles& p) {
   const h5::Dims dims{p.size()};
-  for (const auto& [name, v] : arrays(p)) g.write(name, std::span<const double>(v->data(), v->size()), dims, units(name));
-  g.write("id", std::span<const std::uint32_t>(p.id), dims, "1");
+  for (const auto& [name, v] : arrays(p)) g.write(name, std::span<const double>(v->data(), v->size()), dims, unit(name));
+  g.write("id", std::span<const std::uint32_t>(p.id), dims, "");
 }
 
 Particles read_particles(const h5::Group& g) {
@@ -77,6 +77,8 @@ void write_intruder(const h5::Group& g, const Intruder& in) {
   g.set_attr("y", in.y);
   g.set_attr("vx", in.vx);
   g.set_attr("vy", in.vy);
+  g.set_units(std::vector<h5::Group::NamedUnit>{
+      {"radius", "m"}, {"x", "m"}, {"y", "m"}, {"vx", "m s-1"}, {"vy", "m s-1"}});
 }
 
 Intruder read_intruder(const h5::Group& g) {

@@ -4,7 +4,9 @@
 #include <numbers>
 
 #include "atomic.hpp"
+#include "field_io.hpp"
 #include "h5.hpp"
+#include "h5md.hpp"
 #include "provenance.hpp"
 #include "settle_io.hpp"
 #include "snapshots.hpp"
@@ -13,21 +15,55 @@ namespace gd::store {
 
 namespace {
 
+namespace rs = result::summary;
+
 void write_summary(const h5::Group& g, const Replica& r) {
-  std::vector<std::string> units;
+  std::vector<h5::Group::NamedUnit> units;
   for (const SummaryEntry& e : r.summary()) {
-    g.set_attr(e.name, e.value);
-    units.push_back(e.name + ": " + e.units);
+    if (e.kind == result::Kind::count)
+      g.set_attr(e.name, static_cast<std::uint64_t>(e.value));
+    else
+      g.set_attr(e.name, e.value);
+    units.push_back({e.name, std::string(e.unit)});
   }
-  g.set_attr("shape", shape_name(r.spec().shape));
-  g.set_attr("seed", static_cast<std::uint64_t>(r.spec().seed));
-  g.set_attr("units", std::span<const std::string>(units));
+  g.set_attr(rs::shape, shape_name(r.spec().shape));
+  g.set_attr(rs::seed.name, static_cast<std::uint64_t>(r.spec().seed));
+  units.push_back({std::string(rs::seed.name), std::string(rs::seed.unit)});
+  g.set_units(units);
 }
 
-void write_timeseries(const h5::Group& g, const TimeSeries& s) {
+// The columns, each on the scale of the rows' drag time; and as H5MD observables (/observables/<column>: value
+// and time are the same datasets, linked, with the step at each row's end).
+void write_timeseries(const h5::Group& root, const Replica& r) {
+  const TimeSeries& s = r.series();
+  const h5::Group g = root.group("timeseries");
   for (int c = 0; c < TimeSeries::kColumns; ++c)
-    g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::units(c));
+    g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
+  const std::string time(TimeSeries::name(TimeSeries::Time));
+  g.make_scale(time, "drag time at the row's end");
+  for (int c = 0; c < TimeSeries::kColumns; ++c)
+    if (c != TimeSeries::Time) g.attach_scale(TimeSeries::name(c), time, 0);
+
+  const std::vector<std::int64_t> steps = r.series_steps();
+  const h5::Group observables = root.group("observables");
+  std::string first_step;
+  for (int c = 0; c < TimeSeries::kColumns; ++c) {
+    if (c == TimeSeries::Time) continue;
+    const std::string name(TimeSeries::name(c));
+    const h5::Group o = observables.group(name);
+    o.link("/timeseries/" + name, "value");
+    o.link("/timeseries/" + time, "time");
+    if (first_step.empty()) {
+      o.write("step", std::span<const std::int64_t>(steps), {steps.size()}, "");
+      first_step = o.path() + "/step";
+    } else {
+      o.link(first_step, "step");
+    }
+  }
 }
+
+namespace rp = result::profiles;
+namespace rf = result::fields;
 
 // Means per step of the window: the force on the part of the outline in each bin, and its contact number.
 void write_profiles(const h5::Group& g, const Profiles& p) {
@@ -41,12 +77,14 @@ void write_profiles(const h5::Group& g, const Profiles& p) {
     drag[b] = p.drag[b] * inv;
     contacts[b] = p.contacts[b] * inv;
   }
-  g.write("phi", std::span<const double>(centre), {n}, "rad");
-  g.write("phi_edges", std::span<const double>(edges), {n + 1}, "rad");
-  g.write("lift", std::span<const double>(lift), {n}, "N");
-  g.write("drag", std::span<const double>(drag), {n}, "N");
-  g.write("contacts", std::span<const double>(contacts), {n}, "1");
-  g.set_attr("steps", static_cast<std::uint64_t>(p.steps));
+  write_field(g, rp::phi, centre, {n});
+  write_field(g, rp::phi_edges, edges, {n + 1});
+  write_field(g, rp::lift, lift, {n});
+  write_field(g, rp::drag, drag, {n});
+  write_field(g, rp::contacts, contacts, {n});
+  attach_profile_scale(g);
+  g.set_attr(rp::steps.name, static_cast<std::uint64_t>(p.steps));
+  set_units(g, {rp::steps});
 }
 
 // Time averages over the field frames. Velocities are means over the grains seen in a cell, 0 in a cell
@@ -64,14 +102,35 @@ void write_fields(const h5::Group& g, const Fields& f) {
     vy[k] = f.count[k] > 0 ? f.vy[k] / f.count[k] : 0.0;
   }
   const h5::Dims grid{c, c};
-  g.write("x", std::span<const double>(centres), {c}, "m");
-  g.write("y", std::span<const double>(centres), {c}, "m");
-  g.write("number_density", std::span<const double>(density), grid, "1/m^2");
-  g.write("packing_fraction", std::span<const double>(packing), grid, "1");
-  g.write("vx", std::span<const double>(vx), grid, "m/s");
-  g.write("vy", std::span<const double>(vy), grid, "m/s");
-  g.write("count", std::span<const double>(f.count), grid, "1");
-  g.set_attr("frames", static_cast<std::uint64_t>(f.frames));
+  write_field(g, rf::x, centres, {c});
+  write_field(g, rf::y, centres, {c});
+  write_field(g, rf::number_density, density, grid);
+  write_field(g, rf::packing_fraction, packing, grid);
+  write_field(g, rf::vx, vx, grid);
+  write_field(g, rf::vy, vy, grid);
+  write_count(g, rf::count, f.count, grid);
+  attach_field_scales(g);
+  g.set_attr(rf::frames.name, static_cast<std::uint64_t>(f.frames));
+  set_units(g, {rf::frames});
+}
+
+// By grain id, as the frames list them: bidisperse species by the nearer of the two diameters.
+io::Grains grains_of(const Replica& r) {
+  const Particles& p = r.system().grains();
+  const BedSpec& bed = r.spec().bed;
+  io::Grains g;
+  g.species_names = {"small", "large"};
+  g.id.resize(p.size());
+  g.species.resize(p.size());
+  g.mass.resize(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::uint32_t i = p.id[k];
+    g.id[i] = i;
+    const double d = 2 * p.radius[k];
+    g.species[i] = std::abs(d - bed.d_large) < std::abs(d - bed.d_small) ? 1 : 0;
+    g.mass[i] = p.mass[k];
+  }
+  return g;
 }
 
 std::vector<io::Snapshot> snapshots(const std::vector<Frame>& frames) {
@@ -95,12 +154,13 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
     h5::File f = h5::File::create(tmp.string());
     const h5::Group root = f.root();
     io::write_provenance(root, io::current_provenance(), config.to_toml(), r.spec().seed);
+    io::write_h5md_metadata(root);
     write_summary(root.group("summary"), r);
     write_settle(root.group("settle"), r.settle_report());
-    write_timeseries(root.group("timeseries"), r.series());
+    write_timeseries(root, r);
     write_profiles(root.group("profiles"), r.profiles());
     write_fields(root.group("fields"), r.fields());
-    io::write_h5md_snapshots(root, snaps, r.spec().bed.width, top_of(r.frames()));
+    io::write_h5md_snapshots(root, snaps, grains_of(r), r.spec().bed.width, top_of(r.frames()));
     f.close();
     // The sidecar before the result's rename, so that a result file (what marks a replica done) always has
     // one; a sidecar left by a kill in between is rewritten by the replica's next attempt.
@@ -117,7 +177,7 @@ bool is_complete_result(const std::filesystem::path& path) {
     const h5::File f = h5::File::open(path.string());
     const h5::Group root = f.root();
     return root.exists("config") && root.exists("provenance") && root.exists("summary") &&
-           root.open_group("summary").has_attr("drag_mean");
+           root.open_group("summary").has_attr(result::kTableQuantities[0].source.name);
   } catch (const h5::Error&) {
     return false;
   }

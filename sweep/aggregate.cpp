@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -9,9 +10,12 @@
 
 #include "atomic.hpp"
 #include "config/load.hpp"
+#include "field_io.hpp"
 #include "h5.hpp"
 #include "provenance.hpp"  // project_version
 #include "replica_file.hpp"
+#include "result_schema.hpp"
+#include "schema.hpp"
 #include "text.hpp"
 
 namespace gd::sweep {
@@ -20,27 +24,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A column pair <column>_mean, <column>_sem of the table, from one /summary attribute of each result.
-struct Quantity {
-  const char* column;
-  const char* attribute;
-  const char* units;
-};
-constexpr std::array<Quantity, 9> kQuantities{{{"drag", "drag_mean", "N"},
-                                               {"lift", "lift_mean", "N"},
-                                               {"lift_top", "lift_top_mean", "N"},
-                                               {"lift_bottom", "lift_bottom_mean", "N"},
-                                               {"lift_flat", "lift_flat_mean", "N"},
-                                               {"contacts", "contacts_mean", "1"},
-                                               {"contacts_top", "contacts_top_mean", "1"},
-                                               {"contacts_bottom", "contacts_bottom_mean", "1"},
-                                               {"depth_measured", "depth", "m"}}};
-constexpr std::array<std::pair<const char*, const char*>, 4> kProfiles{
-    {{"phi", "rad"}, {"lift", "N"}, {"drag", "N"}, {"contacts", "1"}}};
-constexpr std::array<std::pair<const char*, const char*>, 3> kFields{
-    {{"number_density", "1/m^2"}, {"packing_fraction", "1"}, {"count", "1"}}};
+namespace rq = result;
+namespace rp = result::profiles;
+namespace rf = result::fields;
+namespace rt = result::table;
+constexpr auto& kQuantities = rq::kTableQuantities;
+constexpr std::array<rq::Field, 4> kProfiles{rp::phi, rp::lift, rp::drag, rp::contacts};
+constexpr std::array<rq::Field, 3> kFields{rf::number_density, rf::packing_fraction, rf::count};
 constexpr std::size_t kCount = 2;  // the grain counts, which weight the velocities
-static_assert(std::string_view(kFields[kCount].first) == "count");
+static_assert(kFields[kCount].name == rf::count.name);
 
 // What the table takes from one result file.
 struct Result {
@@ -61,17 +53,18 @@ Result read_result(const fs::path& file, const PlannedReplica& planned) {
     throw std::runtime_error(file.string() + " was computed with another config than the manifest's " + planned.id);
   Result r;
   const h5::Group summary = root.open_group("summary");
-  for (std::size_t q = 0; q < kQuantities.size(); ++q) r.values[q] = summary.attr_f64(kQuantities[q].attribute);
+  for (std::size_t q = 0; q < kQuantities.size(); ++q) r.values[q] = summary.attr_f64(kQuantities[q].source.name);
   const h5::Group profiles = root.open_group("profiles");
-  for (std::size_t p = 0; p < kProfiles.size(); ++p) r.profiles[p] = profiles.read<double>(kProfiles[p].first);
+  for (std::size_t p = 0; p < kProfiles.size(); ++p) r.profiles[p] = profiles.read<double>(kProfiles[p].name);
   r.has_fields = root.exists("fields");
   if (r.has_fields) {
     const h5::Group fields = root.open_group("fields");
-    r.x = fields.read<double>("x");
-    r.y = fields.read<double>("y");
-    for (std::size_t k = 0; k < kFields.size(); ++k) r.fields[k] = fields.read<double>(kFields[k].first, &r.grid);
-    r.vx = fields.read<double>("vx");
-    r.vy = fields.read<double>("vy");
+    r.x = fields.read<double>(rf::x.name);
+    r.y = fields.read<double>(rf::y.name);
+    // Counts are integers since the H5MD notation came in, doubles before.
+    for (std::size_t k = 0; k < kFields.size(); ++k) r.fields[k] = fields.read_reals(kFields[k].name, &r.grid);
+    r.vx = fields.read<double>(rf::vx.name);
+    r.vy = fields.read<double>(rf::vy.name);
   }
   const h5::Group provenance = root.open_group("provenance");
   r.build = provenance.attr_str("version") + " " + provenance.attr_str("commit");
@@ -115,13 +108,43 @@ std::vector<double> count_weighted(const std::vector<Result>& runs, std::vector<
   return sum;
 }
 
-// A CSV field: a TOML string without its quotes, itself quoted when it holds a comma, quote or line break.
-std::string csv_field(std::string text) {
+// A TOML string without its quotes (other values as they are).
+std::string plain(std::string text) {
   if (text.size() >= 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, text.size() - 2);
+  return text;
+}
+
+// A CSV field, quoted when it holds a comma, quote or line break.
+std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
+}
+
+// A config key's unit in H5MD's notation ("m/s^2" -> "m s-2"; "1" for a dimensionless number, "" for what is no
+// number, or a unit with a power that is not an integer, which the notation cannot write: N/m^1.5).
+std::string unit_of_key(const std::string& key) {
+  const cfg::KeySpec* spec = replica_schema().find(key);
+  if (!spec) return "";
+  if (spec->type == cfg::Type::Integer) return "1";
+  if (spec->type != cfg::Type::Real && spec->type != cfg::Type::Reals) return "";
+  if (spec->units.empty()) return "1";
+  std::string out;
+  int sign = 1;
+  std::size_t begin = 0;
+  while (begin < spec->units.size()) {
+    const std::size_t end = std::min(spec->units.find_first_of(" /", begin), spec->units.size());
+    const std::string factor = spec->units.substr(begin, end - begin);
+    const std::size_t caret = factor.find('^');
+    const std::string power = caret == std::string::npos ? "1" : factor.substr(caret + 1);
+    if (power.find_first_not_of("0123456789") != std::string::npos) return "";
+    const int p = sign * std::stoi(power);
+    out += (out.empty() ? "" : " ") + factor.substr(0, caret) + (p == 1 ? "" : fmt::format("{:+d}", p));
+    if (end < spec->units.size() && spec->units[end] == '/') sign = -1;
+    begin = end + 1;
+  }
+  return out;
 }
 
 struct Row {
@@ -131,16 +154,35 @@ struct Row {
   std::array<MeanSem, kQuantities.size()> stats;
 };
 
+// The table's columns in order, with their units ("" for text and the booleans).
+struct Column {
+  std::string name, unit;
+};
+std::vector<Column> columns(const PlanTable& t) {
+  std::vector<Column> out{{std::string(rt::shape), ""}};
+  for (const rq::Field& f : {rt::speed, rt::depth}) out.push_back({std::string(f.name), std::string(f.unit)});
+  for (const std::string& k : t.extra_keys) out.push_back({k, unit_of_key(k)});
+  for (const rq::Field& f : {rt::froude, rt::runs, rt::planned, rt::failed})
+    out.push_back({std::string(f.name), std::string(f.unit)});
+  out.push_back({std::string(rt::complete), ""});
+  for (const rq::Quantity& q : kQuantities)
+    for (const char* stat : {"_mean", "_sem"})
+      out.push_back({std::string(q.column) + stat, std::string(q.source.unit)});
+  return out;
+}
+
+// The header names the columns; the comment line above it their units, one per column in the same order.
 std::string csv_text(const PlanTable& t, const std::vector<Row>& rows) {
-  std::string out = "shape,speed,depth";
-  for (const std::string& k : t.extra_keys) out += fmt::format(",{}", csv_field(k));
-  out += ",froude,runs,planned,failed,complete";
-  for (const Quantity& q : kQuantities) out += fmt::format(",{0}_mean,{0}_sem", q.column);
-  out += "\n";
+  std::string names, units;
+  for (const Column& c : columns(t)) {
+    names += (names.empty() ? "" : ",") + csv_field(c.name);
+    units += (units.empty() ? "" : ",") + c.unit;
+  }
+  std::string out = "# units: " + units + "\n" + names + "\n";
   for (const Row& row : rows) {
     const PlannedReplica& first = t.replicas[row.replicas.front()];
-    out += fmt::format("{},{},{}", csv_field(first.shape), real_text(first.speed), real_text(first.depth));
-    for (const std::string& v : first.extras) out += fmt::format(",{}", csv_field(v));
+    out += fmt::format("{},{},{}", csv_field(plain(first.shape)), real_text(first.speed), real_text(first.depth));
+    for (const std::string& v : first.extras) out += fmt::format(",{}", csv_field(plain(v)));
     out += fmt::format(",{},{},{},{},{}", real_text(first.froude), row.found.size(), row.replicas.size(), row.failed,
                        row.found.size() == row.replicas.size() ? "true" : "false");
     for (const MeanSem& s : row.stats) out += fmt::format(",{},{}", real_text(s.mean), real_text(s.sem));
@@ -170,78 +212,94 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
   }
 
   const PlannedReplica& first = t.replicas[row.replicas.front()];
-  cell.set_attr("shape", first.shape);
-  cell.set_attr("speed", first.speed);
-  cell.set_attr("depth", first.depth);
-  cell.set_attr("froude", first.froude);
+  cell.set_attr(rt::shape, first.shape);
+  cell.set_attr(rt::speed.name, first.speed);
+  cell.set_attr(rt::depth.name, first.depth);
+  cell.set_attr(rt::froude.name, first.froude);
   for (std::size_t k = 0; k < t.extra_keys.size(); ++k) cell.set_attr(t.extra_keys[k], first.extras[k]);
   std::vector<std::string> ids;
   for (std::size_t i : row.found) ids.push_back(t.replicas[i].id);
   cell.set_attr("replicas", std::span<const std::string>(ids));
+  std::vector<h5::Group::NamedUnit> units;
+  for (const rq::Field& f : {rt::speed, rt::depth, rt::froude})
+    units.push_back({std::string(f.name), std::string(f.unit)});
+  if (!runs.empty()) units.push_back({"field_runs", "1"});
+  cell.set_units(units);
   if (runs.empty()) return;
 
   const h5::Group profiles = cell.group("profiles");
   for (std::size_t p = 0; p < kProfiles.size(); ++p) {
     const std::vector<double> m = mean_over(
         runs, [&](const Result& r) -> const auto& { return r.profiles[p]; });
-    profiles.write(kProfiles[p].first, std::span<const double>(m), {m.size()}, kProfiles[p].second);
+    store::write_field(profiles, kProfiles[p], m, {m.size()});
   }
+  store::attach_profile_scale(profiles);
   // The fields average the runs that kept theirs (every run, except digests made without them).
   std::erase_if(runs, [](const Result& r) { return !r.has_fields; });
   cell.set_attr("field_runs", static_cast<std::uint64_t>(runs.size()));
   if (runs.empty()) return;
   const Result& one = runs.front();
   const h5::Group fields = cell.group("fields");
-  fields.write("x", std::span<const double>(one.x), {one.x.size()}, "m");
-  fields.write("y", std::span<const double>(one.y), {one.y.size()}, "m");
+  store::write_field(fields, rf::x, one.x, {one.x.size()});
+  store::write_field(fields, rf::y, one.y, {one.y.size()});
+  // A mean over seeds: the count is no longer an integer here.
   for (std::size_t k = 0; k < kFields.size(); ++k) {
     const std::vector<double> m = mean_over(
         runs, [&](const Result& r) -> const auto& { return r.fields[k]; });
-    fields.write(kFields[k].first, std::span<const double>(m), one.grid, kFields[k].second);
+    store::write_field(fields, kFields[k], m, one.grid);
   }
   const std::vector<double> vx = count_weighted(runs, &Result::vx), vy = count_weighted(runs, &Result::vy);
-  fields.write("vx", std::span<const double>(vx), one.grid, "m/s");
-  fields.write("vy", std::span<const double>(vy), one.grid, "m/s");
+  store::write_field(fields, rf::vx, vx, one.grid);
+  store::write_field(fields, rf::vy, vy, one.grid);
+  store::attach_field_scales(fields);
 }
 
-// The table's columns as datasets of /table, one element per row.
+// Every column of results.csv as a dataset of /table, one element per row, in the order the attribute `columns`
+// lists: text as strings, counts as integers, `complete` as a boolean (h5py's enumeration FALSE, TRUE).
 void write_table(const h5::Group& table, const PlanTable& t, const std::vector<Row>& rows) {
   const std::size_t n = rows.size();
   std::vector<std::string> shapes;
   std::vector<std::vector<std::string>> extras(t.extra_keys.size());
-  std::vector<double> speed, depth, froude, runs, planned, failed;
+  std::vector<double> speed, depth, froude;
+  std::vector<std::uint64_t> runs, planned, failed;
+  std::vector<std::int8_t> complete;
   std::array<std::vector<double>, kQuantities.size()> means, sems;
   for (const Row& row : rows) {
     const PlannedReplica& first = t.replicas[row.replicas.front()];
     shapes.push_back(first.shape);
-    for (std::size_t k = 0; k < extras.size(); ++k) extras[k].push_back(first.extras[k]);
+    for (std::size_t k = 0; k < extras.size(); ++k) extras[k].push_back(plain(first.extras[k]));
     speed.push_back(first.speed);
     depth.push_back(first.depth);
     froude.push_back(first.froude);
-    runs.push_back(static_cast<double>(row.found.size()));
-    planned.push_back(static_cast<double>(row.replicas.size()));
-    failed.push_back(static_cast<double>(row.failed));
+    runs.push_back(row.found.size());
+    planned.push_back(row.replicas.size());
+    failed.push_back(row.failed);
+    complete.push_back(row.found.size() == row.replicas.size() ? 1 : 0);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
       means[q].push_back(row.stats[q].mean);
       sems[q].push_back(row.stats[q].sem);
     }
   }
-  table.set_attr("shape", std::span<const std::string>(shapes));
-  for (std::size_t k = 0; k < extras.size(); ++k)
-    table.set_attr(t.extra_keys[k], std::span<const std::string>(extras[k]));
-  const auto column = [&](const std::string& name, const std::vector<double>& v, std::string_view units) {
-    table.write(name, std::span<const double>(v), {n}, units);
+  const std::vector<Column> cols = columns(t);
+  const auto unit = [&](const std::string& name) {
+    return std::ranges::find(cols, name, &Column::name)->unit;
   };
-  column("speed", speed, "m/s");
-  column("depth", depth, "m");
-  column("froude", froude, "1");
-  column("runs", runs, "1");
-  column("planned", planned, "1");
-  column("failed", failed, "1");
+  table.write_strings(rt::shape, shapes);
+  // The extra keys' values as the config writes them (TOML), with the unit of the number they spell.
+  for (std::size_t k = 0; k < extras.size(); ++k) table.write_strings(t.extra_keys[k], extras[k], unit(t.extra_keys[k]));
+  for (const auto& [f, v] : {std::pair{rt::speed, &speed}, {rt::depth, &depth}, {rt::froude, &froude}})
+    store::write_field(table, f, *v, {n});
+  for (const auto& [f, v] : {std::pair{rt::runs, &runs}, {rt::planned, &planned}, {rt::failed, &failed}})
+    table.write(f.name, std::span<const std::uint64_t>(*v), {n}, f.unit);
+  table.write_enum(rt::complete, complete, {n}, {"FALSE", "TRUE"});
   for (std::size_t q = 0; q < kQuantities.size(); ++q) {
-    column(kQuantities[q].column + std::string("_mean"), means[q], kQuantities[q].units);
-    column(kQuantities[q].column + std::string("_sem"), sems[q], kQuantities[q].units);
+    const std::string column(kQuantities[q].column);
+    table.write(column + "_mean", std::span<const double>(means[q]), {n}, kQuantities[q].source.unit);
+    table.write(column + "_sem", std::span<const double>(sems[q]), {n}, kQuantities[q].source.unit);
   }
+  std::vector<std::string> names;
+  for (const Column& c : cols) names.push_back(c.name);
+  table.set_attr("columns", std::span<const std::string>(names));
 }
 
 }  // namespace
@@ -255,7 +313,7 @@ TableReport aggregate(const Layout& layout, const PlanTable& t) {
     h5::File f = h5::File::create(tmp.string());
     const h5::Group root = f.root();
     root.set_attr("graindrag_version", io::project_version());
-    root.write_string("manifest", cfg::read_text(layout.manifest()), "");
+    root.write_string("manifest", cfg::read_text(layout.manifest()));
     for (std::size_t c = 0; c < rows.size(); ++c)
       aggregate_cell(layout, t, rows[c], root.group(fmt::format("cells/c{:04}", c)), report.builds);
     write_table(root.group("table"), t, rows);

@@ -218,12 +218,20 @@ TEST(Cli, PresetsListsTheShippedConfigsByKind) {
 // fit on a table: the rows that match, the weighted fit as one JSON line; a missing column is bad input.
 TEST(Cli, FitOfATableColumn) {
   const auto dir = scratch("cli-fit");
-  std::ofstream(dir / "t.csv") << "# units: m/s, N\nshape,speed,drag_mean,drag_sem\ncircle,1,3,0.1\ncircle,2,5,0.1\n"
-                                  "circle,3,7,0.1\nhalf-circle,1,100,0.1\n";
+  std::ofstream(dir / "t.csv") << "# units: ,m s-1,N,N\nshape,speed,drag_mean,drag_sem\ncircle,1,3,0.1\n"
+                                  "circle,2,5,0.1\ncircle,3,7,0.1\nhalf-circle,1,100,0.1\n";
   const std::string bin = std::string(GRAINDRAG_BINARY_DIR) + "/graindrag fit " + (dir / "t.csv").string();
   const auto [status, out] = shell(bin + " --x speed --y drag_mean --sigma drag_sem --degree 1 --where shape=circle");
   ASSERT_EQ(status, 0);
   EXPECT_NE(out.find("\"points\": 3, \"coefficients\": [1, 2]"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"x_unit\": \"m s-1\", \"y_unit\": \"N\""), std::string::npos) << out;
+  // A table written before the units line (results/paper-figures.csv of older builds) is read the same.
+  std::ofstream(dir / "old.csv") << "shape,speed,drag_mean,drag_sem\ncircle,1,3,0.1\ncircle,2,5,0.1\n";
+  const auto [old_status, old_out] = shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag fit " +
+                                           (dir / "old.csv").string() + " --x speed --y drag_mean --degree 1");
+  EXPECT_EQ(old_status, 0);
+  EXPECT_NE(old_out.find("\"coefficients\": [1, 2]"), std::string::npos) << old_out;
+  EXPECT_NE(old_out.find("\"x_unit\": \"\""), std::string::npos) << old_out;
   const Outcome bad = graindrag("fit " + (dir / "t.csv").string() + " --x speed --y lift_mean");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("no column lift_mean"), std::string::npos) << bad.err;

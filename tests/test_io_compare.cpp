@@ -73,7 +73,7 @@ TEST(IoProvenance, WritesItsGroupAndTheConfig) {
   EXPECT_EQ(g.attr_str("host"), "node7");
   EXPECT_EQ(g.attr_u64("seed"), 42u);
   EXPECT_EQ(f.root().read_string("config"), toml);
-  EXPECT_EQ(f.root().units("config"), "1");
+  EXPECT_EQ(f.root().unit("config"), "");
 }
 
 // What a small result file holds; each test changes one thing in the second file.
@@ -87,6 +87,8 @@ struct Result {
   double mean_force = 0.125;
   double wall_seconds = 3.5;  // a timing: differs from run to run
   bool timings_in_provenance = false;
+  bool scales_swapped = false;     // the map's dimension scales attached the other way round
+  std::string author = "A. Person";
 };
 
 void write_result(const fs::path& path, const io::Provenance& p, std::uint64_t seed, const Result& r) {
@@ -100,8 +102,17 @@ void write_result(const fs::path& path, const io::Provenance& p, std::uint64_t s
   drag.write("force", r.force, r.force_dims, r.force_units);
   const std::vector<std::int64_t> steps{10, 20};
   const std::vector<std::uint64_t> usteps{10, 20};
-  if (r.with_steps && r.steps_unsigned) drag.write("step", usteps, {2}, "1");
-  if (r.with_steps && !r.steps_unsigned) drag.write("step", steps, {2}, "1");
+  if (r.with_steps && r.steps_unsigned) drag.write("step", usteps, {2}, "");
+  if (r.with_steps && !r.steps_unsigned) drag.write("step", steps, {2}, "");
+  const std::vector<double> axis{0.5, 1.5};
+  for (const char* scale : {"x", "y"}) {
+    drag.write(scale, axis, {2}, "m");
+    drag.make_scale(scale, scale);
+  }
+  drag.write("map", std::vector<double>(4, 1.0), {2, 2}, "1");
+  drag.attach_scale("map", r.scales_swapped ? "x" : "y", 0);
+  drag.attach_scale("map", r.scales_swapped ? "y" : "x", 1);
+  root.group("h5md/author").set_attr("name", r.author);
   f.close();
 }
 
@@ -157,10 +168,20 @@ TEST_F(IoCompare, DetectsDimsTypeAndUnits) {
   expect_difference(type, "/drag/step: types differ (int64 vs uint64)");
   Result units;
   units.force_units = "kN";
-  expect_difference(units, "/drag/force: attribute 'units': types differ (string[2] vs string[3])");
+  expect_difference(units, "/drag/force: attribute 'unit': types differ (string[2] vs string[3])");
   Result same_length_units;
   same_length_units.force_units = "M";
-  expect_difference(same_length_units, "/drag/force: attribute 'units': values differ at element 0 (row-major)");
+  expect_difference(same_length_units, "/drag/force: attribute 'unit': values differ at element 0 (row-major)");
+}
+
+// Dimension scales are compared by the objects they refer to; who ran it (H5MD's author) is provenance.
+TEST_F(IoCompare, ComparesDimensionScalesByWhatTheyReferToAndLeavesOutTheAuthor) {
+  Result swapped;
+  swapped.scales_swapped = true;
+  expect_difference(swapped, "/drag/map: attribute 'DIMENSION_LIST': refers to other objects");
+  Result someone_else;
+  someone_else.author = "Somebody Else";
+  EXPECT_TRUE(same(someone_else));
 }
 
 TEST_F(IoCompare, DetectsAChangedAttributeUnlessIgnored) {

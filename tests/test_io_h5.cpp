@@ -2,6 +2,7 @@
 // through the C API itself; errors that name file and object; and byte-identical files from identical calls.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <hdf5_hl.h>
 
 #include <bit>
 #include <chrono>
@@ -42,7 +43,7 @@ void expect_round_trip(const h5::Group& g, const char* name) {
   for (int copy = 0; copy < 3; ++copy)
     for (T x : extremes<T>()) v.push_back(x);
   const Dims dims{3, v.size() / 3};
-  g.write(name, v, dims, "kg/m^3");
+  g.write(name, v, dims, "kg m-3");
   Dims read_dims;
   const std::vector<T> back = g.read<T>(name, &read_dims);
   EXPECT_EQ(read_dims, dims) << name;
@@ -51,7 +52,7 @@ void expect_round_trip(const h5::Group& g, const char* name) {
                                   std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint8_t>>;
   for (std::size_t i = 0; i < v.size(); ++i)  // bit for bit, so NaN and -0 count too
     EXPECT_EQ(std::bit_cast<Bits>(back[i]), std::bit_cast<Bits>(v[i])) << name << "[" << i << "]";
-  EXPECT_EQ(g.units(name), "kg/m^3");
+  EXPECT_EQ(g.unit(name), "kg m-3");
 }
 
 TEST(IoH5, EveryElementTypeRoundTripsWithDimsUnitsAndLittleEndianStorage) {
@@ -91,7 +92,7 @@ TEST(IoH5, ScalarEmptyAndHigherRankShapes) {
   const std::vector<double> one{9.81}, none;
   std::vector<std::int64_t> cube(2 * 3 * 4);
   for (std::size_t i = 0; i < cube.size(); ++i) cube[i] = static_cast<std::int64_t>(i) - 7;
-  g.write("g", one, {}, "m/s^2");
+  g.write("g", one, {}, "m s-2");
   g.write("nothing", none, {0, 3}, "m");
   g.write("cube", cube, {2, 3, 4}, "1");
 
@@ -102,8 +103,8 @@ TEST(IoH5, ScalarEmptyAndHigherRankShapes) {
   EXPECT_EQ(dims, (Dims{0, 3}));
   EXPECT_EQ(g.read<std::int64_t>("cube", &dims), cube);
   EXPECT_EQ(dims, (Dims{2, 3, 4}));
-  EXPECT_EQ(g.units("g"), "m/s^2");
-  EXPECT_EQ(g.units("cube"), "1");
+  EXPECT_EQ(g.unit("g"), "m s-2");
+  EXPECT_EQ(g.unit("cube"), "1");
 }
 
 TEST(IoH5, StringsRoundTripIncludingEmptyAndUtf8) {
@@ -111,11 +112,102 @@ TEST(IoH5, StringsRoundTripIncludingEmptyAndUtf8) {
   const std::string toml = "# résumé\n[grains]\nsmall_diameter = 3.0e-3  # m\nname = \"a \\\"b\\\"\"\n";
   h5::File f = h5::File::create(file);
   const h5::Group g = f.root();
-  g.write_string("config", toml, "1");
-  g.write_string("empty", "", "1");
+  g.write_string("config", toml);
+  g.write_string("empty", "");
   EXPECT_EQ(g.read_string("config"), toml);
   EXPECT_EQ(g.read_string("empty"), "");
-  EXPECT_EQ(g.units("config"), "1");
+  EXPECT_EQ(g.unit("config"), "");  // text is no quantity
+}
+
+// The unit attribute as H5MD's units module states it: scalar, fixed-length, ASCII.
+TEST(IoH5, UnitsAreScalarAsciiStringsAndNoneForWhatIsNoQuantity) {
+  const std::string file = (scratch_dir() / "units.h5").string();
+  {
+    h5::File f = h5::File::create(file);
+    f.root().write("v", std::vector<double>{1.0}, {1}, "m s-1");
+    f.root().write("step", std::vector<std::int64_t>{1}, {1}, "");
+    f.close();
+  }
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, "v", H5P_DEFAULT);
+  const hid_t a = H5Aopen(d, "unit", H5P_DEFAULT);
+  const hid_t t = H5Aget_type(a), sp = H5Aget_space(a);
+  EXPECT_EQ(H5Tget_class(t), H5T_STRING);
+  EXPECT_LE(H5Tis_variable_str(t), 0);
+  EXPECT_EQ(H5Tget_cset(t), H5T_CSET_ASCII);
+  EXPECT_EQ(H5Sget_simple_extent_type(sp), H5S_SCALAR);
+  const hid_t step = H5Dopen2(f, "step", H5P_DEFAULT);
+  EXPECT_EQ(H5Aexists(step, "unit"), 0);
+  H5Dclose(step), H5Sclose(sp), H5Tclose(t), H5Aclose(a), H5Dclose(d), H5Fclose(f);
+}
+
+TEST(IoH5, GroupUnitsRoundTripAndOlderListsAreRead) {
+  const std::string file = (scratch_dir() / "group-units.h5").string();
+  h5::File f = h5::File::create(file);
+  const h5::Group now = f.root().group("now"), before = f.root().group("before");
+  now.set_attr("speed", 1.0);
+  const std::vector<h5::Group::NamedUnit> units{{"speed", "m s-1"}, {"grains", "1"}, {"torque", "N m"}};
+  now.set_units(units);
+  const std::vector<std::string> list{"speed: m/s", "grains: 1"};
+  before.set_attr("units", std::span<const std::string>(list));
+  const auto got = now.attr_units();
+  ASSERT_EQ(got.size(), 3u);
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k].name, units[k].name);
+    EXPECT_EQ(got[k].unit, units[k].unit);
+  }
+  const auto old = before.attr_units();
+  ASSERT_EQ(old.size(), 2u);
+  EXPECT_EQ(old[0].name, "speed");
+  EXPECT_EQ(old[0].unit, "m/s");
+  EXPECT_TRUE(f.root().group("none").attr_units().empty());
+  // A dataset of a file written before `unit`: its `units`.
+  before.write("x", std::vector<double>{1.0}, {1}, "");
+  H5LTset_attribute_string(before.id(), "x", "units", "m");
+  EXPECT_EQ(before.unit("x"), "m");
+}
+
+TEST(IoH5, StringColumnsEnumerationsIntegersReadAsRealsLinksAndDimensionScales) {
+  const std::string file = (scratch_dir() / "table.h5").string();
+  {
+    h5::File f = h5::File::create(file);
+    const h5::Group g = f.root();
+    const std::vector<std::string> shapes{"circle", "half-circle", ""};
+    g.write_strings("shape", shapes);
+    g.write_enum("complete", std::vector<std::int8_t>{1, 0, 1}, {3}, {"FALSE", "TRUE"});
+    g.write("runs", std::vector<std::uint64_t>{2, 0, 9007199254740992u}, {3}, "1");
+    g.write("x", std::vector<double>{-1, 0, 1}, {3}, "m");
+    g.write("map", std::vector<double>(6, 2.0), {2, 3}, "1");
+    g.make_scale("x", "x (cell centres)");
+    g.attach_scale("map", "x", 1);
+    g.link("/x", "also_x");
+    f.close();
+  }
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t map = H5Dopen2(f, "map", H5P_DEFAULT), x = H5Dopen2(f, "x", H5P_DEFAULT);
+  EXPECT_GT(H5DSis_scale(x), 0);
+  EXPECT_GT(H5DSis_attached(map, x, 1), 0);
+  EXPECT_EQ(H5DSis_attached(map, x, 0), 0);
+  char label[32] = "";
+  H5DSget_scale_name(x, label, sizeof label);
+  EXPECT_STREQ(label, "x (cell centres)");
+  H5O_info_t a{}, b{};
+  H5Oget_info_by_name2(f, "x", &a, H5O_INFO_BASIC, H5P_DEFAULT);
+  H5Oget_info_by_name2(f, "also_x", &b, H5O_INFO_BASIC, H5P_DEFAULT);
+  EXPECT_EQ(a.addr, b.addr);  // one object, two names
+  EXPECT_EQ(a.rc, 2u);
+  const hid_t complete = H5Dopen2(f, "complete", H5P_DEFAULT), type = H5Dget_type(complete);
+  EXPECT_EQ(H5Tget_class(type), H5T_ENUM);
+  char name[8] = "";
+  const std::int8_t one = 1;
+  H5Tenum_nameof(type, &one, name, sizeof name);
+  EXPECT_STREQ(name, "TRUE");
+  H5Tclose(type), H5Dclose(complete), H5Dclose(x), H5Dclose(map), H5Fclose(f);
+
+  const h5::File r = h5::File::open(file);
+  const std::vector<double> runs = r.root().read_reals("runs");
+  EXPECT_EQ(runs, (std::vector<double>{2.0, 0.0, 9007199254740992.0}));
+  EXPECT_THROW(r.root().read_reals("shape"), h5::Error);
 }
 
 TEST(IoH5, AttributesOfEveryKindRoundTripAndReplace) {
@@ -234,7 +326,7 @@ void write_sample(const std::string& path) {
   const std::vector<std::uint32_t> ids{3, 1, 2};
   g.write("x", x, {500, 2}, "m");
   g.write("ids", ids, {3}, "1");
-  g.write_string("note", "text", "1");
+  g.write_string("note", "text");
   g.set_attr("dt", 1e-5);
   const std::vector<std::string> b{"none", "none"};
   g.group("box").set_attr("boundary", b);

@@ -12,6 +12,7 @@
 
 #include "atomic.hpp"
 #include "h5.hpp"
+#include "h5md.hpp"
 #include "snapshots.hpp"
 #include "test_io_support.hpp"
 
@@ -68,20 +69,26 @@ def dims(item):
 
 h5 = h5py.File(h5_path, 'r')
 check(list(h5['h5md'].attrs['version']) == [1, 1], 'h5md version')
-check(text(h5['h5md/author'].attrs['name']) != '', 'h5md author name')
+check(text(h5['h5md/author'].attrs['name']) == 'Ada Lovelace', 'h5md author: the person given')
 check(text(h5['h5md/creator'].attrs['name']) == 'graindrag', 'h5md creator name')
 check(text(h5['h5md/creator'].attrs['version']) != '', 'h5md creator version')
 box = h5['particles/all/box']
 check(int(box.attrs['dimension']) == 2, 'box dimension')
 check([text(b) for b in box.attrs['boundary']] == ['none', 'none'], 'box boundary')
-check(list(box['edges'][()]) == [W, H] and text(box['edges'].attrs['units']) == 'm', 'box edges')
-for name, shape, units in [('position', (F, N, 2), 'm'), ('velocity', (F, N, 2), 'm/s'), ('radius', (F, N), 'm')]:
+check(list(box['edges'][()]) == [W, H] and text(box['edges'].attrs['unit']) == 'm', 'box edges')
+for name, shape, unit in [('position', (F, N, 2), 'm'), ('velocity', (F, N, 2), 'm s-1'), ('radius', (F, N), 'm')]:
     g = h5['particles/all/' + name]
     check(g['value'].shape == shape and g['value'].dtype == np.float64, name + '/value shape and type')
-    check(text(g['value'].attrs['units']) == units, name + '/value units')
+    check(text(g['value'].attrs['unit']) == unit, name + '/value unit')
     check(g['step'].dtype.kind == 'i' and np.array_equal(g['step'][()], steps), name + '/step')
-    check(text(g['step'].attrs['units']) == '1', name + '/step units')
-    check(np.array_equal(g['time'][()], times) and text(g['time'].attrs['units']) == 's', name + '/time')
+    check('unit' not in g['step'].attrs, name + '/step has no unit')
+    check(np.array_equal(g['time'][()], times) and text(g['time'].attrs['unit']) == 's', name + '/time')
+all_ = h5['particles/all']
+check(np.array_equal(all_['id'][()], np.arange(N)) and all_['id'].dtype.kind == 'i', 'id')
+species = h5py.check_enum_dtype(all_['species'].dtype)
+check(species == {'small': 0, 'large': 1}, 'species names')
+check(np.array_equal(all_['species'][()], np.arange(N) % 2), 'species')
+check(np.array_equal(all_['mass'][()], 1.0 + np.arange(N) % 2) and text(all_['mass'].attrs['unit']) == 'kg', 'mass')
 pos, vel = h5['particles/all/position/value'][()], h5['particles/all/velocity/value'][()]
 check(np.array_equal(pos[..., 0], expected['x']) and np.array_equal(pos[..., 1], expected['y']), 'positions')
 check(np.array_equal(vel[..., 0], expected['vx']) and np.array_equal(vel[..., 1], expected['vy']), 'velocities')
@@ -139,6 +146,18 @@ check(heavy_items_read == 4 * F, 'four references per frame')
 print('OK')
 )PY";
 
+// Grain k: species k % 2 (small, large), mass 1 or 2 kg.
+io::Grains grains(std::size_t n) {
+  io::Grains g;
+  g.species_names = {"small", "large"};
+  for (std::size_t k = 0; k < n; ++k) {
+    g.id.push_back(static_cast<std::int64_t>(k));
+    g.species.push_back(static_cast<std::int8_t>(k % 2));
+    g.mass.push_back(1.0 + static_cast<double>(k % 2));
+  }
+  return g;
+}
+
 // Runs a shell command; returns its exit status and puts its output, stderr included, in `output`.
 int run(const std::string& command, std::string& output) {
   output.clear();
@@ -158,7 +177,9 @@ fs::path write_replica(const fs::path& dir) {
   const std::vector<io::Snapshot> s = frames(kFrames, kGrains);
   io::write_atomically(dir / "replica.h5", [&](const fs::path& tmp) {
     h5::File f = h5::File::create(tmp);
-    io::write_h5md_snapshots(f.root(), s, kWidth, kHeight);
+    setenv("GRAINDRAG_AUTHOR", "Ada Lovelace", 1);
+    io::write_h5md_metadata(f.root());
+    io::write_h5md_snapshots(f.root(), s, grains(kGrains), kWidth, kHeight);
     f.close();
   });
   io::write_text_atomically(dir / "replica.xdmf", io::xdmf_for_h5md("replica.h5", kGrains, s));
@@ -217,7 +238,7 @@ TEST(IoSnapshots, ParaViewsXdmfReaderShowsTheFrames) {
 
 TEST(IoSnapshots, NoFramesWriteNothing) {
   h5::File f = h5::File::create(scratch_dir() / "empty.h5");
-  io::write_h5md_snapshots(f.root(), {}, 1.0, 1.0);
+  io::write_h5md_snapshots(f.root(), {}, grains(0), 1.0, 1.0);
   EXPECT_TRUE(f.root().children().empty());
   EXPECT_EQ(io::xdmf_for_h5md("empty.h5", 0, {}), "");
 }
@@ -226,7 +247,8 @@ TEST(IoSnapshots, RaggedFramesAreRejectedBeforeAnythingIsWritten) {
   h5::File f = h5::File::create(scratch_dir() / "ragged.h5");
   std::vector<io::Snapshot> s = frames(3, 4);
   s[2].vy.pop_back();
-  EXPECT_THROW(io::write_h5md_snapshots(f.root(), s, 1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(io::write_h5md_snapshots(f.root(), s, grains(4), 1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(io::write_h5md_snapshots(f.root(), frames(3, 4), grains(3), 1.0, 1.0), std::invalid_argument);
   EXPECT_TRUE(f.root().children().empty());
   EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 4, s), std::invalid_argument);
   EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 5, frames(3, 4)), std::invalid_argument);

@@ -75,13 +75,17 @@ TEST(Replica, ResultFileHoldsEveryDatasetWithConsistentShapes) {
   EXPECT_GT(rows, 70u);
   for (int c = 0; c < TimeSeries::kColumns; ++c) {
     EXPECT_EQ(root.open_group("timeseries").read<double>(TimeSeries::name(c)).size(), rows);
-    EXPECT_EQ(root.open_group("timeseries").units(TimeSeries::name(c)), TimeSeries::units(c));
+    EXPECT_EQ(root.open_group("timeseries").unit(TimeSeries::name(c)), TimeSeries::unit(c));
   }
   for (const char* p : {"phi", "lift", "drag", "contacts"}) EXPECT_EQ(root.open_group("profiles").read<double>(p).size(), 72u);
-  for (const char* p : {"number_density", "packing_fraction", "vx", "vy", "count"}) {
+  for (const char* p : {"number_density", "packing_fraction", "vx", "vy"}) {
     root.open_group("fields").read<double>(p, &d);
     EXPECT_EQ(d, (h5::Dims{12, 12})) << p;
   }
+  root.open_group("fields").read<std::uint64_t>("count", &d);  // a count: an integer
+  EXPECT_EQ(d, (h5::Dims{12, 12}));
+  EXPECT_EQ(summary.attr_u64("grains"), 1200u);
+  EXPECT_EQ(summary.attr_u64("steps") * 1200, summary.attr_u64("particle_steps"));
   root.open_group("particles/all/position").read<double>("value", &d);
   EXPECT_EQ(d, (h5::Dims{2, 1200, 2}));
   EXPECT_TRUE(std::filesystem::exists(inline_run().dir / "inline.xdmf"));

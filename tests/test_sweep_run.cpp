@@ -19,10 +19,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::vector<std::string>> csv(const fs::path& file) {
+// The rows of a CSV table, its comment lines left out; `units`, if given, gets the fields of its "# units: " line.
+std::vector<std::vector<std::string>> csv(const fs::path& file, std::vector<std::string>* units = nullptr) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text_of(file));
   for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("# units: ") && units) {
+      std::istringstream fields(line.substr(9) + ",");  // the last unit may be empty
+      for (std::string f; std::getline(fields, f, ',');) units->push_back(f);
+    }
+    if (line.starts_with('#')) continue;
     rows.emplace_back();
     std::istringstream fields(line);
     for (std::string f; std::getline(fields, f, ',');) rows.back().push_back(f);
@@ -54,9 +60,16 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
 TEST(SweepRun, TableIsTheSeedStatisticsOfItsResults) {
   const fs::path ref = reference();
   const sweep::PlanTable t = sweep::read_manifest(sweep::Layout(ref));
-  const auto rows = csv(ref / "results.csv");
+  std::vector<std::string> units;
+  const auto rows = csv(ref / "results.csv", &units);
   ASSERT_EQ(rows.size(), 3u);  // header + one row per speed
   const auto& h = rows[0];
+  // The units line names each column's unit in H5MD's notation.
+  ASSERT_EQ(units.size(), h.size());
+  for (const auto& [name, unit] : std::vector<std::pair<std::string, std::string>>{
+           {"shape", ""}, {"speed", "m s-1"}, {"depth", "m"}, {"froude", "1"}, {"runs", "1"}, {"complete", ""},
+           {"drag_mean", "N"}, {"lift_sem", "N"}, {"contacts_mean", "1"}, {"depth_measured_mean", "m"}})
+    EXPECT_EQ(units[column(h, name)], unit) << name;
   for (const char* q :
        {"drag", "lift", "lift_top", "lift_bottom", "lift_flat", "contacts", "contacts_top", "contacts_bottom"}) {
     const std::size_t mean = column(h, std::string(q) + "_mean"), sem = column(h, std::string(q) + "_sem");
@@ -96,7 +109,27 @@ TEST(SweepRun, TableIsTheSeedStatisticsOfItsResults) {
   const std::vector<double> a = profile("r0001"), b = profile("r0003");  // V = 1 m/s, seeds 3 and 4
   ASSERT_EQ(lift.size(), a.size());
   for (std::size_t k = 0; k < lift.size(); ++k) EXPECT_NEAR(lift[k], 0.5 * (a[k] + b[k]), 1e-15) << k;
-  EXPECT_EQ(table.root().open_group("table").read<double>("drag_mean").size(), 2u);
+  // /table holds every column of the CSV, in its order, with the same values and units.
+  const h5::Group tg = table.root().open_group("table");
+  EXPECT_EQ(tg.attr_strs("columns"), h);
+  for (std::size_t c = 0; c < h.size(); ++c) {
+    ASSERT_TRUE(tg.exists(h[c])) << h[c];
+    if (h[c] == "shape" || h[c] == "complete") continue;
+    const std::vector<double> v = tg.read_reals(h[c]);
+    ASSERT_EQ(v.size(), 2u);
+    for (std::size_t r = 0; r < 2; ++r) {
+      const double csv_value = std::stod(rows[1 + r][c]);
+      if (std::isnan(csv_value))
+        EXPECT_TRUE(std::isnan(v[r])) << h[c];
+      else
+        EXPECT_EQ(v[r], csv_value) << h[c];
+    }
+    EXPECT_EQ(tg.unit(h[c]), units[c]) << h[c];
+  }
+  // Counts are integers.
+  EXPECT_EQ(tg.read<std::uint64_t>("runs"), (std::vector<std::uint64_t>{2, 2}));
+  EXPECT_EQ(tg.read<std::uint64_t>("planned"), (std::vector<std::uint64_t>{2, 2}));
+  EXPECT_EQ(tg.read<std::uint64_t>("failed"), (std::vector<std::uint64_t>{0, 0}));
 }
 
 TEST(SweepRun, EachResultIsTheSingleRunOfItsConfig) {
@@ -313,10 +346,12 @@ TEST(SweepRun, FailedReplicasAreRecordedAndNamedWhileTheOthersFinish) {
   EXPECT_NE(status.out.find("1 done, 3 failed"), std::string::npos) << status.out;
   EXPECT_NE(status.out.find("blow-up"), std::string::npos) << status.out;
 
-  const auto rows = csv(dir / "results.csv");
+  std::vector<std::string> units;
+  const auto rows = csv(dir / "results.csv", &units);
   ASSERT_EQ(rows.size(), 5u);
   const auto& h = rows[0];
   EXPECT_EQ(h[3], "settle.max_time");  // a key that varies is a column
+  EXPECT_EQ(units[3], "s");            // with the key's unit
   EXPECT_EQ(rows[1][column(h, "runs")], "0");
   EXPECT_EQ(rows[1][column(h, "failed")], "1");
   EXPECT_EQ(rows[1][column(h, "complete")], "false");

@@ -1,8 +1,10 @@
 """Readers for graindrag's files: a replica result, a bed, a checkpoint's summary, a sweep's results table.
 
-Every array comes back in SI units as numpy arrays; `units` maps each name to its unit as the file states it.
+Every array comes back in SI units as numpy arrays; `units` maps each name to its unit as the file states it
+(H5MD's notation: "m s-1", "N m", "1" for a pure number; older files wrote "m/s"). Counts come back as integers.
 Fields are indexed [y][x] (row y upwards, column x along the drag), profiles by the bin of phi (0 at the
 leading point, counter-clockwise, in [-pi, pi)). docs/results.md documents every group and attribute.
+Files written before the units moved into `unit` attributes (results/paper/digests) are read the same way.
 """
 import csv
 import os
@@ -17,16 +19,43 @@ def _text(v):
 
 
 def _units(node):
-    """A node's units: its `units` attribute, either one unit or a list of "name: unit" strings."""
-    u = node.attrs.get("units")
-    if u is None:
-        return {}
-    if isinstance(u, (bytes, str)):
-        return {"": _text(u)}
+    """The units of a group's scalar attributes: its compound attribute `unit` (one member per attribute), or in a
+    file written before it, its list of "name: unit" strings `units`."""
+    u = node.attrs.get("unit")
+    if u is not None and getattr(u, "dtype", None) is not None and u.dtype.names:
+        return {name: _text(u[name]) for name in u.dtype.names}
     out = {}
-    for item in u:
+    for item in node.attrs.get("units", []):
         name, _, unit = _text(item).partition(": ")
         out[name] = unit
+    return out
+
+
+def _unit(dataset):
+    """A dataset's unit: its attribute `unit` (or `units` in older files); "" when it has none."""
+    u = dataset.attrs.get("unit", dataset.attrs.get("units"))
+    return "" if u is None else _text(u)
+
+
+def _value(v):
+    """An attribute as Python: str for text, int for integers, float for reals."""
+    if isinstance(v, bytes):
+        return v.decode()
+    return v.item() if hasattr(v, "item") else v
+
+
+def _scalars(node):
+    """A group's scalar attributes, without their units."""
+    return {k: _value(v) for k, v in node.attrs.items() if k not in ("unit", "units")}
+
+
+def _arrays(group, prefix, units):
+    """Every dataset of `group` as an array, its unit in units[prefix + name]."""
+    out = {}
+    for k, d in group.items():
+        if isinstance(d, h5py.Dataset):
+            out[k] = d[()]
+            units[prefix + k] = _unit(d)
     return out
 
 
@@ -92,27 +121,25 @@ class Replica:
 
 
 def load_replica(path):
-    """Reads a replica result (graindrag run --out PATH)."""
+    """Reads a replica result (graindrag run --out PATH). `units` has the summary's names as they are ("drag_mean")
+    and the others under their group ("settle/time", "timeseries/drag", "profiles/lift", "fields/vx")."""
     with h5py.File(path, "r") as f:
-        s = f["summary"].attrs
-        summary = {k: (_text(v) if isinstance(v, bytes) else (v.item() if hasattr(v, "item") else v))
-                   for k, v in s.items() if k != "units"}
-        settle = {k: (v.item() if hasattr(v, "item") else v) for k, v in f["settle"].attrs.items() if k != "units"}
-        units = {k: u for k, u in _units(f["summary"]).items()}
-        ts = {k: f["timeseries"][k][:] for k in f["timeseries"]}
-        for k in f["timeseries"]:
-            units[f"timeseries/{k}"] = _text(f["timeseries"][k].attrs.get("units", b""))
-        profiles = {k: f["profiles"][k][:] for k in f["profiles"]} if "profiles" in f else {}
-        fields = {k: f["fields"][k][:] for k in f["fields"]} if "fields" in f else {}
+        summary = _scalars(f["summary"])
+        settle = _scalars(f["settle"])
+        units = dict(_units(f["summary"]))
+        units.update({f"settle/{k}": u for k, u in _units(f["settle"]).items()})
+        ts = _arrays(f["timeseries"], "timeseries/", units) if "timeseries" in f else {}
+        profiles = _arrays(f["profiles"], "profiles/", units) if "profiles" in f else {}
+        fields = _arrays(f["fields"], "fields/", units) if "fields" in f else {}
         if "fields" in f:
             fields["frames"] = int(f["fields"].attrs.get("frames", 0))
         snaps = []
         if "particles/all/position" in f:
-            pos = f["particles/all/position/value"][:]
-            vel = f["particles/all/velocity/value"][:]
-            rad = f["particles/all/radius/value"][:]
-            times = f["particles/all/position/time"][:]
-            steps = f["particles/all/position/step"][:]
+            p = f["particles/all"]
+            pos, vel, rad = p["position/value"][:], p["velocity/value"][:], p["radius/value"][:]
+            times, steps = p["position/time"][:], p["position/step"][:]
+            for name in ("position", "velocity", "radius"):
+                units[f"particles/{name}"] = _unit(p[name]["value"])
             for k in range(len(times)):
                 snaps.append(Snapshot(float(times[k]), int(steps[k]), pos[k, :, 0], pos[k, :, 1], vel[k, :, 0],
                                       vel[k, :, 1], rad[k]))
@@ -128,17 +155,18 @@ class Bed:
     intruder: dict
     settle: dict
     config: dict
+    units: dict = field(default_factory=dict)   # "grains/x", "intruder/x", "settle/time", ...
 
 
 def load_bed(path):
     with h5py.File(path, "r") as f:
-        g = {k: f["bed/grains"][k][:] for k in f["bed/grains"]}
-        intruder = {k: (_text(v) if isinstance(v, bytes) else v.item() if hasattr(v, "item") else v)
-                    for k, v in f["bed/intruder"].attrs.items() if k != "units"}
-        for k in f["bed/intruder"]:
-            intruder[k] = f["bed/intruder"][k][()]
-        settle = {k: (v.item() if hasattr(v, "item") else v) for k, v in f["settle"].attrs.items() if k != "units"}
-        return Bed(path, g, intruder, settle, _config(f))
+        units = {}
+        g = _arrays(f["bed/grains"], "grains/", units)
+        intruder = _scalars(f["bed/intruder"])
+        units.update({f"intruder/{k}": u for k, u in _units(f["bed/intruder"]).items()})
+        settle = _scalars(f["settle"])
+        units.update({f"settle/{k}": u for k, u in _units(f["settle"]).items()})
+        return Bed(path, g, intruder, settle, _config(f), units)
 
 
 def checkpoint_summary(path):
@@ -156,9 +184,10 @@ def checkpoint_summary(path):
 class Results:
     """A sweep's results table (DIR/results.csv and .h5): one row per shape, speed and depth."""
     path: str
-    columns: dict   # name -> numpy array (shape: array of str; complete: array of bool)
+    columns: dict   # name -> numpy array (shape: array of str; complete: array of bool; counts: int)
     cells: dict     # (shape, speed, depth) -> {"profiles": {...}, "fields": {...}}; one grid's cell per key
     row_cells: list = field(default_factory=list)  # row i's cell (/cells/c000i), {} without profiles
+    units: dict = field(default_factory=dict)  # column -> unit ("" for text; empty for tables written before)
 
     def cell(self, row):
         """The seed-averaged profiles and fields of table row `row` (right for sweeps of several grids too)."""
@@ -173,21 +202,32 @@ class Results:
         return np.flatnonzero(keep)
 
 
+UNITS_LINE = "# units: "
+COUNTS = ("runs", "planned", "failed")
+
+
 def load_results(path):
-    """Reads DIR/results.csv or a table X.csv (and the seed-averaged profiles and fields of the .h5 beside it)."""
+    """Reads DIR/results.csv or a table X.csv (and the seed-averaged profiles and fields of the .h5 beside it). The
+    comment line "# units: ..." above the header gives each column's unit; other comment lines are skipped."""
     directory = path if os.path.isdir(path) else os.path.dirname(path)
     csv_path = path if path.endswith(".csv") else os.path.join(directory, "results.csv")
     with open(csv_path, newline="") as fh:
-        rows = list(csv.DictReader(r for r in fh if not r.startswith("#")))
+        lines = fh.read().splitlines()
+    unit_fields = next((line[len(UNITS_LINE):].split(",") for line in lines if line.startswith(UNITS_LINE)), None)
+    rows = list(csv.reader(line for line in lines if not line.startswith("#")))
+    header, body = (rows[0], rows[1:]) if rows else ([], [])
     columns = {}
-    for name in (rows[0].keys() if rows else []):
-        vals = [r[name] for r in rows]
+    for c, name in enumerate(header):
+        vals = [r[c] for r in body]
         if name == "shape":
             columns[name] = np.array(vals)
         elif name == "complete":
             columns[name] = np.array([v == "true" for v in vals])
+        elif name in COUNTS:
+            columns[name] = np.array([int(v) for v in vals])
         else:
             columns[name] = np.array([float(v) for v in vals])
+    units = dict(zip(header, unit_fields)) if unit_fields and len(unit_fields) == len(header) else {}
     cells = {}
     h5_path = path if path.endswith(".h5") else os.path.splitext(csv_path)[0] + ".h5"  # X.csv beside X.h5
     if os.path.exists(h5_path):
@@ -197,5 +237,5 @@ def load_results(path):
                 key = (_text(c.attrs["shape"]), float(c.attrs["speed"]), float(c.attrs["depth"]))
                 row_cells.append({g: {k: c[g][k][:] for k in c[g]} for g in ("profiles", "fields") if g in c})
                 cells[key] = row_cells[-1]
-            return Results(csv_path, columns, cells, row_cells)
-    return Results(csv_path, columns, cells)
+            return Results(csv_path, columns, cells, row_cells, units)
+    return Results(csv_path, columns, cells, units=units)

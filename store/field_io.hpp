@@ -1,0 +1,48 @@
+#pragma once
+// Values named by result_schema.hpp, written with their units.
+#include <initializer_list>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "h5.hpp"
+#include "result_schema.hpp"
+
+namespace gd::store {
+
+inline void write_field(const h5::Group& g, const result::Field& f, std::span<const double> values,
+                        const h5::Dims& dims) {
+  g.write(f.name, values, dims, f.unit);
+}
+
+// A count computed in doubles (sums of ones, products of counts below 2^53), stored as the integer it is.
+inline void write_count(const h5::Group& g, const result::Field& f, std::span<const double> values,
+                        const h5::Dims& dims) {
+  std::vector<std::uint64_t> n(values.begin(), values.end());
+  g.write(f.name, std::span<const std::uint64_t>(n), dims, f.unit);
+}
+
+// The group's `unit` compound for the scalar attributes of these fields.
+inline void set_units(const h5::Group& g, std::initializer_list<result::Field> fields) {
+  std::vector<h5::Group::NamedUnit> units;
+  for (const result::Field& f : fields) units.push_back({std::string(f.name), std::string(f.unit)});
+  g.set_units(units);
+}
+
+// /profiles' bins on the scale phi (bin centres); /fields' [y][x] maps on the scales y (dimension 0) and x (1).
+inline void attach_profile_scale(const h5::Group& g) {
+  namespace p = result::profiles;
+  g.make_scale(p::phi.name, "phi (bin centres)");
+  for (const result::Field& f : {p::lift, p::drag, p::contacts}) g.attach_scale(f.name, p::phi.name, 0);
+}
+inline void attach_field_scales(const h5::Group& g) {
+  namespace f = result::fields;
+  g.make_scale(f::y.name, "y - y_I (cell centres)");
+  g.make_scale(f::x.name, "x - x_I (cell centres)");
+  for (const result::Field& map : {f::number_density, f::packing_fraction, f::vx, f::vy, f::count}) {
+    g.attach_scale(map.name, f::y.name, 0);
+    g.attach_scale(map.name, f::x.name, 1);
+  }
+}
+
+}  // namespace gd::store
