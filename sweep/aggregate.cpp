@@ -174,9 +174,10 @@ std::vector<Column> columns(const PlanTable& t) {
 // The header names the columns; the comment line above it their units, one per column in the same order.
 std::string csv_text(const PlanTable& t, const std::vector<Row>& rows) {
   std::string names, units;
-  for (const Column& c : columns(t)) {
-    names += (names.empty() ? "" : ",") + csv_field(c.name);
-    units += (units.empty() ? "" : ",") + c.unit;
+  const std::vector<Column> cols = columns(t);
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    names += (c > 0 ? "," : "") + csv_field(cols[c].name);
+    units += (c > 0 ? "," : "") + cols[c].unit;
   }
   std::string out = "# units: " + units + "\n" + names + "\n";
   for (const Row& row : rows) {

@@ -263,6 +263,26 @@ TEST(SweepRun, DigestsOfResultsAreAdoptedByANewDirectory) {
   }
 }
 
+// Results written before the H5MD units (tests/data/results-v0: a whole result and a digest, by graindrag f4a4b8d)
+// are adopted and aggregated into the table that build made: the same rows, now under a units line.
+TEST(SweepRun, ResultsOfAnOlderLayoutAreAdoptedAndAggregated) {
+  const fs::path old = source_path("tests/data/results-v0"), dir = scratch("sweep-older") / "run";
+  const Outcome o = graindrag("sweep " + (old / "tiny-sweep.toml").string() + " --dir " + dir.string() +
+                              " --no-run --results-from " + (old / "results").string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("adopted 2 results"), std::string::npos) << o.out;
+  const std::string now = text_of(dir / "results.csv"), then = text_of(old / "results.csv");
+  ASSERT_TRUE(now.starts_with("# units: ")) << now;
+  EXPECT_EQ(now.substr(now.find('\n') + 1), then);
+  // The seed-averaged fields of the cell whose result kept them (r0000: counts stored as doubles then).
+  const h5::File table = h5::File::open((dir / "results.h5").string());
+  const std::vector<double> count = table.root().open_group("cells/c0000/fields").read<double>("count");
+  const std::vector<double> then_count =
+      h5::File::open((old / "results/r0000.h5").string()).root().open_group("fields").read<double>("count");
+  EXPECT_EQ(count, then_count);
+  EXPECT_FALSE(table.root().exists("cells/c0001/fields"));  // a digest without fields
+}
+
 // A sweep resumed with another build of graindrag: the table says so, and names both builds.
 TEST(SweepRun, ResultsOfTwoBuildsAreNamedByTheAggregate) {
   const fs::path dir = scratch("sweep-two-builds");

@@ -21,6 +21,22 @@ BLOCKS = 256
 BLOCK_COLUMNS = ("time", "x", "drag", "lift", "lift_top", "lift_bottom", "contacts")
 
 
+def _reattach_scales(src, dst, group):
+    """HDF5's copy leaves the dimension scales' references (DIMENSION_LIST, REFERENCE_LIST) pointing into the source
+    file: attach the copies again, as the source has them."""
+    attached = [(name, d) for name, d in src[group].items()
+                if isinstance(d, h5py.Dataset) and "DIMENSION_LIST" in d.attrs]
+    for name, d in src[group].items():
+        if isinstance(d, h5py.Dataset):
+            for broken in ("DIMENSION_LIST", "REFERENCE_LIST"):
+                if broken in dst[group][name].attrs:
+                    del dst[group][name].attrs[broken]
+    for name, d in attached:
+        for dim, scales in enumerate(d.dims):
+            for k in range(len(scales)):
+                dst[group][name].dims[dim].attach_scale(dst[scales[k].name])
+
+
 def make_digest(result, out, fields=False, timeseries=False):
     """Writes the digest of `result` to `out` atomically (a temporary beside it, renamed)."""
     tmp = os.path.join(os.path.dirname(os.path.abspath(out)), "." + os.path.basename(out) + ".tmp")
@@ -28,6 +44,8 @@ def make_digest(result, out, fields=False, timeseries=False):
     with h5py.File(result, "r") as src, h5py.File(tmp, "w") as dst:
         for name in KEEP + extra:
             src.copy(src[name], dst, name=name)
+            if isinstance(src[name], h5py.Group):
+                _reattach_scales(src, dst, name)
         for k, v in src.attrs.items():
             dst.attrs[k] = v
         write_blocks(src["timeseries"], dst)

@@ -156,7 +156,7 @@ def plot_snapshots(rep, out, fmt, color_by="species", window=None):
 def plot_replica(path, out, fmt="png", color_by="species"):
     rep = load_replica(path)
     os.makedirs(out, exist_ok=True)
-    made = [plot_timeseries(rep, out, fmt)]
+    made = [plot_timeseries(rep, out, fmt)] if rep.timeseries else []  # a digest keeps none
     if rep.profiles:
         made.append(plot_profiles(rep, out, fmt))
     if rep.fields:
