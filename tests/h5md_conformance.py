@@ -76,7 +76,7 @@ def is_integer(d):
     return d.dtype.kind in "iu"
 
 
-def element(obj, where, problems, time_dependent_first=None):
+def element(obj, where, problems):
     """An H5MD element: a time-independent dataset, or a time-dependent group with step, (time) and value, where
     "the first dimension of value must match the unique dimension of step and time", step is Integer with values "in
     monotonically increasing order", and time is Float or Integer, also increasing. Returns the value dataset and
@@ -158,7 +158,6 @@ def violations(path):
         if "units" in modules:
             problems += scalar_string_attr(modules["units"], "system", "/h5md/modules/units")
 
-        any_unit = []
         if "particles" in f:
             for name, group in f["particles"].items():
                 where = f"/particles/{name}"
@@ -188,7 +187,6 @@ def violations(path):
                     if value is None:
                         continue
                     units_in_element(obj, ewhere, problems)
-                    any_unit.append(ewhere)
                     # "For each dataset, the particle index is accommodated by the second (first, in the case of
                     # time-independence) array dimension."
                     axis = 1 if timed else 0
@@ -222,13 +220,9 @@ def violations(path):
                     value, _ = element(obj, w, problems)
                     if value is not None:
                         units_in_element(obj, w, problems)
-                        any_unit.append(w)
             walk(f["observables"], "/observables")
         # Units module: it "defines how physical units are attached"; a file that attaches them declares it.
-        def has_unit(name, obj):
-            return isinstance(obj, h5py.Dataset) and "unit" in obj.attrs
-        uses_units = any(has_unit(n, f[n]) for n in f.keys() if isinstance(f[n], h5py.Dataset))
-        uses_units = uses_units or bool(f.visititems(lambda n, o: True if has_unit(n, o) else None))
+        uses_units = f.visititems(lambda name, o: True if isinstance(o, h5py.Dataset) and "unit" in o.attrs else None)
         if uses_units and "units" not in modules:
             problems.append("unit attributes are used but /h5md/modules/units is not declared")
     return problems
