@@ -19,7 +19,8 @@ namespace {
 void write_series(const h5::Group& g, const TimeSeries& s) {
   for (int c = 0; c < TimeSeries::kColumns; ++c)
     g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
-  g.write("pending", std::span<const double>(s.pending), {s.pending.size()}, "1");
+  // Sums of every column over the open row: no one unit.
+  g.write("pending", std::span<const double>(s.pending), {s.pending.size()}, "");
   g.set_attr("pending_steps", static_cast<std::uint64_t>(s.pending_steps));
 }
 

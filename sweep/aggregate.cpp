@@ -140,7 +140,9 @@ std::string unit_of_key(const std::string& key) {
     const std::string power = caret == std::string::npos ? "1" : factor.substr(caret + 1);
     if (power.find_first_not_of("0123456789") != std::string::npos) return "";
     const int p = sign * std::stoi(power);
-    out += (out.empty() ? "" : " ") + factor.substr(0, caret) + (p == 1 ? "" : fmt::format("{:+d}", p));
+    if (!out.empty()) out += ' ';
+    out += factor.substr(0, caret);
+    if (p != 1) out += fmt::format("{:+d}", p);
     if (end < spec->units.size() && spec->units[end] == '/') sign = -1;
     begin = end + 1;
   }
@@ -176,8 +178,9 @@ std::string csv_text(const PlanTable& t, const std::vector<Row>& rows) {
   std::string names, units;
   const std::vector<Column> cols = columns(t);
   for (std::size_t c = 0; c < cols.size(); ++c) {
-    names += (c > 0 ? "," : "") + csv_field(cols[c].name);
-    units += (c > 0 ? "," : "") + cols[c].unit;
+    if (c > 0) names += ',', units += ',';
+    names += csv_field(cols[c].name);
+    units += cols[c].unit;
   }
   std::string out = "# units: " + units + "\n" + names + "\n";
   for (const Row& row : rows) {

@@ -200,6 +200,10 @@ class OlderFiles(unittest.TestCase):
             with h5py.File(d, "r") as f:
                 self.assertEqual(f["fields/vx"].dims[1][0].name, "/fields/x")
                 self.assertEqual(f["profiles/lift"].dims[0][0].name, "/profiles/phi")
+                blocks = f["timeseries_blocks"].attrs
+                text = graindrag.files._text
+                units = dict(zip(map(text, blocks["columns"]), map(text, blocks["column_units"])))
+                self.assertEqual((units["time"], units["drag"], units["contacts"]), ("s", "N", "1"))
 
 
 class Pictures(unittest.TestCase):

@@ -63,6 +63,8 @@ def write_blocks(ts, dst):
     blocks = np.stack([ts[c][: n * per].reshape(n, per).mean(axis=1) for c in names], axis=1)
     d = dst.create_dataset("timeseries_blocks", data=blocks.astype(np.float32))
     d.attrs["columns"] = names
+    # Each column's unit, as its time series states it (`unit`, or `units` in files of the older layout).
+    d.attrs["column_units"] = [ts[c].attrs.get("unit", ts[c].attrs.get("units", b"")) for c in names]
     d.attrs["rows_per_block"] = per
 
 
