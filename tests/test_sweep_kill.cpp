@@ -184,10 +184,10 @@ TEST(SweepKill, ResumesAfterSigkillsToTheReferenceTable) {
   for (const sweep::JournalEntry& e : sweep::read_journal(dir / "journal"))
     if (e.event == "checkpoint" || e.event == "completed") credited[e.id] += e.particle_steps;
   for (const char* id : {"r0000", "r0001", "r0002", "r0003"}) {
-    const double total = h5::File::open((dir / "results" / (std::string(id) + ".h5")).string())
-                             .root()
-                             .open_group("summary")
-                             .attr_f64("particle_steps");
+    const auto total = static_cast<double>(h5::File::open((dir / "results" / (std::string(id) + ".h5")).string())
+                                               .root()
+                                               .open_group("summary")
+                                               .attr_u64("particle_steps"));
     EXPECT_LE(credited[id], total) << id;
     EXPECT_GT(credited[id], 0) << id;
   }

@@ -181,10 +181,10 @@ TEST(SweepRun, JournalCreditsAddUpToEachFilesParticleSteps) {
     EXPECT_GT(checkpoints[b.id], 0) << b.id;
   }
   for (const sweep::PlannedReplica& r : t.replicas) {
-    EXPECT_EQ(credited[r.id], h5::File::open((ref / "results" / (r.id + ".h5")).string())
-                                  .root()
-                                  .open_group("summary")
-                                  .attr_f64("particle_steps"))
+    EXPECT_EQ(credited[r.id], static_cast<double>(h5::File::open((ref / "results" / (r.id + ".h5")).string())
+                                                      .root()
+                                                      .open_group("summary")
+                                                      .attr_u64("particle_steps")))
         << r.id;
     EXPECT_GT(checkpoints[r.id], 0) << r.id;
   }
