@@ -11,44 +11,40 @@
 #include <vector>
 
 #include "bed.hpp"
+#include "schema.hpp"
 
 namespace gd::bench {
 
 namespace {
 
-constexpr double d_intruder = 2.54e-2;
-constexpr double depth = 7.5e-2;
-
 BedSpec spec_for(std::size_t n) {
-  BedSpec s;
+  BedSpec s = default_spec().bed;
   s.grains = n;
   return s;
 }
 
-SystemParams paper_params() {
-  SystemParams p;
-  p.box.width = BedSpec{}.width;
-  return p;
-}
+SystemParams paper_params() { return default_spec().system; }
 
-// At rest as the replica layer judges it (config defaults): kinetic energy per grain below 1e-10 J, median
-// speed below 1e-4 m/s, every grain below 1e-2 m/s.
+// At rest as the replica layer judges it with the config's defaults (settle.ke_per_grain, settle.median_speed,
+// settle.max_speed).
 bool at_rest(const Particles& p) {
+  const SettleSpec& rest = default_spec().settle;
   std::vector<double> v(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) v[i] = std::hypot(p.vx[i], p.vy[i]);
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
-  return p.kinetic_energy() / static_cast<double>(p.size()) < 1e-10 && *mid < 1e-4 &&
-         *std::max_element(v.begin(), v.end()) < 1e-2;
+  return p.kinetic_energy() / static_cast<double>(p.size()) < rest.ke_per_grain && *mid < rest.median_speed &&
+         *std::max_element(v.begin(), v.end()) < rest.max_speed;
 }
 
 Scene settle(std::size_t n) {
   const BedSpec spec = spec_for(n);
   Scene s;
   s.params = paper_params();
-  s.intruder.radius = 0.5 * d_intruder;
-  s.intruder.x = 1.5 * d_intruder;
-  s.intruder.y = expected_surface_height(spec) - depth;
+  const ReplicaSpec& paper = default_spec();
+  s.intruder.radius = 0.5 * paper.intruder_diameter;
+  s.intruder.x = paper.start_x;
+  s.intruder.y = expected_surface_height(spec) - paper.depth;
   SystemParams fast = s.params;
   fast.sort_grains = true;
   System sys(generate_bed(spec, 1, Exclusion{s.intruder.x, s.intruder.y, s.intruder.radius}), s.intruder, fast);

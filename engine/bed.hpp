@@ -9,15 +9,17 @@ namespace gd {
 
 enum class Inertia { Disk, Sphere };  // I = 1/2 m a^2 or 2/5 m a^2 (docs/model.md)
 
+// The values, the paper's included, come from the config (replica/keys.cpp): no member has a default here.
 struct BedSpec {
-  std::size_t grains = 31276;
-  double width = 1.00;                 // container, m
-  double d_small = 0.30e-2, m_small = 34.9e-6;
-  double d_large = 0.34e-2, m_large = 50.8e-6;
-  double fraction_large = 0.5;         // by number
-  Inertia inertia = Inertia::Sphere;
-  double generation_fraction = 0.45;   // packing fraction of the initial random gas
-  double packing_fraction = 0.864;     // expected settled packing fraction (gives the expected surface height)
+  std::size_t grains;
+  double width;                // container, m
+  double d_small, m_small;     // m, kg
+  double d_large, m_large;     // m, kg
+  double fraction_large;       // by number
+  Inertia inertia;
+  double generation_fraction;  // packing fraction of the initial random gas
+  double packing_fraction;     // expected settled packing fraction (gives the expected surface height)
+  bool operator==(const BedSpec&) const = default;
 };
 
 // Height of the free surface a settled bed would have at BedSpec::packing_fraction.

@@ -27,16 +27,18 @@ enum class FrictionModel {
   Viscous,  // mu F_N clamp(v_t / slip_speed, -1, 1).
 };
 
+// The paper's values are the config's defaults (replica/keys.cpp): no member has a default here.
 struct ContactLaw {
-  double kappa = 1.04e5;   // N / m^{3/2}
-  double sigma = 7.28e-2;  // N s / m^{3/2}
-  double mu_pp = 0.10;     // grain-grain
-  double mu_pi = 0.27;     // grain-intruder
-  double mu_pw = 0.10;     // grain-wall (not in the paper)
-  bool clamp_normal = true;  // no attraction while separating
-  FrictionModel friction = FrictionModel::SlipCap;
-  double cap_fraction = 0.2;  // SlipCap: eta (docs/model.md: the measured choice)
-  double slip_speed = 1e-3;   // Viscous: v0, m/s
+  double kappa;        // N / m^{3/2}
+  double sigma;        // N s / m^{3/2}
+  double mu_pp;        // grain-grain
+  double mu_pi;        // grain-intruder
+  double mu_pw;        // grain-wall (not in the paper)
+  bool clamp_normal;   // no attraction while separating
+  FrictionModel friction;
+  double cap_fraction;  // SlipCap: eta (docs/model.md: the measured choice)
+  double slip_speed;    // Viscous: v0, m/s
+  bool operator==(const ContactLaw&) const = default;
 };
 
 // Calls f with the friction model as a compile-time constant, so kernels are instantiated per model.

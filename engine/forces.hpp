@@ -14,7 +14,8 @@ namespace gd {
 
 // Floor at y = 0, side walls at x = 0 and x = width; open at the top.
 struct Container {
-  double width = 1.0;
+  double width;  // m
+  bool operator==(const Container&) const = default;
 };
 
 struct Vec2 {

@@ -8,7 +8,7 @@ namespace gd {
 
 struct Intruder {
   Shape shape = Shape::Circle;
-  double radius = 0.0127;  // d_I / 2
+  double radius = 0.0;        // d_I / 2, as the config gives it (no default of its own)
   double x = 0.0, y = 0.0;    // centre (midpoint of the flat side for half-circles)
   double vx = 0.0, vy = 0.0;  // prescribed velocity
 };

@@ -68,4 +68,10 @@ std::string_view shape_name(Shape shape) {
   return "?";
 }
 
+std::optional<Shape> shape_named(std::string_view name) {
+  for (const Shape shape : shapes)
+    if (shape_name(shape) == name) return shape;
+  return std::nullopt;
+}
+
 }  // namespace gd

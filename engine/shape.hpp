@@ -2,12 +2,15 @@
 // Exact intruder outlines: circle, half-circle (arc up, flat side down), inverted half-circle (arc down, flat
 // side up), all of radius R about their centre. The centre of a half-circle is the midpoint of its flat side,
 // i.e. the centre of the parent circle (docs/model.md).
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 namespace gd {
 
 enum class Shape : std::uint8_t { Circle, HalfCircle, InvertedHalfCircle };
+inline constexpr std::array<Shape, 3> shapes = {Shape::Circle, Shape::HalfCircle, Shape::InvertedHalfCircle};
 
 enum class Feature : std::uint8_t { Arc, Flat, Corner };
 
@@ -27,6 +30,8 @@ SurfacePoint closest_point(Shape shape, double R, double qx, double qy);
 // rho = R on the arc, 0 at a corner (lever = s), infinite on the flat side (lever = a).
 double lever_arm(const SurfacePoint& p, double R, double a);
 
+// "circle", "half-circle", "inverted-half-circle": the names configs and result files use.
 std::string_view shape_name(Shape shape);
+std::optional<Shape> shape_named(std::string_view name);  // nullopt for a name no shape has
 
 }  // namespace gd

@@ -21,14 +21,16 @@
 
 namespace gd {
 
+// From the config (replica/keys.cpp), like every physical parameter: no member has a default here.
 struct SleepParams {
-  bool enabled = false;
-  double window = 0.02;           // s a grain must stay within `distance` of its anchor to fall asleep
-  double distance = 1e-5;         // m
-  double wake_acceleration = 100;  // m/s^2: change of the mean contact force / mass that wakes a sleeper
-  double force_time = 2e-3;       // s: time constant of the mean contact force (filters the bed's ringing)
-  double impact_acceleration = 1e3;  // m/s^2: change of the force of the step itself that wakes a sleeper at once
-  double intruder_margin = 0.05;  // m beyond the intruder's radius (from its centre) where no grain sleeps
+  bool enabled;
+  double window;               // s a grain must stay within `distance` of its anchor to fall asleep
+  double distance;             // m
+  double wake_acceleration;    // m/s^2: change of the mean contact force / mass that wakes a sleeper
+  double force_time;           // s: time constant of the mean contact force (filters the bed's ringing)
+  double impact_acceleration;  // m/s^2: change of the force of the step itself that wakes a sleeper at once
+  double intruder_margin;      // m beyond the intruder's radius (from its centre) where no grain sleeps
+  bool operator==(const SleepParams&) const = default;
 };
 
 // What a checkpoint keeps of the sleep, per grain slot (empty when sleep is off).

@@ -23,18 +23,21 @@ enum class Kernel {
   Simd,       // SimdForces: vectorised, dispatched to the CPU's widest SIMD, threads through an Executor
 };
 
+// The physical values come from the config (replica/keys.cpp): none has a default here. The kernel and the
+// sorting are not physics (the same bits either way) and are not config keys.
 struct SystemParams {
   ContactLaw law;
   Container box;
-  double dt = 1.749e-5;      // s
-  double g = 9.81;           // m/s^2
-  double skin = 1.2e-3;      // m (docs/model.md, "Neighbour search")
-  double max_overlap = 0.3;  // blow-up: overlap / (sum of radii) beyond this stops the run
+  double dt;           // s
+  double g;            // m/s^2
+  double skin;         // m (docs/model.md, "Neighbour search")
+  double max_overlap;  // blow-up: overlap / (sum of radii) beyond this stops the run
   Kernel kernel = Kernel::Simd;
   // Reorder the grains by cell of the neighbour grid at every list build during step() (not at construction
   // or refresh()), so that neighbours sit close in memory. Grains keep their Particles::id.
   bool sort_grains = true;
   SleepParams sleep;  // off: every grain is integrated
+  bool operator==(const SystemParams&) const = default;
 };
 
 // A numerical blow-up: a position that is not finite, or an overlap beyond SystemParams::max_overlap.

@@ -10,5 +10,5 @@ target_include_directories(graindrag_replica PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graindrag_replica PUBLIC graindrag_engine)
 
 # Its configuration boundary: the declared keys and their translation into a ReplicaSpec.
-add_library(graindrag_replica_config STATIC schema.cpp)
+add_library(graindrag_replica_config STATIC keys.cpp schema.cpp)
 target_link_libraries(graindrag_replica_config PUBLIC graindrag_replica graindrag_config)

@@ -1,22 +1,22 @@
 #pragma once
-// The configuration boundary of a replica: the declared keys (SI units, the paper's values as defaults),
-// their translation into a ReplicaSpec, and the checks that involve several keys at once.
+// The configuration boundary of a replica: the declared keys (keys.hpp), their translation into a ReplicaSpec,
+// and the checks that involve several keys at once.
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "config/config.hpp"
-#include "config/schema.hpp"
-#include "spec.hpp"
+#include "keys.hpp"
 
 namespace gd {
-
-const cfg::Schema& replica_schema();
 
 // Throws cfg::Error naming source, the key and what is allowed when values are inconsistent
 // (an intruder above the surface or below the floor, a drag into the far wall, ...).
 // drag = false (graindrag settle): the checks that concern only the drag and its measurements are left out.
 ReplicaSpec to_spec(const cfg::Config& config, std::string_view source, bool drag = true);
+
+// Every key at its default: the paper's scene (for programs and tests that set up a scene without a config).
+const ReplicaSpec& default_spec();
 
 // Keys whose values decide the settled bed: all but the drag and its measurements. A bed is reused only by a
 // run that agrees with it on every one of them.

@@ -1,5 +1,5 @@
 #pragma once
-// Everything one replica needs, typed and in SI units: the configuration boundary (replica/schema.cpp)
+// Everything one replica needs, typed and in SI units: the configuration boundary (keys.cpp, schema.cpp)
 // produces it from a TOML file; nothing below it knows of files.
 #include <cstdint>
 #include <vector>
@@ -10,49 +10,56 @@
 
 namespace gd {
 
+// Every value comes from the config: each key's default and the member it fills are declared together in
+// replica/keys.cpp, and no member has a default of its own.
+
 // When a settling bed counts as at rest (docs/model.md, "Settling").
 struct SettleSpec {
-  double min_time = 0.5;          // s: the gas must have fallen before rest can be declared
-  double max_time = 8.0;          // s: time-out
-  double check_interval = 0.01;   // s
-  double ke_per_grain = 1.0e-10;  // J
-  double median_speed = 1e-4;     // m/s
-  double max_speed = 1e-2;        // m/s
+  double min_time;        // s: the gas must have fallen before rest can be declared
+  double max_time;        // s: time-out
+  double check_interval;  // s
+  double ke_per_grain;    // J
+  double median_speed;    // m/s
+  double max_speed;       // m/s
+  bool operator==(const SettleSpec&) const = default;
 };
 
 struct DragSpec {
-  double speed = 1.03;            // m/s
-  double distance = 0.81;         // m, 270 d1
-  double sample_interval = 1e-3;  // s: one time-series row per interval (means over its steps)
-  double skip_start = 0.127;      // m of travel excluded from the averages at the start (5 d_I)
-  double skip_end = 0.0254;       // m of travel excluded at the end (d_I)
+  double speed;            // m/s
+  double distance;         // m
+  double sample_interval;  // s: one time-series row per interval (means over its steps)
+  double skip_start;       // m of travel excluded from the averages at the start
+  double skip_end;         // m of travel excluded at the end
+  bool operator==(const DragSpec&) const = default;
 };
 
 struct MeasureSpec {
-  int phi_bins = 72;              // angular bins over [-pi, pi)
-  double field_window = 0.30;     // m, square window centred on the intruder
-  int field_cells = 60;           // per side
-  double field_interval = 2e-3;   // s between field samples
+  int phi_bins;            // angular bins over [-pi, pi)
+  double field_window;     // m, square window centred on the intruder
+  int field_cells;         // per side
+  double field_interval;   // s between field samples
   std::vector<double> snapshot_times;  // s since the drag started
+  bool operator==(const MeasureSpec&) const = default;
 };
 
 struct ReplicaSpec {
-  std::uint64_t seed = 1;
+  std::uint64_t seed;
   BedSpec bed;
   SystemParams system;
-  Shape shape = Shape::Circle;
-  double intruder_diameter = 0.0254;
-  double depth = 0.075;           // D: centre below the expected surface
-  double start_x = 0.0381;        // 1.5 d_I
+  Shape shape;
+  double intruder_diameter;  // m, d_I
+  double depth;              // m, D: centre below the expected surface
+  double start_x;            // m
   SettleSpec settle;
   DragSpec drag;
   MeasureSpec measure;
-  double checkpoint_interval = 0.2;  // s of simulated time between checkpoint boundaries
+  double checkpoint_interval;  // s of simulated time between checkpoint boundaries
 
   // The intruder's height above the floor: H = h_expected - D.
   double intruder_height() const { return expected_surface_height(bed) - depth; }
   std::uint64_t drag_steps() const;
   std::uint64_t steps_per(double interval) const;
+  bool operator==(const ReplicaSpec&) const = default;
 };
 
 }  // namespace gd

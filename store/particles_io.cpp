@@ -38,8 +38,7 @@ const char* units(std::string_view name) {
 }
 
 Shape shape_from(std::string_view name) {
-  for (Shape s : {Shape::Circle, Shape::HalfCircle, Shape::InvertedHalfCircle})
-    if (shape_name(s) == name) return s;
+  if (const std::optional<Shape> shape = shape_named(name)) return *shape;
   throw h5::Error("unknown intruder shape '" + std::string(name) + "'");
 }
 

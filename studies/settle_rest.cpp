@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bed.hpp"
+#include "schema.hpp"
 #include "surface.hpp"
 #include "system.hpp"
 
@@ -21,11 +22,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s GRAINS WIDTH MODEL ETA SECONDS\n", argv[0]);
     return 2;
   }
-  BedSpec spec;
+  BedSpec spec = default_spec().bed;
   spec.grains = std::strtoul(argv[1], nullptr, 10);
   spec.width = std::atof(argv[2]);
   const std::string model = argv[3];
-  SystemParams params;
+  SystemParams params = default_spec().system;
   params.box.width = spec.width;
   params.law.friction = model == "sign" ? FrictionModel::Sign : model == "viscous" ? FrictionModel::Viscous
                                                                                     : FrictionModel::SlipCap;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "schema.hpp"
 #include "system.hpp"
 
 namespace {
@@ -26,7 +27,7 @@ struct Outcome {
 };
 
 SystemParams params_for(double dt, double g) {
-  SystemParams p;
+  SystemParams p = default_spec().system;
   p.dt = dt;
   p.g = g;
   p.box.width = 1.0;

@@ -56,7 +56,7 @@ inline SystemParams box_params(double width) {
 
 // An intruder of the given shape in the middle of a 12 cm square scene, moving at the paper's 1.03 m/s.
 inline Intruder moving_intruder(Shape shape) {
-  Intruder in;
+  Intruder in = paper_intruder();
   in.shape = shape;
   in.x = 0.06;
   in.y = 0.05;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "schema.hpp"
 #include "system.hpp"
 
 namespace gd::test {
@@ -17,13 +18,20 @@ inline void add_grain(Particles& p, double x, double y, double d, double m) {
 
 // The paper's law without gravity, in a container much wider than the scene unless told otherwise.
 inline SystemParams quiet_params(double dt) {
-  SystemParams s;
+  SystemParams s = default_spec().system;
   s.dt = dt;
   s.g = 0.0;
   s.box.width = 1.0;
   s.skin = 0.2 * d1;
   s.max_overlap = 0.9;
   return s;
+}
+
+// An intruder of the config's default diameter, at the origin, at rest.
+inline Intruder paper_intruder() {
+  Intruder in;
+  in.radius = 0.5 * default_spec().intruder_diameter;
+  return in;
 }
 
 // Hertz head-on impact, F = kappa delta^{3/2}, reduced mass m, approach speed v.

@@ -83,7 +83,7 @@ class HeadOn : public ::testing::TestWithParam<std::tuple<double, bool>> {};
 
 TEST_P(HeadOn, MatchesHertzWithoutDamping) {
   const auto [v, wall] = GetParam();
-  ContactLaw law;
+  ContactLaw law = default_spec().system.law;
   law.sigma = 0.0;
   const double m = wall ? m1 : m1 * m2 / (m1 + m2);
   const double tc = hertz_contact_time(law.kappa, m, v);
@@ -95,7 +95,7 @@ TEST_P(HeadOn, MatchesHertzWithoutDamping) {
 
 TEST_P(HeadOn, RestitutionMatchesDampedOde) {
   const auto [v, wall] = GetParam();
-  const ContactLaw law;
+  const ContactLaw law = default_spec().system.law;
   const double m = wall ? m1 : m1 * m2 / (m1 + m2);
   const double tc = hertz_contact_time(law.kappa, m, v);
   const double e_sim = simulate(v, wall, law, tc / 500.0).restitution;

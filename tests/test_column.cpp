@@ -23,7 +23,7 @@ Speeds speeds(const Particles& p) {
 }
 
 TEST(Column, SettlesToRestAndTheFloorCarriesItsWeight) {
-  BedSpec spec;
+  BedSpec spec = default_spec().bed;
   spec.grains = 300;
   spec.width = 0.06;
   SystemParams params = quiet_params(1.749e-5);

@@ -17,7 +17,7 @@ TEST(Intruder, CircleContactIsThePapersDiskLawWithAnImmovableDisk) {
   Rng rng(5);
   int touching = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    Intruder in;
+    Intruder in = paper_intruder();
     in.x = 0.5;
     in.y = 0.3;
     in.vx = rng.uniform(0.0, 3.0);
@@ -46,7 +46,7 @@ TEST(Intruder, CircleContactIsThePapersDiskLawWithAnImmovableDisk) {
 TEST(Intruder, LoadIsTheReactionAndContactsAreClassified) {
   for (Shape shape : {Shape::Circle, Shape::HalfCircle, Shape::InvertedHalfCircle}) {
     SystemParams params = quiet_params(1.749e-5);
-    Intruder in;
+    Intruder in = paper_intruder();
     in.shape = shape;
     in.x = 0.5, in.y = 0.3, in.vx = 1.0;
     Particles p;

@@ -80,10 +80,10 @@ TEST(Kernels, WithoutIntruderAndWithALastBlockPartlyFilled) {
 }
 
 TEST(Kernels, SettledBedAroundAnIntruder) {
-  BedSpec spec;
+  BedSpec spec = default_spec().bed;
   spec.grains = 500;
   spec.width = 0.08;
-  Intruder in;
+  Intruder in = paper_intruder();
   in.x = 0.04;
   in.y = 0.02;
   Particles bed = generate_bed(spec, 3, Exclusion{in.x, in.y, in.radius});

@@ -53,7 +53,7 @@ TEST(Neighbours, ExactlyThePairsWithinReachAndEveryContactAfterMotion) {
   const double skin = 0.2 * d1;
   for (std::uint64_t seed : {1, 2, 3}) {
     Particles p = dense(seed, 900, 0.12);
-    Intruder in;
+    Intruder in = paper_intruder();
     in.x = in.y = 0.06;
     NeighbourList nl(skin);
     nl.build(p, &in);
@@ -87,7 +87,7 @@ TEST(Neighbours, IntruderCandidatesHoldEveryGrainThatCanTouchIt) {
   const double skin = 0.2 * d1;
   Particles p = dense(9, 900, 0.12);
   for (Shape shape : {Shape::Circle, Shape::HalfCircle, Shape::InvertedHalfCircle}) {
-    Intruder in;
+    Intruder in = paper_intruder();
     in.shape = shape;
     in.x = in.y = 0.06;
     NeighbourList nl(skin);
@@ -117,7 +117,7 @@ TEST(Neighbours, NoContactIsMissedDuringDynamics) {
   params.box.width = 0.12;
   Particles p = dense(4, 600, 0.12, 0.02, 0.05);
   for (std::size_t i = 0; i < p.size(); ++i) p.vx[i] = (i % 3 == 0 ? 2.0 : -1.0), p.vy[i] = (i % 2 ? 1.5 : -1.5);
-  Intruder in;
+  Intruder in = paper_intruder();
   in.x = 0.02;
   in.y = 0.05;
   in.vx = 3.0;

@@ -21,8 +21,8 @@ double weight(const Particles& p, double g) {
 // A 900-grain bed settled for 0.6 s in an 18 cm box around a held circle: at rest, but not quiet to the last
 // micrometre per second.
 struct Settled {
-  BedSpec spec;
-  Intruder in;
+  BedSpec spec = default_spec().bed;
+  Intruder in = paper_intruder();
   Particles grains;
   Settled() {
     spec.grains = 900;

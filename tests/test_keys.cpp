@@ -1,0 +1,99 @@
+// The keys of a replica (replica/keys.cpp): each fills a member of ReplicaSpec of its own, the defaults are the
+// paper's scene, and config/default.toml states every key, in the schema's order, at the schema's default.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "config/load.hpp"
+#include "config/toml_input.hpp"
+#include "replica_support.hpp"
+
+namespace gd::test {
+namespace {
+
+// A valid value of the key other than its default.
+cfg::Value another_value(const cfg::KeySpec& k) {
+  switch (k.type) {
+    case cfg::Type::Real: {
+      const double d = std::get<double>(k.def), up = d == 0 ? 1.0 : 2 * d;
+      return k.range.contains(up) ? up : 0.5 * d;
+    }
+    case cfg::Type::Integer:
+      return std::get<std::int64_t>(k.def) + 1;
+    case cfg::Type::Boolean:
+      return !std::get<bool>(k.def);
+    case cfg::Type::Choice:
+      return k.choices[0] == std::get<std::string>(k.def) ? k.choices[1] : k.choices[0];
+    case cfg::Type::Text:
+      return std::get<std::string>(k.def) + "x";
+    case cfg::Type::Reals:
+      return std::vector<double>{0.5};
+  }
+  return {};
+}
+
+TEST(Keys, EachKeyFillsAMemberOfItsOwn) {
+  const cfg::Schema& schema = replica_schema();
+  const cfg::Config defaults = cfg::defaults(schema);
+  const ReplicaSpec base = spec_of(defaults);
+  std::vector<ReplicaSpec> changed;
+  for (const cfg::KeySpec& k : schema.keys()) {
+    cfg::Config c = defaults;
+    c.set(k.key, another_value(k), "test");
+    changed.push_back(spec_of(c));
+    EXPECT_FALSE(changed.back() == base) << k.key << " fills no member";
+  }
+  for (std::size_t i = 0; i < changed.size(); ++i)
+    for (std::size_t j = i + 1; j < changed.size(); ++j)
+      EXPECT_FALSE(changed[i] == changed[j]) << schema.keys()[i].key << " and " << schema.keys()[j].key
+                                             << " fill the same member";
+}
+
+// The scene of the paper (Potiguar & Ding, "Simulation design"), value by value, each in the member it belongs to.
+TEST(Keys, TheDefaultsAreThePapersScene) {
+  const ReplicaSpec& s = default_spec();
+  EXPECT_EQ(s.bed.grains, 31276u);
+  EXPECT_EQ(s.bed.width, 1.0);
+  EXPECT_EQ(s.bed.d_small, 0.30e-2);
+  EXPECT_EQ(s.bed.m_small, 34.9e-6);
+  EXPECT_EQ(s.bed.d_large, 0.34e-2);
+  EXPECT_EQ(s.bed.m_large, 50.8e-6);
+  EXPECT_EQ(s.bed.fraction_large, 0.5);
+  EXPECT_EQ(s.system.box.width, s.bed.width);
+  EXPECT_EQ(s.system.law.kappa, 1.04e5);
+  EXPECT_EQ(s.system.law.sigma, 7.28e-2);
+  EXPECT_EQ(s.system.law.mu_pp, 0.10);
+  EXPECT_EQ(s.system.law.mu_pi, 0.27);
+  EXPECT_EQ(s.system.g, 9.81);
+  EXPECT_EQ(s.shape, Shape::Circle);
+  EXPECT_EQ(s.intruder_diameter, 0.0254);
+  EXPECT_EQ(s.depth, 0.075);
+  EXPECT_EQ(s.drag.speed, 1.03);
+}
+
+TEST(Keys, DefaultTomlStatesEveryKeyInTheSchemasOrderAtItsDefault) {
+  const std::string name = "config/default.toml";
+  const cfg::Schema& schema = replica_schema();
+  const toml::table document = cfg::detail::parse_document(cfg::read_text(source_path(name)), name);
+  const auto entries = cfg::detail::flatten(document, name);  // pointing into document
+  std::vector<std::string> stated, declared;
+  for (const auto& e : entries) stated.push_back(e.key);
+  for (const cfg::KeySpec& k : schema.keys()) declared.push_back(k.key);
+  for (const std::string& k : declared)
+    if (std::find(stated.begin(), stated.end(), k) == stated.end()) ADD_FAILURE() << name << " does not state " << k;
+  for (const std::string& k : stated)
+    if (!schema.find(k)) ADD_FAILURE() << name << " states " << k << ", which is not a key";
+  EXPECT_EQ(stated, declared) << name << " must list every key of `graindrag keys`, once, in its order";
+  for (const auto& e : entries) {
+    const cfg::KeySpec* spec = schema.find(e.key);
+    if (!spec) continue;
+    const cfg::Value value = cfg::detail::read_value(*spec, *e.node, e.source);
+    EXPECT_TRUE(value == spec->def) << e.source << ": " << e.key << " = " << cfg::to_toml(value)
+                                    << ", but its default is " << cfg::to_toml(spec->def);
+  }
+}
+
+}  // namespace
+}  // namespace gd::test
