@@ -101,10 +101,12 @@ struct WallGap {
 
 }  // namespace gd
 
-// The evaluators themselves: one source, included here for double (the operations of scalar_ops.hpp) and
-// by simd-inl.h inside each Highway target's namespace, whose code carries that target's instruction set.
+// The evaluators themselves, and the half kick of the integrator (kick.inl): one source, included here for
+// double (the operations of scalar_ops.hpp) and by simd-inl.h inside each Highway target's namespace, whose code
+// carries that target's instruction set.
 namespace gd {
 template <class R>
 concept LawNumber = std::floating_point<R>;
 #include "contact_law.inl"
+#include "kick.inl"
 }  // namespace gd

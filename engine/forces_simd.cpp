@@ -130,12 +130,10 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
     count == lanes ? store(v, f.data() + base) : store_first(v, f.data() + base, count);
   };
   put(fx, p.fx), put(fy, p.fy), put(tau, p.torque);
-  // The end of the step, half_kick's operations, unless the intruder's forces are still to come for these
+  // The end of the step, the half kick (kick.inl), unless the intruder's forces are still to come for these
   // grains: the blocks of its candidates are kicked after them (SimdForces::evaluate).
   if (a.kick && !a.intruder_block[b]) {
-    V vx = i.vx + c.half_dt * (fx * i.inv_mass);
-    V vy = i.vy + c.half_dt * (fy * i.inv_mass - c.g);
-    V w = i.omega + c.half_dt * (tau * i.inv_inertia);
+    auto [vx, vy, w] = half_kicked(i.vx, i.vy, i.omega, fx, fy, tau, i.inv_mass, i.inv_inertia, c.half_dt, c.g);
     if (a.mobile) {
       const V m = field(a.mobile, 0.0);
       vx = m * vx, vy = m * vy, w = m * w;

@@ -1,5 +1,7 @@
 #include "integrator.hpp"
 
+#include "contact_law.hpp"
+
 namespace gd {
 
 void half_kick(Particles& p, double dt, double g, const double* mobile) { half_kick(p, dt, g, 0, p.size(), mobile); }
@@ -16,16 +18,18 @@ void half_kick(Particles& p, double dt, double g, std::size_t begin, std::size_t
   const double* __restrict iI = p.inv_inertia.data();
   if (mobile) {
     for (std::size_t i = begin; i < end; ++i) {
-      vx[i] = mobile[i] * (vx[i] + h * (fx[i] * im[i]));
-      vy[i] = mobile[i] * (vy[i] + h * (fy[i] * im[i] - g));
-      w[i] = mobile[i] * (w[i] + h * (tau[i] * iI[i]));
+      const Kicked<double> k = half_kicked(vx[i], vy[i], w[i], fx[i], fy[i], tau[i], im[i], iI[i], h, g);
+      vx[i] = mobile[i] * k.vx;
+      vy[i] = mobile[i] * k.vy;
+      w[i] = mobile[i] * k.omega;
     }
     return;
   }
   for (std::size_t i = begin; i < end; ++i) {
-    vx[i] += h * (fx[i] * im[i]);
-    vy[i] += h * (fy[i] * im[i] - g);
-    w[i] += h * (tau[i] * iI[i]);
+    const Kicked<double> k = half_kicked(vx[i], vy[i], w[i], fx[i], fy[i], tau[i], im[i], iI[i], h, g);
+    vx[i] = k.vx;
+    vy[i] = k.vy;
+    w[i] = k.omega;
   }
 }
 

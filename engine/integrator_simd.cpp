@@ -14,7 +14,7 @@ namespace {
 
 using namespace simd;
 
-// half_kick then drift of the grains [i, i + lanes of dd), the same operations as integrator.cpp's loops
+// The half kick (kick.inl) then drift of the grains [i, i + lanes of dd), as integrator.cpp's loops
 // (with sleeping grains, the new velocities times `mobile`: 1 leaves an awake grain's bits as they are).
 template <class V>
 struct Drifted {
@@ -24,11 +24,9 @@ template <bool Sleeping, class DD>
 HWY_INLINE Drifted<hn::Vec<DD>> kick_drift(DD dd, Particles& p, double dt, double g, const double* x0,
                                            const double* y0, const double* mobile, std::size_t i) {
   const auto h = hn::Set(dd, 0.5 * dt), step = hn::Set(dd, dt), gravity = hn::Set(dd, g);
-  const auto im = hn::LoadU(dd, p.inv_mass.data() + i);
-  auto vx = hn::LoadU(dd, p.vx.data() + i) + h * (hn::LoadU(dd, p.fx.data() + i) * im);
-  auto vy = hn::LoadU(dd, p.vy.data() + i) + h * (hn::LoadU(dd, p.fy.data() + i) * im - gravity);
-  auto w = hn::LoadU(dd, p.omega.data() + i) +
-           h * (hn::LoadU(dd, p.torque.data() + i) * hn::LoadU(dd, p.inv_inertia.data() + i));
+  const auto load = [&](const AlignedVector<double>& field) { return hn::LoadU(dd, field.data() + i); };
+  auto [vx, vy, w] = half_kicked(load(p.vx), load(p.vy), load(p.omega), load(p.fx), load(p.fy), load(p.torque),
+                                 load(p.inv_mass), load(p.inv_inertia), h, gravity);
   if constexpr (Sleeping) {
     const auto m = hn::LoadU(dd, mobile + i);
     vx = m * vx, vy = m * vy, w = m * w;

@@ -25,6 +25,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class R>
 concept LawNumber = !std::floating_point<R>;
 #include "contact_law.inl"
+#include "kick.inl"
 
 namespace simd {
 
