@@ -270,11 +270,11 @@ std::vector<SummaryEntry> Replica::summary() const {
     out.push_back({name + "_mean", m.mean, units});
     out.push_back({name + "_sem", m.sem, units});
   }
-  const double V = spec_.drag.speed, g = spec_.system.g;
+  const double V = spec_.drag.speed;
   const double H = spec_.intruder_height();
   const double steps = static_cast<double>(sys_->steps());
   out.push_back({"speed", V, "m/s"});
-  out.push_back({"froude", V * V / (g * spec_.intruder_diameter), "1"});
+  out.push_back({"froude", spec_.froude(), "1"});
   out.push_back({"surface_height", settle_.surface_height, "m"});
   out.push_back({"intruder_height", H, "m"});
   out.push_back({"depth", settle_.surface_height - H, "m"});

@@ -57,6 +57,8 @@ struct ReplicaSpec {
 
   // The intruder's height above the floor: H = h_expected - D.
   double intruder_height() const { return expected_surface_height(bed) - depth; }
+  // Fr = V^2 / (g d_I).
+  double froude() const { return drag.speed * drag.speed / (system.g * intruder_diameter); }
   std::uint64_t drag_steps() const;
   std::uint64_t steps_per(double interval) const;
   bool operator==(const ReplicaSpec&) const = default;

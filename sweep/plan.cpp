@@ -91,7 +91,7 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
     r.shape = c.text(kShape);
     r.speed = s.drag.speed;
     r.depth = s.depth;
-    r.froude = s.drag.speed * s.drag.speed / (s.system.g * s.intruder_diameter);
+    r.froude = s.froude();
     for (const std::string& k : t.extra_keys) r.extras.push_back(cfg::to_toml(c.value(k)));
 
     const auto [bed, new_bed] = beds.try_emplace(joined_values(c, bed_keys), t.beds.size());
