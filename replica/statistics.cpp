@@ -6,10 +6,13 @@
 namespace gd {
 
 namespace {
-double naive_sem(const std::vector<double>& v) {
-  double mean = 0.0;
-  for (double x : v) mean += x;
-  mean /= static_cast<double>(v.size());
+double mean_of(std::span<const double> v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+double naive_sem(std::span<const double> v) {
+  const double mean = mean_of(v);
   double ss = 0.0;
   for (double x : v) ss += (x - mean) * (x - mean);
   const double n = static_cast<double>(v.size());
@@ -17,12 +20,16 @@ double naive_sem(const std::vector<double>& v) {
 }
 }  // namespace
 
+MeanSem mean_sem(std::span<const double> samples) {
+  const double nan = std::nan("");
+  if (samples.empty()) return {nan, nan};
+  return {mean_of(samples), samples.size() < 2 ? nan : naive_sem(samples)};
+}
+
 MeanSem block_average(std::span<const double> samples) {
   MeanSem out;
   if (samples.empty()) return out;
-  double sum = 0.0;
-  for (double x : samples) sum += x;
-  out.mean = sum / static_cast<double>(samples.size());
+  out.mean = mean_of(samples);
   if (samples.size() < 2) return out;
 
   std::vector<double> sems;

@@ -1,5 +1,6 @@
 #pragma once
-// Mean and standard error of a correlated series, by block averaging (Flyvbjerg & Petersen 1989).
+// Mean and standard error: of independent samples (replicas), and of a correlated series by block averaging
+// (Flyvbjerg & Petersen 1989).
 #include <span>
 
 namespace gd {
@@ -9,6 +10,10 @@ struct MeanSem {
   double sem = 0.0;
   int level = 0;  // blocking level used: blocks of 2^level samples
 };
+
+// Of independent samples: the mean, and the standard deviation over sqrt(n); NaN where undefined (no sample,
+// or the sem of one).
+MeanSem mean_sem(std::span<const double> samples);
 
 // The series is halved repeatedly (neighbouring samples averaged); at each level the naive standard error
 // of the block means is computed. Samples closer than the correlation time make the naive error too small;

@@ -12,6 +12,7 @@
 #include "h5.hpp"
 #include "provenance.hpp"  // project_version
 #include "replica_file.hpp"
+#include "statistics.hpp"  // mean_sem
 #include "text.hpp"
 
 namespace gd::sweep {
@@ -76,21 +77,6 @@ Result read_result(const fs::path& file, const PlannedReplica& planned) {
   const h5::Group provenance = root.open_group("provenance");
   r.build = provenance.attr_str("version") + " " + provenance.attr_str("commit");
   return r;
-}
-
-struct MeanSem {
-  double mean, sem;
-};
-MeanSem mean_sem(const std::vector<double>& x) {
-  const double n = static_cast<double>(x.size());
-  if (x.empty()) return {std::nan(""), std::nan("")};
-  double sum = 0;
-  for (double v : x) sum += v;
-  const double mean = sum / n;
-  if (x.size() < 2) return {mean, std::nan("")};
-  double ss = 0;
-  for (double v : x) ss += (v - mean) * (v - mean);
-  return {mean, std::sqrt(ss / (n - 1) / n)};
 }
 
 // Element-wise mean over the runs of one of their arrays, get(run), in the runs' order.
