@@ -102,11 +102,7 @@ void drive(Replica& r, const ReplicaArgs& a, const cfg::Config& c, OnSettled on_
   r.set_executor(&threads);
   ProgressPrinter progress(a.config.filename().string());
   for (bool running = true; running;) {
-    const Replica::Stop stop = r.advance(std::ref(progress));
-    if (stop == Replica::Stop::Checkpoint) {
-      if (a.checkpoint) store::write_checkpoint(*a.checkpoint, r.state(), c);
-      continue;
-    }
+    const Replica::Stop stop = store::advance_checkpointed(r, a.checkpoint, c, std::ref(progress));
     progress.finish();
     if (stop == Replica::Stop::Settled) print_settle(r.settle_report());
     running = stop == Replica::Stop::Settled && !on_settled(r);

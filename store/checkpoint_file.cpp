@@ -166,4 +166,16 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
   });
 }
 
+Replica::Stop advance_checkpointed(Replica& r, const std::optional<std::filesystem::path>& checkpoint,
+                                   const cfg::Config& config, const ProgressFn& progress,
+                                   const std::function<void()>& written) {
+  for (;;) {
+    const Replica::Stop stop = r.advance(progress);
+    if (stop != Replica::Stop::Checkpoint) return stop;
+    if (!checkpoint) continue;
+    write_checkpoint(*checkpoint, r.state(), config);
+    if (written) written();
+  }
+}
+
 }  // namespace gd::store

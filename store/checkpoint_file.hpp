@@ -2,6 +2,8 @@
 // A replica's whole state at a checkpoint boundary: grains (with their last forces), intruder, clock,
 // accumulators, frames taken so far. Written atomically; read back, the replica continues bit for bit.
 #include <filesystem>
+#include <functional>
+#include <optional>
 
 #include "config/config.hpp"
 #include "mismatch.hpp"
@@ -12,5 +14,11 @@ namespace gd::store {
 void write_checkpoint(const std::filesystem::path& path, const ReplicaState& state, const cfg::Config& config);
 // Refuses (Mismatch) a file that is not a checkpoint, or one written by a run with a different resolved config.
 ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config);
+
+// Runs r to its next Stop::Settled or Stop::Done, writing its state to `checkpoint` (when given) at every
+// checkpoint boundary on the way, and calling `written` after each write.
+Replica::Stop advance_checkpointed(Replica& r, const std::optional<std::filesystem::path>& checkpoint,
+                                   const cfg::Config& config, const ProgressFn& progress = {},
+                                   const std::function<void()>& written = {});
 
 }  // namespace gd::store

@@ -53,15 +53,12 @@ class Credit {
 
 // Runs r to its next Settled or Done, writing a checkpoint at every boundary on the way, each journaled with
 // the work that led to it (after the write: a kill between the two loses credit, never counts work twice).
-Replica::Stop advance_checkpointed(Replica& r, const Context& ctx, const std::string& id, const cfg::Config& config,
-                                   Credit& credit, const ProgressFn& progress) {
-  for (;;) {
-    const Replica::Stop stop = r.advance(progress);
-    if (stop != Replica::Stop::Checkpoint) return stop;
-    store::write_checkpoint(ctx.layout.checkpoint(id), r.state(), config);
+Replica::Stop advance_journaled(Replica& r, const Context& ctx, const std::string& id, const cfg::Config& config,
+                                Credit& credit, const ProgressFn& progress) {
+  return store::advance_checkpointed(r, ctx.layout.checkpoint(id), config, progress, [&] {
     const auto [particle_steps, seconds] = credit.take(r);
     ctx.journal.record("checkpoint", id, particle_steps, seconds);
-  }
+  });
 }
 
 }  // namespace
@@ -96,7 +93,7 @@ Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
     Replica r = resumed ? Replica::resume(spec, store::read_checkpoint(checkpoint, config)) : Replica::fresh(spec);
     job = ctx.monitor.begin(bed.id, Phase::Settle, bed.grains, r.system().steps(), bed.settle_steps);
     Credit credit(r);
-    advance_checkpointed(r, ctx, bed.id, config, credit, ctx.monitor.progress(*job));  // to Stop::Settled
+    advance_journaled(r, ctx, bed.id, config, credit, ctx.monitor.progress(*job));  // to Stop::Settled
     store::write_bed(file, r.bed(), config);
     const SettleReport& s = r.settle_report();
     const auto [particle_steps, seconds] = credit.take(r);
@@ -144,7 +141,7 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
     job = ctx.monitor.begin(threads > 1 ? fmt::format("{}x{}", id, threads) : id, Phase::Drag, planned.grains,
                             r.system().steps(), planned.drag_steps);
     Credit credit(r);
-    advance_checkpointed(r, ctx, id, config, credit, ctx.monitor.progress(*job));  // to Stop::Done
+    advance_journaled(r, ctx, id, config, credit, ctx.monitor.progress(*job));  // to Stop::Done
     store::write_replica(result, r, config);
     const std::vector<SummaryEntry> s = r.summary();
     const auto v = [&](std::string_view name) { return summary_value(s, name); };
