@@ -35,7 +35,7 @@ struct Drag {
   bool far() const { return now.intruder()->x > far_x; }
   void reset() { now = warm; }
 };
-Drag& drag(std::size_t n, Kernel kernel, bool sort, double skin = SystemParams{}.skin) {
+Drag& drag(std::size_t n, Kernel kernel, bool sort, double skin = paper_params().skin) {
   static std::map<std::tuple<std::size_t, Kernel, bool, double>, std::unique_ptr<Drag>> systems;
   auto& s = systems[{n, kernel, sort, skin}];
   if (!s) {
@@ -171,7 +171,7 @@ BENCHMARK(BM_TwoReplicasOverOne)->Unit(benchmark::kMillisecond)->MinTime(4.0);
 // args: speed in mm/s, sleep.intruder_margin in mm.
 void BM_SleepOverAwake(benchmark::State& state) {
   const double speed = 1e-3 * static_cast<double>(state.range(0));
-  SystemParams p = params_for(Kernel::Simd, true, SystemParams{}.skin);
+  SystemParams p = params_for(Kernel::Simd, true, paper_params().skin);
   const int warm_steps = static_cast<int>(0.1 / p.dt);
   System awake = drag_system(31276, p, warm_steps, speed);
   p.sleep.enabled = true;

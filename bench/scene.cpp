@@ -23,7 +23,6 @@ BedSpec spec_for(std::size_t n) {
   return s;
 }
 
-SystemParams paper_params() { return default_spec().system; }
 
 // At rest as the replica layer judges it with the config's defaults (settle.ke_per_grain, settle.median_speed,
 // settle.max_speed).
@@ -105,6 +104,8 @@ bool load(Scene& s, const std::string& path) {
 }
 
 }  // namespace
+
+SystemParams paper_params() { return default_spec().system; }
 
 std::string cache_dir() { return GRAINDRAG_BENCH_CACHE; }
 

@@ -16,6 +16,9 @@ struct Scene {
   double settle_time = 0.0;  // simulated seconds it took to come to rest
 };
 
+// The config's defaults (replica/keys.cpp): the paper's parameters, in its container of 1 m.
+SystemParams paper_params();
+
 // The settled bed of n grains (31276 or 46900), from the cache or settled now (and cached).
 const Scene& settled_bed(std::size_t n);
 

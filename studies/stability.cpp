@@ -45,6 +45,7 @@ Outcome impact(double d, double m, double v, bool intruder, double dt) {
   if (intruder) {
     p.add(0.5, 0.5, a, m, 0.4 * m * a * a);
     Intruder i;
+    i.radius = 0.5 * default_spec().intruder_diameter;
     i.x = 0.5 - a - i.radius - gap;
     i.y = 0.5;
     i.vx = v;
