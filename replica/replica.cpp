@@ -295,12 +295,12 @@ std::vector<SummaryEntry> Replica::summary() const {
   const auto add = [&](const result::Field& f, double value) {
     out.push_back({std::string(f.name), value, f.unit, f.kind});
   };
-  const double V = spec_.drag.speed, g = spec_.system.g;
+  const double V = spec_.drag.speed;
   const double H = spec_.intruder_height();
   const double steps = static_cast<double>(sys_->steps());
   namespace s = result::summary;
   add(s::speed, V);
-  add(s::froude, V * V / (g * spec_.intruder_diameter));
+  add(s::froude, spec_.froude());
   add(s::surface_height, settle_.surface_height);
   add(s::intruder_height, H);
   add(s::depth, settle_.surface_height - H);

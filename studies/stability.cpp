@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "schema.hpp"
 #include "system.hpp"
 
 namespace {
@@ -26,7 +27,7 @@ struct Outcome {
 };
 
 SystemParams params_for(double dt, double g) {
-  SystemParams p;
+  SystemParams p = default_spec().system;
   p.dt = dt;
   p.g = g;
   p.box.width = 1.0;
@@ -44,6 +45,7 @@ Outcome impact(double d, double m, double v, bool intruder, double dt) {
   if (intruder) {
     p.add(0.5, 0.5, a, m, 0.4 * m * a * a);
     Intruder i;
+    i.radius = 0.5 * default_spec().intruder_diameter;
     i.x = 0.5 - a - i.radius - gap;
     i.y = 0.5;
     i.vx = v;
