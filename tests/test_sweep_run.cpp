@@ -248,7 +248,16 @@ TEST(SweepRun, DigestsOfResultsAreAdoptedByANewDirectory) {
   EXPECT_NE(out.find("adopted 2 results"), std::string::npos) << out;
   EXPECT_NE(out.find("2 to run"), std::string::npos) << out;
   EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
-  EXPECT_LT(fs::file_size(digests / "r0000.h5") * 2, fs::file_size(reference() / "results" / "r0000.h5"));
+  // A digest drops the per-row series and the fields, keeping the series as block means: each the mean of its
+  // rows of the result's series (the last partial block dropped).
+  EXPECT_LT(fs::file_size(digests / "r0000.h5"), fs::file_size(reference() / "results" / "r0000.h5"));
+  EXPECT_EQ(std::system(("/usr/bin/python3 -c \"import h5py, numpy as np, sys; d = h5py.File('" +
+                         (digests / "r0000.h5").string() + "', 'r'); r = h5py.File('" +
+                         (reference() / "results" / "r0000.h5").string() + "', 'r'); b = d['timeseries_blocks']; "
+                         "k = int(b.attrs['rows_per_block']); c = list(b.attrs['columns']).index('drag'); "
+                         "x = r['timeseries/drag'][: len(b) * k].reshape(len(b), k).mean(axis=1); "
+                         "sys.exit(int('timeseries' in d or 'fields' in d or len(b) > 256 or "
+                         "not np.allclose(b[:, c], x, rtol=1e-6)))\"").c_str()), 0);
 
   // --no-run: the table from the digests alone, nothing run (the rows of the missing replicas incomplete).
   const fs::path only = work / "only";
