@@ -114,7 +114,11 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   if (drag && s.drag.skip_start + s.drag.skip_end >= s.drag.distance)
     inconsistent(source, "drag.skip_start",
                  "drag.skip_start + drag.skip_end = " + num(s.drag.skip_start + s.drag.skip_end) +
-                     " leaves no averaging window in drag.distance = " + num(s.drag.distance) + " m");
+                     " leaves no averaging window in drag.distance = " + num(s.drag.distance) +
+                     " m; for a drag this short set both, e.g. in the defaults' proportions --set drag.skip_start=" +
+                     num(default_spec().drag.skip_start / default_spec().drag.distance * s.drag.distance) +
+                     " --set drag.skip_end=" +
+                     num(default_spec().drag.skip_end / default_spec().drag.distance * s.drag.distance));
   for (const auto& [key, value] : {std::pair{"drag.sample_interval", s.drag.sample_interval},
                                    {"fields.interval", s.measure.field_interval},
                                    {"settle.check_interval", s.settle.check_interval},

@@ -47,6 +47,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"into_the_floor", "run " + small + " --set intruder.depth=0.2", "into the floor"},
                       Bad{"through_the_surface", "run " + small + " --set intruder.depth=0.005", "through the surface"},
                       Bad{"into_the_right_wall", "run " + small + " --set drag.distance=0.2", "right wall"},
+                      // The remedy in the defaults' proportions: 0.127 / 0.81 and 0.0254 / 0.81 of 0.03 m.
+                      Bad{"no_window_in_a_short_drag", "run " + small + " --set drag.distance=0.03",
+                          "--set drag.skip_start=0.0047037 --set drag.skip_end=0.000940741"},
                       Bad{"grains_wider_than_the_container", "run " + small + " --set bed.d_large=1e6", "bed.d_large"},
                       Bad{"a_billion_grains", "run " + small + " --set bed.grains=1000000000", "bed.grains asks for"},
                       Bad{"a_billion_bins", "run " + small + " --set profiles.bins=1000000000", "profiles.bins asks for"},
