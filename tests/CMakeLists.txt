@@ -75,3 +75,10 @@ graindrag_test(test_threads test_threads.cpp LINK graindrag_parallel)
 add_test(NAME python_package COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py
                                      ${GRAINDRAG_SWEEP_REFERENCE})
 set_tests_properties(python_package PROPERTIES FIXTURES_REQUIRED sweep_reference)
+# The reproduction's scripts still draw every panel and write every claim from the committed table (into a
+# scratch directory: the committed figures and report are left as they are).
+add_test(NAME reproduction_scripts COMMAND sh -c "set -e; out=$(mktemp -d); \
+  /usr/bin/python3 ${PROJECT_SOURCE_DIR}/results/paper/figures.py --out $out/figures; \
+  /usr/bin/python3 ${PROJECT_SOURCE_DIR}/results/paper/claims.py --out $out/REPRODUCTION.md; \
+  test -s $out/figures/fits.csv; grep -q '^| claim | figure' $out/REPRODUCTION.md; rm -rf $out")
+set_tests_properties(reproduction_scripts PROPERTIES ENVIRONMENT "GRAINDRAG=$<TARGET_FILE:graindrag>")

@@ -22,6 +22,13 @@ HALVES = ("half-circle", "inverted-half-circle")
 PROVISIONAL = 3  # fewer seeds than this behind a verdict's numbers: provisional
 
 
+def verdict_of(passed):
+    """One claim tested on several series: reproduced when every one passes, partly when some do."""
+    if not passed:
+        return None
+    return "reproduced" if all(passed) else "partly" if any(passed) else "not reproduced"
+
+
 def pm(m, s, digits=3):
     return f"{m:.{digits}g} ± {s:.2g}" if np.isfinite(s) else f"{m:.{digits}g}"
 
@@ -55,7 +62,7 @@ class Claims:
                 numbers.append(f"D = {depth * 100:.2f} cm: R = {q['coefficients'][0]:.3g} + {q['coefficients'][1]:.3g} V"
                                f" + ({a2:.3g} ± {e2:.2g}) V², R² = {q['r2']:.4f} (linear: {lin['r2']:.4f})")
                 ok.append(a2 > 3 * e2 and q["r2"] > 0.99)
-            verdict = None if not ok else ("reproduced" if all(ok) else "partly" if any(ok) else "not reproduced")
+            verdict = verdict_of(ok)
             self.add(f"Drag on the {shape} is approximately quadratic in V at every depth", "3-5",
                      "degree-2 fit over the 16 speeds: V² coefficient > 3 s.e. and R² > 0.99", "; ".join(numbers),
                      verdict, runs)
@@ -99,7 +106,7 @@ class Claims:
                 numbers.append(f"{shape} V = {speed * 100:.1f}: slope {lin['coefficients'][1]:.3g} N/m, R² = "
                                f"{lin['r2']:.4f}, curvature {curv:.1f} s.e.")
                 ok.append(lin["r2"] > 0.98)
-        verdict = None if not ok else ("reproduced" if all(ok) else "partly" if any(ok) else "not reproduced")
+        verdict = verdict_of(ok)
         self.add("Drag is linear in D (all shapes, the paper's speeds)", "6, 7",
                  "linear fit over the 10 depths with R² > 0.98 (the curvature of a degree-2 fit in its s.e. is given)",
                  "; ".join(numbers), verdict, runs)
@@ -152,8 +159,7 @@ class Claims:
             numbers.append(f"D = {depth * 100:.2f} cm: {text}")
             if ok is not None:
                 verdicts.append(ok)
-        verdict = None if not verdicts else ("reproduced" if all(verdicts) else "partly" if any(verdicts) else
-                                             "not reproduced")
+        verdict = verdict_of(verdicts)
         self.add(claim, figure, test, "; ".join(numbers), verdict, runs)
 
     @staticmethod
@@ -239,8 +245,7 @@ class Claims:
             ok.append(slope > 2 * err if sign > 0 else slope < -2 * err if sign < 0 else abs(slope) < 2 * err)
         self.add("Circle lift over the first depths: rising at 61.8 cm/s, a plateau at 165, falling at 247", "11",
                  "sign of the slope of a linear fit over D = 3.75-11.25 cm: > 2 s.e., within 2 s.e. of 0, < -2 s.e.",
-                 "; ".join(numbers), None if not ok else "reproduced" if all(ok) else "partly" if any(ok)
-                 else "not reproduced", runs)
+                 "; ".join(numbers), verdict_of(ok), runs)
         d, m, s, n = self.t.series("inverted-half-circle", DEPTH_BED, "depth", "lift", speed=0.618)
         if len(d) >= 6:
             rest = m[d >= 0.075 - 1e-9]
@@ -266,8 +271,7 @@ class Claims:
             ok.append(m[-1] < 0.7 * m[0] and spread < 0.15)
         self.add("The contact number falls with V to a plateau", "14, 18",
                  "contacts at 309 cm/s < 0.7 x those at 10.3 cm/s, and within 15 % of each other over V ≥ 227 cm/s",
-                 "; ".join(numbers), None if not ok else "reproduced" if all(ok) else "partly" if any(ok)
-                 else "not reproduced", runs)
+                 "; ".join(numbers), verdict_of(ok), runs)
 
     def rear_fraction(self, shape, speed, depth, bed):
         data, n = self.t.cell(shape, speed, depth, bed)
@@ -315,7 +319,7 @@ class Claims:
             ok.append(1 - fast > 0.95 and 1 - fast > 1 - slow)
         self.add("Forces and contacts concentrate on the leading side (|φ| < π/2) at high V", "13, 14",
                  "leading-side share of contacts > 95 % at 309 cm/s and larger than at 10.3 cm/s", "; ".join(numbers),
-                 None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+                 verdict_of(ok), runs)
 
     def detachment_suppressed(self):
         """Fig. 22's inset: at 165 cm/s the deep circle keeps contacts on its rear, the shallow one does not."""
@@ -387,7 +391,7 @@ class Claims:
                 ok.append(spread < 0.2 * max(abs(x) for x in vals))
         self.add("The flat side's lift falls with V to a common plateau at high V, independent of depth", "20",
                  "the mean flat-side lift over V ≥ 227 cm/s differs between depths by < 20 %", "; ".join(numbers),
-                 None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+                 verdict_of(ok), runs)
 
     def sides(self):
         v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "lift_top", depth=0.0375)
@@ -409,7 +413,7 @@ class Claims:
                 ok.append(f["r2"] > 0.98)
         self.add("Bottom lift on the circle is linear in D at every speed, with a smaller slope when fast", "23",
                  "linear fit R² > 0.98 at each speed", "; ".join(numbers),
-                 None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+                 verdict_of(ok), runs)
 
     def drag_size(self, table):
         """Beyond the paper: drag against d_I (config/sweep-paper-drag-size.toml)."""
@@ -438,7 +442,7 @@ class Claims:
         self.add("Beyond the paper: drag is linear in d_I (the paper's preliminary result), at 2 speeds and 2 depths",
                  "beyond-drag-vs-diameter", "linear fit over d_I = 1.27-5.08 cm with R² > 0.98 and a degree-2 "
                  "curvature below 3 s.e.", "; ".join(numbers),
-                 None if not ok else "reproduced" if all(ok) else "partly" if any(ok) else "not reproduced", runs)
+                 verdict_of(ok), runs)
 
     def write(self, path):
         lines = ["# Reproduction of Potiguar & Ding, claim by claim", "",
