@@ -38,14 +38,21 @@ class Claims:
         self.t = table
         self.rows = []
 
-    def add(self, claim, figure, test, numbers, verdict, runs):
+    def add(self, claim, figure, test, numbers, verdict, runs, series=None):
+        """series: (measured, expected) for a claim made over several series (depths, shapes, speeds)."""
         runs = [int(r) for r in runs]
         planned = len(runs)
         if verdict is None or not runs:
             verdict, numbers = "not measured yet", "waiting for the campaign's replicas of these cells"
-        elif min(runs) < PROVISIONAL:
-            verdict += f" (provisional: {min(runs)}-{max(runs)} seeds)" if min(runs) != max(runs) else \
-                f" (provisional: {min(runs)} seed{'s' if min(runs) > 1 else ''})"
+        else:
+            notes = []
+            if min(runs) < PROVISIONAL:
+                notes.append(f"{min(runs)}-{max(runs)} seeds" if min(runs) != max(runs) else
+                             f"{min(runs)} seed{'s' if min(runs) > 1 else ''}")
+            if series and series[0] < series[1]:
+                notes.append(f"{series[0]} of {series[1]} series measured")
+            if notes:
+                verdict += f" (provisional: {'; '.join(notes)})"
         self.rows.append((claim, figure, test, numbers or f"{planned} points measured", verdict))
 
     # ---- drag ----
@@ -65,7 +72,7 @@ class Claims:
             verdict = verdict_of(ok)
             self.add(f"Drag on the {shape} is approximately quadratic in V at every depth", "3-5",
                      "degree-2 fit over the 16 speeds: V² coefficient > 3 s.e. and R² > 0.99", "; ".join(numbers),
-                     verdict, runs)
+                     verdict, runs, series=(len(ok), 3))
 
     def drag_low_speed_deviation(self):
         numbers, runs, dev = [], [], {}
@@ -109,7 +116,7 @@ class Claims:
         verdict = verdict_of(ok)
         self.add("Drag is linear in D (all shapes, the paper's speeds)", "6, 7",
                  "linear fit over the 10 depths with R² > 0.98 (the curvature of a degree-2 fit in its s.e. is given)",
-                 "; ".join(numbers), verdict, runs)
+                 "; ".join(numbers), verdict, runs, series=(len(ok), 7))
 
     def shapes_compared(self):
         larger, inv_larger, ratio_sum, runs, cells = 0, 0, [], [], 0
@@ -160,7 +167,7 @@ class Claims:
             if ok is not None:
                 verdicts.append(ok)
         verdict = verdict_of(verdicts)
-        self.add(claim, figure, test, "; ".join(numbers), verdict, runs)
+        self.add(claim, figure, test, "; ".join(numbers), verdict, runs, series=(len(verdicts), 3))
 
     @staticmethod
     def sign_runs(v, m):
@@ -245,7 +252,7 @@ class Claims:
             ok.append(slope > 2 * err if sign > 0 else slope < -2 * err if sign < 0 else abs(slope) < 2 * err)
         self.add("Circle lift over the first depths: rising at 61.8 cm/s, a plateau at 165, falling at 247", "11",
                  "sign of the slope of a linear fit over D = 3.75-11.25 cm: > 2 s.e., within 2 s.e. of 0, < -2 s.e.",
-                 "; ".join(numbers), verdict_of(ok), runs)
+                 "; ".join(numbers), verdict_of(ok), runs, series=(len(ok), 3))
         d, m, s, n = self.t.series("inverted-half-circle", DEPTH_BED, "depth", "lift", speed=0.618)
         if len(d) >= 6:
             rest = m[d >= 0.075 - 1e-9]
@@ -271,7 +278,7 @@ class Claims:
             ok.append(m[-1] < 0.7 * m[0] and spread < 0.15)
         self.add("The contact number falls with V to a plateau", "14, 18",
                  "contacts at 309 cm/s < 0.7 x those at 10.3 cm/s, and within 15 % of each other over V ≥ 227 cm/s",
-                 "; ".join(numbers), verdict_of(ok), runs)
+                 "; ".join(numbers), verdict_of(ok), runs, series=(len(ok), 3))
 
     def rear_fraction(self, shape, speed, depth, bed):
         data, n = self.t.cell(shape, speed, depth, bed)
@@ -306,7 +313,7 @@ class Claims:
         self.add("A trail of low density forms behind the intruder at high V; onset near the estimate "
                  "sqrt((d + d_I) g / 2) = 37.5 cm/s, later when deep", "13-16",
                  "the share of the circle's contacts on its rear half (|φ| > π/2) falls below 5 % from a speed "
-                 "between 20.6 and 103 cm/s at every depth", "; ".join(numbers), verdict, runs)
+                 "between 20.6 and 103 cm/s at every depth", "; ".join(numbers), verdict, runs, series=(len(onset), 3))
         numbers, runs, ok = [], [], []
         for depth in (0.0375, 0.075, 0.15):
             slow, n1 = self.rear_fraction("circle", 0.103, depth, SPEED_BED)
@@ -319,7 +326,7 @@ class Claims:
             ok.append(1 - fast > 0.95 and 1 - fast > 1 - slow)
         self.add("Forces and contacts concentrate on the leading side (|φ| < π/2) at high V", "13, 14",
                  "leading-side share of contacts > 95 % at 309 cm/s and larger than at 10.3 cm/s", "; ".join(numbers),
-                 verdict_of(ok), runs)
+                 verdict_of(ok), runs, series=(len(ok), 3))
 
     def detachment_suppressed(self):
         """Fig. 22's inset: at 165 cm/s the deep circle keeps contacts on its rear, the shallow one does not."""
@@ -391,7 +398,7 @@ class Claims:
                 ok.append(spread < 0.2 * max(abs(x) for x in vals))
         self.add("The flat side's lift falls with V to a common plateau at high V, independent of depth", "20",
                  "the mean flat-side lift over V ≥ 227 cm/s differs between depths by < 20 %", "; ".join(numbers),
-                 verdict_of(ok), runs)
+                 verdict_of(ok), runs, series=(len(ok), 2))
 
     def sides(self):
         v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "lift_top", depth=0.0375)
@@ -413,7 +420,7 @@ class Claims:
                 ok.append(f["r2"] > 0.98)
         self.add("Bottom lift on the circle is linear in D at every speed, with a smaller slope when fast", "23",
                  "linear fit R² > 0.98 at each speed", "; ".join(numbers),
-                 verdict_of(ok), runs)
+                 verdict_of(ok), runs, series=(len(ok), 3))
 
     def drag_size(self, table):
         """Beyond the paper: drag against d_I (config/sweep-paper-drag-size.toml)."""
@@ -442,7 +449,7 @@ class Claims:
         self.add("Beyond the paper: drag is linear in d_I (the paper's preliminary result), at 2 speeds and 2 depths",
                  "beyond-drag-vs-diameter", "linear fit over d_I = 1.27-5.08 cm with R² > 0.98 and a degree-2 "
                  "curvature below 3 s.e.", "; ".join(numbers),
-                 verdict_of(ok), runs)
+                 verdict_of(ok), runs, series=(len(ok), 4))
 
     def write(self, path):
         lines = ["# Reproduction of Potiguar & Ding, claim by claim", "",
