@@ -68,7 +68,7 @@ def make(panel, out_dir):
         with h5py.File(target + ".tmp", "w") as h:
             for name, v in (("x", s.x), ("y", s.y), ("radius", s.radius)):
                 h.create_dataset(name, data=v[keep].astype(np.float32), compression="gzip")
-                h[name].attrs["unit"] = "m"
+                h[name].attrs["unit"] = np.bytes_("m")  # H5MD: a fixed-length string
             attrs = {"shape": rep.shape, "intruder_x": ix, "intruder_y": iy, "intruder_radius": rep.intruder_radius,
                      "surface": rep.summary["surface_height"], "width": rep.config.get("bed.width", 1.0),
                      "grains": int(rep.summary["grains"]), "time": s.time, "speed": speed, "depth": depth,
