@@ -235,28 +235,35 @@ class Figures:
                     f"fig. {number}: {what} on top (open) and bottom (filled) of the {LABEL[shape]}", runs)
         self.save(fig, f"fig{number:02d}-{quantity}-sides-vs-{'V' if over == 'speed' else 'D'}-{shape}", has)
 
-    # Fig. 15: the velocity field in the intruder's frame.
+    # Fig. 15: the velocity field in the intruder's frame (the paper's), and beside it the same field in the bed's
+    # frame (v - V + V), where the grains the intruder sets moving stand out of the uniform stream.
     def velocity_field(self, number, speed, depth):
         data, n = self.t.cell("circle", speed, depth, SPEED_BED)
         if data is None or not data.get("fields"):
             return
         f = data["fields"]
-        fig, ax = self.plt.subplots(figsize=(6.5, 6))
+        fig, axes = self.plt.subplots(1, 2, figsize=(12.5, 5.6))
         x, y = f["x"] * 100, f["y"] * 100
         seen = f["count"] > 0
-        speed_field = np.where(seen, np.hypot(f["vx"], f["vy"]), np.nan)
-        im = ax.pcolormesh(x, y, speed_field, shading="nearest", cmap="magma")
-        fig.colorbar(im, ax=ax, label="|v - V| (m/s)", shrink=0.8)
         X, Y = np.meshgrid(x, y)
         k = slice(None, None, 2)
-        ax.quiver(X[k, k], Y[k, k], np.where(seen, f["vx"], np.nan)[k, k], np.where(seen, f["vy"], np.nan)[k, k],
-                  color="w", angles="xy", width=0.003)
-        ox, oy = intruder_outline("circle", 0.0127)
-        ax.fill(ox * 100, oy * 100, color="0.6", zorder=3)
-        ax.set_aspect("equal")
-        has = self.finish(ax, "x - x_I (cm)", "y - y_I (cm)", f"fig. {number}: velocity field in the intruder's frame, "
-                    f"V = {speed * 100:.1f} cm/s, D = {depth * 100:.1f} cm", [n], zero=False)
-        self.save(fig, f"fig{number:02d}-velocity-field", has)
+        for ax, (vx, label) in zip(axes, ((f["vx"], "|v - V| (m/s), intruder's frame"),
+                                          (f["vx"] + speed, "|v| (m/s), the bed's frame"))):
+            vy = f["vy"]
+            im = ax.pcolormesh(x, y, np.where(seen, np.hypot(vx, vy), np.nan), shading="nearest", cmap="magma")
+            fig.colorbar(im, ax=ax, label=label, shrink=0.8)
+            ax.quiver(X[k, k], Y[k, k], np.where(seen, vx, np.nan)[k, k], np.where(seen, vy, np.nan)[k, k],
+                      color="w", angles="xy", width=0.003)
+            ox, oy = intruder_outline("circle", 0.0127)
+            ax.fill(ox * 100, oy * 100, color="0.6", zorder=3)
+            ax.set_aspect("equal")
+            ax.set_xlabel("x - x_I (cm)")
+            ax.set_ylabel("y - y_I (cm)")
+        axes[0].set_title("intruder's frame (the paper's)", fontsize=9)
+        axes[1].set_title("bed's frame", fontsize=9)
+        fig.suptitle(f"fig. {number}: velocity field, V = {speed * 100:.1f} cm/s, D = {depth * 100:.1f} cm "
+                     f"({self.seeds([n])}; white: no grain)", fontsize=10)
+        self.save(fig, f"fig{number:02d}-velocity-field")
 
     # Fig. 2: drag and lift against the intruder's displacement.
     def force_displacement(self, number, digests):
