@@ -8,14 +8,15 @@ namespace gd::sweep {
 
 namespace fs = std::filesystem;
 
-std::size_t adopt_results(const Layout& layout, const PlanTable& table, const fs::path& from) {
+std::size_t adopt_results(const Layout& layout, const PlanTable& table, const fs::path& from,
+                          const cfg::Schema& schema) {
   std::size_t adopted = 0;
   for (const PlannedReplica& r : table.replicas) {
     const fs::path source = from / (r.id + ".h5");
     if (store::is_complete_result(layout.result(r.id)) || !store::is_complete_result(source)) continue;
     try {
       const h5::File f = h5::File::open(source.string());
-      if (config_hash(f.root().read_string("config")) != r.config_hash) continue;
+      if (!computed_with(schema, f.root().read_string("config"), r)) continue;
     } catch (const h5::Error&) {
       continue;  // not a graindrag result: not adopted (the replica runs)
     }

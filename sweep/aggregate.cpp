@@ -50,7 +50,7 @@ struct Result {
 Result read_result(const fs::path& file, const PlannedReplica& planned) {
   const h5::File f = h5::File::open(file.string());
   const h5::Group root = f.root();
-  if (config_hash(root.read_string("config")) != planned.config_hash)
+  if (!computed_with(replica_schema(), root.read_string("config"), planned))
     throw std::runtime_error(file.string() + " was computed with another config than the manifest's " + planned.id);
   Result r;
   const h5::Group summary = root.open_group("summary");

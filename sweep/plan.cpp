@@ -7,6 +7,7 @@
 #include <map>
 
 #include "config/error.hpp"
+#include "config/load.hpp"
 #include "config/value.hpp"
 #include "schema.hpp"
 #include "text.hpp"
@@ -42,6 +43,14 @@ std::string joined_values(const cfg::Config& c, const std::vector<std::string>& 
 }
 
 }  // namespace
+
+bool computed_with(const cfg::Schema& schema, const std::string& stored_toml, const PlannedReplica& r) {
+  try {
+    return config_hash(cfg::parse(schema, stored_toml, r.id).to_toml()) == r.config_hash;
+  } catch (const cfg::Error&) {
+    return false;
+  }
+}
 
 // FNV-1a: enough to tell configs apart (the manifest keeps the axis values too), the same on every machine.
 std::string config_hash(std::string_view bytes) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config/config.hpp"
+#include "config/schema.hpp"
 #include "config/sweep_file.hpp"
 
 namespace gd::sweep {
@@ -62,6 +63,12 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source);
 
 // The hash the manifest keeps of a replica's resolved config (its canonical TOML): 16 hex digits.
 std::string config_hash(std::string_view canonical_toml);
+
+// Whether a result whose file stores `stored_toml` was computed with replica r's config: the stored text resolved
+// again by today's schema hashes to r's. So a key added since the result was made comes in at its default, which
+// is the behaviour the code had without it (the rule for adding keys, docs/config.md), and the result still
+// counts; a key the schema no longer knows, or a value it refuses, does not.
+bool computed_with(const cfg::Schema& schema, const std::string& stored_toml, const PlannedReplica& r);
 
 // "r0003 (seed 2, circle, V = 1.03 m/s, D = 0.045 m)", for messages.
 std::string describe(const PlanTable& table, std::size_t replica);

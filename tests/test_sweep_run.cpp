@@ -241,9 +241,18 @@ TEST(SweepRun, DigestsOfResultsAreAdoptedByANewDirectory) {
   for (const char* id : {"r0000", "r0001", "r0002"})
     ASSERT_EQ(std::system((py + (reference() / "results" / (std::string(id) + ".h5")).string() + " " +
                            (digests / (std::string(id) + ".h5")).string()).c_str()), 0);
-  // r0002's digest claims another config: not adopted.
-  ASSERT_EQ(std::system(("/usr/bin/python3 -c \"import h5py, numpy; f = h5py.File('" + (digests / "r0002.h5").string() +
-                         "', 'r+'); c = f['config'][()]; del f['config']; f['config'] = numpy.bytes_(c + b'# other')\"").c_str()), 0);
+  // r0002's digest claims another config (a friction changed): not adopted. r0001's lacks a key at its default,
+  // as a result made before the key existed would: adopted, the key resolved at its default.
+  const auto edit_config = [](const fs::path& file, const std::string& python_edit) {
+    return std::system(("/usr/bin/python3 -c \"import h5py, numpy, re; f = h5py.File('" + file.string() +
+                        "', 'r+'); c = f['config'][()]; del f['config']; f['config'] = numpy.bytes_(" + python_edit +
+                        ")\"").c_str());
+  };
+  ASSERT_EQ(edit_config(digests / "r0002.h5", "re.sub(rb'mu_pw = [^\\n]*', b'mu_pw = 0.5', c)"), 0);
+  ASSERT_EQ(edit_config(digests / "r0001.h5", "re.sub(rb'\\nintruder_margin = [^\\n]*', b'', c)"), 0);
+  const auto config_of = [](const fs::path& file) { return h5::File::open(file.string()).root().read_string("config"); };
+  for (const char* id : {"r0001", "r0002"})  // the edits took
+    ASSERT_NE(config_of(digests / (std::string(id) + ".h5")), config_of(reference() / "results" / (std::string(id) + ".h5")));
   const std::string out = sweep_into(dir, "--threads 1 --results-from " + digests.string());
   EXPECT_NE(out.find("adopted 2 results"), std::string::npos) << out;
   EXPECT_NE(out.find("2 to run"), std::string::npos) << out;
