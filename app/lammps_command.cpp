@@ -51,7 +51,9 @@ int export_lammps_command(const ExportLammpsArgs& a) {
       grains = store::read_bed(a.file, config).grains;
     } else {
       const std::size_t frames = store::frame_count(a.file);
-      if (frames == 0) throw cfg::Error(a.file.string(), "", "a result without snapshots: nothing to export (set snapshots.times)");
+      if (frames == 0)
+        throw cfg::Error(a.file.string(), "",
+                         "a result without snapshots: nothing to export (set snapshots.times or snapshots.interval)");
       if (!a.frame || *a.frame >= frames)
         throw cfg::Error("--frame", "", fmt::format("{} is a result with {} snapshot frames: give --frame 0 .. {}",
                                                     a.file.string(), frames, frames - 1));

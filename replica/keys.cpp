@@ -157,6 +157,8 @@ Keys declare() {
   k.real("fields.interval", 2e-3, "s", "time between field samples", Range::above(0), MEMBER(measure.field_interval));
   k.reals("snapshots.times", {}, "s", "drag times of configuration snapshots (H5MD + XDMF)", Range::at_least(0),
           MEMBER(measure.snapshot_times));
+  k.real("snapshots.interval", 0.0, "s", "a snapshot every interval of drag time from 0, besides the times; 0: none",
+         Range::at_least(0), MEMBER(measure.snapshot_interval));
 
   k.boolean("sleep.enabled", false,
             "sleeping grains during the drag: grains still for sleep.window stop being integrated (docs/model.md)",

@@ -93,12 +93,14 @@ void Fields::add_frame(const Particles& p, const Intruder& in) {
   ++frames;
 }
 
-Frame capture(const Particles& p, double time, std::int64_t step) {
+Frame capture(const Particles& p, const Intruder& in, double time, std::int64_t step) {
   Frame f;
   f.time = time;
   f.step = step;
+  f.intruder_x = in.x;
+  f.intruder_y = in.y;
   const std::size_t n = p.size();
-  for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.radius}) v->resize(n);
+  for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.radius, &f.omega}) v->resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t k = p.id[i];
     f.x[k] = p.x[i];
@@ -106,6 +108,7 @@ Frame capture(const Particles& p, double time, std::int64_t step) {
     f.vx[k] = p.vx[i];
     f.vy[k] = p.vy[i];
     f.radius[k] = p.radius[i];
+    f.omega[k] = p.omega[i];
   }
   return f;
 }

@@ -58,12 +58,13 @@ struct Fields {
   double cell_size() const { return window / cells; }
 };
 
-// Grains ordered by identity, so that frames line up across reordering.
+// Grains ordered by identity, so that frames line up across reordering; and where the intruder was.
 struct Frame {
   double time = 0.0;
   std::int64_t step = 0;
-  std::vector<double> x, y, vx, vy, radius;
+  std::vector<double> x, y, vx, vy, radius, omega;
+  double intruder_x = 0.0, intruder_y = 0.0;
 };
-Frame capture(const Particles& p, double time, std::int64_t step);
+Frame capture(const Particles& p, const Intruder& in, double time, std::int64_t step);
 
 }  // namespace gd

@@ -135,8 +135,8 @@ void Replica::start_drag(Bed bed) {
   fields_.reset(spec_.measure.field_cells, spec_.measure.field_window);
   frames_.clear();
   wall_seconds_ = 0.0;
-  for (double t : spec_.measure.snapshot_times)
-    if (t <= 0.5 * spec_.system.dt) frames_.push_back(capture(sys_->grains(), 0.0, 0));
+  if (!frame_times_.empty() && frame_times_.front() <= 0.5 * spec_.system.dt)
+    frames_.push_back(capture(sys_->grains(), *sys_->intruder(), 0.0, 0));
 }
 
 Replica::Stop Replica::advance(const ProgressFn& progress) {
@@ -230,7 +230,7 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
   const std::uint64_t sample = spec_.steps_per(spec_.drag.sample_interval);
   const std::uint64_t field = spec_.steps_per(spec_.measure.field_interval);
   const std::uint64_t checkpoint = spec_.steps_per(spec_.checkpoint_interval);
-  const auto& snaps = spec_.measure.snapshot_times;
+  const auto& snaps = frame_times_;
   const Clock::time_point t0 = Clock::now();
   const std::uint64_t s0 = sys_->steps();
   System& sys = *sys_;
@@ -246,7 +246,7 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
       if (n % field == 0) fields_.add_frame(sys.grains(), in);
     }
     if (frames_.size() < snaps.size() && sys.time() >= snaps[frames_.size()] - 0.5 * spec_.system.dt)
-      frames_.push_back(capture(sys.grains(), sys.time(), static_cast<std::int64_t>(n)));
+      frames_.push_back(capture(sys.grains(), in, sys.time(), static_cast<std::int64_t>(n)));
     if (n % 256 == 0) report(progress, t0, s0);
     if (n % checkpoint == 0 && n < total) {
       sys.request_rebuild();

@@ -118,7 +118,7 @@ class Replica {
   const ReplicaSpec& spec() const { return spec_; }
 
  private:
-  explicit Replica(const ReplicaSpec& spec) : spec_(spec) {}
+  explicit Replica(const ReplicaSpec& spec) : spec_(spec), frame_times_(spec.frame_times()) {}
   void start_drag(Bed bed);
   Stop settle_until_event(const ProgressFn& progress);
   Stop drag_until_event(const ProgressFn& progress);
@@ -126,6 +126,7 @@ class Replica {
   void report(const ProgressFn& progress, std::chrono::steady_clock::time_point t0, std::uint64_t s0) const;
 
   ReplicaSpec spec_;
+  std::vector<double> frame_times_;  // spec_.frame_times()
   Phase phase_ = Phase::Settle;
   bool settled_pending_ = false;  // settling ended; the drag starts on the next advance()
   std::optional<System> sys_;

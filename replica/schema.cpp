@@ -66,15 +66,21 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
     const double fields = 9.0 * 8.0 * cells * cells;
     const double profiles = 4.0 * 8.0 * static_cast<double>(s.measure.phi_bins);
     const double rows = 14.0 * 8.0 * (s.drag.distance / s.drag.speed) / s.drag.sample_interval;
-    const double frames = 5.0 * 8.0 * static_cast<double>(b.grains) * static_cast<double>(s.measure.snapshot_times.size());
-    const double total = grains + fields + profiles + rows + frames;
+    // Counted rather than listed (frame_times()): an interval far too short must be refused, not allocated.
+    const double listed = 6.0 * 8.0 * static_cast<double>(b.grains) * static_cast<double>(s.measure.snapshot_times.size());
+    const double every = s.measure.snapshot_interval > 0
+                             ? 6.0 * 8.0 * static_cast<double>(b.grains) *
+                                   (std::floor(s.drag.distance / s.drag.speed / s.measure.snapshot_interval) + 1.0)
+                             : 0.0;
+    const double total = grains + fields + profiles + rows + listed + every;
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
     if (memory > 0 && total > 0.5 * memory) {
-      const std::array<std::pair<const char*, double>, 5> parts{{{"bed.grains", grains},
+      const std::array<std::pair<const char*, double>, 6> parts{{{"bed.grains", grains},
                                                                  {"fields.cells", fields},
                                                                  {"profiles.bins", profiles},
                                                                  {"drag.sample_interval", rows},
-                                                                 {"snapshots.times", frames}}};
+                                                                 {"snapshots.times", listed},
+                                                                 {"snapshots.interval", every}}};
       const auto worst = std::max_element(parts.begin(), parts.end(),
                                           [](const auto& x, const auto& y) { return x.second < y.second; });
       inconsistent(source, worst->first,
@@ -126,6 +132,10 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
     if (value < p.dt)
       inconsistent(source, key,
                    std::string(key) + " = " + num(value) + " is shorter than time.dt = " + num(p.dt) + " s");
+  if (s.measure.snapshot_interval > 0 && s.measure.snapshot_interval < p.dt)
+    inconsistent(source, "snapshots.interval",
+                 "snapshots.interval = " + num(s.measure.snapshot_interval) + " is shorter than time.dt = " + num(p.dt) +
+                     " s (0 for no snapshots at an interval)");
   const double reach = 0.5 * std::max(b.d_small, b.d_large) + p.skin;
   if (p.sleep.enabled && p.sleep.intruder_margin < reach)
     inconsistent(source, "sleep.intruder_margin",

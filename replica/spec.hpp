@@ -38,7 +38,8 @@ struct MeasureSpec {
   double field_window;     // m, square window centred on the intruder
   int field_cells;         // per side
   double field_interval;   // s between field samples
-  std::vector<double> snapshot_times;  // s since the drag started
+  std::vector<double> snapshot_times;  // s since the drag started, as listed
+  double snapshot_interval;            // s between further snapshots from drag time 0; 0: none
   bool operator==(const MeasureSpec&) const = default;
 };
 
@@ -61,6 +62,9 @@ struct ReplicaSpec {
   double froude() const { return drag.speed * drag.speed / (system.g * intruder_diameter); }
   std::uint64_t drag_steps() const;
   std::uint64_t steps_per(double interval) const;
+  // The drag times of the snapshots: the listed ones and the multiples of the interval up to the drag's end,
+  // sorted, times closer than half a step (which would fall on one step) taken once.
+  std::vector<double> frame_times() const;
   bool operator==(const ReplicaSpec&) const = default;
 };
 
