@@ -12,7 +12,7 @@ namespace {
 void check_frames(const std::vector<Snapshot>& frames, std::size_t grains, std::string_view who) {
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const Snapshot& s = frames[f];
-    for (const std::vector<double>* v : {&s.x, &s.y, &s.vx, &s.vy, &s.radius})
+    for (const std::vector<double>* v : {&s.x, &s.y, &s.vx, &s.vy, &s.radius, &s.omega})
       if (v->size() != grains)
         throw std::invalid_argument(
             fmt::format("{}: frame {} has an array of {} values for {} grains", who, f, v->size(), grains));
@@ -41,15 +41,19 @@ void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, c
                                             "values each", n));
 
   const h5::Group all = root.group("particles/all");
-  const h5::Group box = all.group("box");
-  box.set_attr("dimension", std::int64_t{2});
-  const std::vector<std::string> walls{"none", "none"};  // not periodic
-  box.set_attr("boundary", walls);
-  const std::vector<double> edges{box_width, box_height};
-  box.write("edges", edges, {2}, "m");
+  // H5MD: every particles group holds the box.
+  const h5::Group intruder = root.group("particles/intruder");
+  for (const h5::Group& g : {all, intruder}) {
+    const h5::Group box = g.group("box");
+    box.set_attr("dimension", std::int64_t{2});
+    const std::vector<std::string> walls{"none", "none"};  // not periodic
+    box.set_attr("boundary", walls);
+    const std::vector<double> edges{box_width, box_height};
+    box.write("edges", edges, {2}, "m");
+  }
 
   std::vector<std::int64_t> steps;
-  std::vector<double> times, position, velocity, radius;
+  std::vector<double> times, position, velocity, radius, omega, intruder_position;
   for (const Snapshot& s : frames) {
     steps.push_back(s.step);
     times.push_back(s.time);
@@ -58,10 +62,14 @@ void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, c
       velocity.insert(velocity.end(), {s.vx[i], s.vy[i]});
     }
     radius.insert(radius.end(), s.radius.begin(), s.radius.end());
+    omega.insert(omega.end(), s.omega.begin(), s.omega.end());
+    intruder_position.insert(intruder_position.end(), {s.intruder_x, s.intruder_y});
   }
   write_element(all, "position", position, {nf, n, 2}, "m", steps, times);
   write_element(all, "velocity", velocity, {nf, n, 2}, "m s-1", steps, times);
   write_element(all, "radius", radius, {nf, n}, "m", steps, times);
+  write_element(all, "omega", omega, {nf, n}, "s-1", steps, times);
+  write_element(intruder, "position", intruder_position, {nf, 1, 2}, "m", steps, times);
   all.write("id", grains.id, {n}, "");
   all.write_enum("species", grains.species, {n}, grains.species_names);
   all.write("mass", grains.mass, {n}, "kg");
@@ -130,6 +138,7 @@ std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, con
     out += attribute("radius", "/particles/all/radius/value", scalars, {f, 0}, {1, grains});
     out += attribute("vx", "/particles/all/velocity/value", vectors, {f, 0, 0}, {1, grains, 1});
     out += attribute("vy", "/particles/all/velocity/value", vectors, {f, 0, 1}, {1, grains, 1});
+    out += attribute("omega", "/particles/all/omega/value", scalars, {f, 0}, {1, grains});
     out += "      </Grid>\n";
   }
   out += "    </Grid>\n  </Domain>\n</Xdmf>\n";

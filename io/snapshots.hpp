@@ -14,7 +14,8 @@ namespace gd::io {
 struct Snapshot {
   double time;
   std::int64_t step;
-  std::vector<double> x, y, vx, vy, radius;
+  std::vector<double> x, y, vx, vy, radius, omega;
+  double intruder_x, intruder_y;  // the intruder's centre
 };
 
 // What does not change from frame to frame, by grain id (the order of the frames' arrays): H5MD's time-independent
@@ -27,14 +28,15 @@ struct Grains {
 };
 
 // Writes /particles/all (with /h5md: write_h5md_metadata): box (dimension 2, walls, edges [width, height]), the
-// time-dependent elements position and velocity (value [frames, grains, 2]) and radius (value [frames, grains]),
-// each with its step and time, and the time-independent id, species and mass. Writes nothing for no frames.
+// time-dependent elements position and velocity (value [frames, grains, 2]), radius and omega (value [frames,
+// grains]), each with its step and time, and the time-independent id, species and mass; and /particles/intruder:
+// the same box and position (value [frames, 1, 2]). Writes nothing for no frames.
 void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, const Grains& grains, double box_width,
                           double box_height);
 
 // An XDMF 2 temporal collection over the frames written by write_h5md_snapshots into `h5_file_name`
-// (as the XDMF file will name it, normally relative to it): one point cloud per frame, with radius, vx and
-// vy on the points, each frame a hyperslab of the H5MD datasets. Empty for no frames.
+// (as the XDMF file will name it, normally relative to it): one point cloud per frame, with radius, vx,
+// vy and omega on the points, each frame a hyperslab of the H5MD datasets. Empty for no frames.
 // ParaView: open with its "XDMF Reader"; its Xdmf3 readers do not support hyperslabs (5.11 crashes).
 std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames);
 

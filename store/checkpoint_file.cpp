@@ -41,12 +41,17 @@ void write_frames(const h5::Group& g, const std::vector<Frame>& frames) {
     const h5::Group fg = g.group(std::to_string(k));
     fg.set_attr("time", f.time);
     fg.set_attr("step", f.step);
+    fg.set_attr("intruder_x", f.intruder_x);
+    fg.set_attr("intruder_y", f.intruder_y);
+    fg.set_units(
+        std::vector<h5::Group::NamedUnit>{{"time", "s"}, {"step", "1"}, {"intruder_x", "m"}, {"intruder_y", "m"}});
     const h5::Dims d{f.x.size()};
     fg.write("x", std::span<const double>(f.x), d, "m");
     fg.write("y", std::span<const double>(f.y), d, "m");
     fg.write("vx", std::span<const double>(f.vx), d, "m s-1");
     fg.write("vy", std::span<const double>(f.vy), d, "m s-1");
     fg.write("radius", std::span<const double>(f.radius), d, "m");
+    fg.write("omega", std::span<const double>(f.omega), d, "s-1");
   }
 }
 
@@ -57,11 +62,19 @@ std::vector<Frame> read_frames(const h5::Group& g) {
     Frame& f = frames[k];
     f.time = fg.attr_f64("time");
     f.step = fg.attr_i64("step");
+    // A frame without them was written before frames held the grains' spin and the intruder: resuming it would
+    // give a result missing them.
+    if (!fg.exists("omega") || !fg.has_attr("intruder_x") || !fg.has_attr("intruder_y"))
+      throw std::runtime_error(fg.path() + " has no omega or intruder position (a checkpoint of an older graindrag): "
+                               "remove the checkpoint to run the replica afresh");
+    f.intruder_x = fg.attr_f64("intruder_x");
+    f.intruder_y = fg.attr_f64("intruder_y");
     f.x = fg.read<double>("x");
     f.y = fg.read<double>("y");
     f.vx = fg.read<double>("vx");
     f.vy = fg.read<double>("vy");
     f.radius = fg.read<double>("radius");
+    f.omega = fg.read<double>("omega");
   }
   return frames;
 }

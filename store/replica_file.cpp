@@ -135,7 +135,8 @@ io::Grains grains_of(const Replica& r) {
 
 std::vector<io::Snapshot> snapshots(const std::vector<Frame>& frames) {
   std::vector<io::Snapshot> out;
-  for (const Frame& f : frames) out.push_back({f.time, f.step, f.x, f.y, f.vx, f.vy, f.radius});
+  for (const Frame& f : frames)
+    out.push_back({f.time, f.step, f.x, f.y, f.vx, f.vy, f.radius, f.omega, f.intruder_x, f.intruder_y});
   return out;
 }
 

@@ -25,7 +25,11 @@ namespace fs = std::filesystem;
 std::vector<io::Snapshot> frames(std::size_t count, std::size_t grains) {
   std::vector<io::Snapshot> out;
   for (std::size_t f = 0; f < count; ++f) {
-    io::Snapshot s{0.25 * static_cast<double>(f) + 0.5, 1000 * static_cast<std::int64_t>(f), {}, {}, {}, {}, {}};
+    io::Snapshot s{0.25 * static_cast<double>(f) + 0.5,
+                   1000 * static_cast<std::int64_t>(f),
+                   {}, {}, {}, {}, {}, {},
+                   0.0625 * static_cast<double>(f) + 0.25,
+                   0.125 - 0.5 * static_cast<double>(f)};
     for (std::size_t i = 0; i < grains; ++i) {
       const double fi = static_cast<double>(f), ii = static_cast<double>(i);
       s.x.push_back(0.5 * ii + 0.125 * fi);
@@ -33,6 +37,7 @@ std::vector<io::Snapshot> frames(std::size_t count, std::size_t grains) {
       s.vx.push_back(0.0625 * ii - fi);
       s.vy.push_back(2.0 * ii + 0.5 * fi);
       s.radius.push_back(0.125 + 0.0625 * ii);
+      s.omega.push_back(3.0 * ii - 0.5 * fi);
     }
     out.push_back(std::move(s));
   }
@@ -52,7 +57,7 @@ W, H = float(sys.argv[5]), float(sys.argv[6])
 f = np.arange(F, dtype=float)[:, None]
 i = np.arange(N, dtype=float)[None, :]
 expected = {'x': 0.5 * i + 0.125 * f, 'y': -0.25 * i + f, 'vx': 0.0625 * i - f, 'vy': 2.0 * i + 0.5 * f,
-            'radius': 0.125 + 0.0625 * i + 0.0 * f}
+            'radius': 0.125 + 0.0625 * i + 0.0 * f, 'omega': 3.0 * i - 0.5 * f}
 times = 0.25 * np.arange(F) + 0.5
 steps = 1000 * np.arange(F)
 
@@ -76,8 +81,9 @@ box = h5['particles/all/box']
 check(int(box.attrs['dimension']) == 2, 'box dimension')
 check([text(b) for b in box.attrs['boundary']] == ['none', 'none'], 'box boundary')
 check(list(box['edges'][()]) == [W, H] and text(box['edges'].attrs['unit']) == 'm', 'box edges')
-for name, shape, unit in [('position', (F, N, 2), 'm'), ('velocity', (F, N, 2), 'm s-1'), ('radius', (F, N), 'm')]:
-    g = h5['particles/all/' + name]
+for name, shape, unit in [('all/position', (F, N, 2), 'm'), ('all/velocity', (F, N, 2), 'm s-1'),
+                          ('all/radius', (F, N), 'm'), ('all/omega', (F, N), 's-1'), ('intruder/position', (F, 1, 2), 'm')]:
+    g = h5['particles/' + name]
     check(g['value'].shape == shape and g['value'].dtype == np.float64, name + '/value shape and type')
     check(text(g['value'].attrs['unit']) == unit, name + '/value unit')
     check(g['step'].dtype.kind == 'i' and np.array_equal(g['step'][()], steps), name + '/step')
@@ -93,6 +99,11 @@ pos, vel = h5['particles/all/position/value'][()], h5['particles/all/velocity/va
 check(np.array_equal(pos[..., 0], expected['x']) and np.array_equal(pos[..., 1], expected['y']), 'positions')
 check(np.array_equal(vel[..., 0], expected['vx']) and np.array_equal(vel[..., 1], expected['vy']), 'velocities')
 check(np.array_equal(h5['particles/all/radius/value'][()], expected['radius']), 'radii')
+check(np.array_equal(h5['particles/all/omega/value'][()], expected['omega']), 'angular velocities')
+intruder = h5['particles/intruder/position/value'][()][:, 0, :]
+check(np.array_equal(intruder[:, 0], 0.0625 * np.arange(F) + 0.25), 'intruder x')
+check(np.array_equal(intruder[:, 1], 0.125 - 0.5 * np.arange(F)), 'intruder y')
+check(list(h5['particles/intruder/box/edges'][()]) == [W, H], 'intruder box edges')
 
 heavy_items_read = 0
 
@@ -137,12 +148,12 @@ for k, grid in enumerate(grids):
     xy = values(geometry.find('DataItem')).reshape(N, 2)
     check(np.array_equal(xy[:, 0], expected['x'][k]) and np.array_equal(xy[:, 1], expected['y'][k]), 'xy %d' % k)
     attributes = {a.get('Name'): a for a in grid.findall('Attribute')}
-    check(sorted(attributes) == ['radius', 'vx', 'vy'], 'attributes')
+    check(sorted(attributes) == ['omega', 'radius', 'vx', 'vy'], 'attributes')
     for name, a in attributes.items():
         check(a.get('Center') == 'Node' and a.get('AttributeType') == 'Scalar', name + ' on the points')
         check(np.array_equal(values(a.find('DataItem')).reshape(N), expected[name][k]), '%s of frame %d' % (name, k))
 check(heavy_items_read == sum(1 for d in root.iter('DataItem') if d.get('Format') == 'HDF'), 'all refs read')
-check(heavy_items_read == 4 * F, 'four references per frame')
+check(heavy_items_read == 5 * F, 'five references per frame')
 print('OK')
 )PY";
 
@@ -221,6 +232,7 @@ for k, t in enumerate(times):
         assert data.GetArray('radius').GetValue(i) == 0.125 + 0.0625 * i, (k, i)
         assert data.GetArray('vx').GetValue(i) == 0.0625 * i - k, (k, i)
         assert data.GetArray('vy').GetValue(i) == 2.0 * i + 0.5 * k, (k, i)
+        assert data.GetArray('omega').GetValue(i) == 3.0 * i - 0.5 * k, (k, i)
 print('OK')
 )PY";
 

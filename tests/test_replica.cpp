@@ -156,6 +156,73 @@ TEST(Replica, ResumedFromCheckpointsFinishesBitIdentical) {
   EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "resumed.h5", store::kTimingAttributes, &diff)) << diff;
 }
 
+// A drag from `bed` rebuilt from its checkpoint file at every checkpoint; on_resume sees each state read back.
+template <class F>
+Replica drag_resumed_at_every_checkpoint(const ReplicaSpec& spec, const cfg::Config& config, const Bed& bed,
+                                         const std::filesystem::path& ckpt, F&& on_resume) {
+  std::optional<Replica> r(Replica::from_bed(spec, bed));
+  while (r->advance() != Replica::Stop::Done) {
+    store::write_checkpoint(ckpt, r->state(), config);
+    r.reset();
+    ReplicaState st = store::read_checkpoint(ckpt, config);
+    on_resume(st);
+    r.emplace(Replica::resume(spec, std::move(st)));
+  }
+  return std::move(*r);
+}
+
+// Frames every snapshots.interval besides the listed times, carried through checkpoints: the frame taken at a
+// checkpoint holds the grains' spin and the intruder of the checkpoint file, and a drag resumed at every checkpoint
+// writes the same frames as the one that never stopped.
+TEST(Replica, FramesEveryIntervalBesidesTheTimesSurviveCheckpoints) {
+  const Inline& in = inline_run();
+  // The drag lasts 0.08 s; checkpoints every 0.03 s.
+  const cfg::Config config = small_config({"snapshots.times=[0.0, 0.03]", "snapshots.interval=0.02"});
+  const ReplicaSpec spec = to_spec(config, "small.toml");
+  const std::vector<double> expected{0.0, 0.02, 0.03, 0.04, 0.06, 0.08};
+  Replica straight = Replica::from_bed(spec, *in.bed);
+  run_to_end(straight);
+  store::write_replica(in.dir / "frames-straight.h5", straight, config);
+
+  int checked = 0;
+  const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "frames-ckpt.h5",
+                                                     [&](const ReplicaState& st) {
+    if (std::fabs(st.time - 0.03) >= 0.5 * spec.system.dt) return;
+    ASSERT_EQ(st.frames.size(), 3u);
+    const Frame& f = st.frames.back();
+    EXPECT_EQ(f.step, static_cast<std::int64_t>(st.steps));
+    for (std::size_t i = 0; i < st.grains.size(); ++i) EXPECT_EQ(f.omega[st.grains.id[i]], st.grains.omega[i]) << i;
+    EXPECT_EQ(f.intruder_x, st.intruder.x);
+    ++checked;
+  });
+  EXPECT_EQ(checked, 1);
+  store::write_replica(in.dir / "frames-resumed.h5", r, config);
+  std::string diff;
+  EXPECT_TRUE(io::same_except_provenance(in.dir / "frames-straight.h5", in.dir / "frames-resumed.h5",
+                                         store::kTimingAttributes, &diff))
+      << diff;
+
+  const h5::File f = h5::File::open((in.dir / "frames-straight.h5").string());
+  const h5::Group all = f.root().open_group("particles/all");
+  const std::vector<double> times = all.open_group("omega").read<double>("time");
+  const std::vector<std::int64_t> steps = all.open_group("omega").read<std::int64_t>("step");
+  ASSERT_EQ(times.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_NEAR(times[k], expected[k], 0.5 * spec.system.dt) << k;
+    EXPECT_EQ(steps[k], std::llround(expected[k] / spec.system.dt)) << k;
+  }
+  h5::Dims d;
+  all.open_group("omega").read<double>("value", &d);
+  EXPECT_EQ(d, (h5::Dims{expected.size(), 1200}));
+  const std::vector<double> intruder = f.root().open_group("particles/intruder/position").read<double>("value", &d);
+  EXPECT_EQ(d, (h5::Dims{expected.size(), 1, 2}));
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const double t = static_cast<double>(steps[k]) * spec.system.dt;
+    EXPECT_NEAR(intruder[2 * k], spec.start_x + spec.drag.speed * t, 1e-9) << k;
+    EXPECT_DOUBLE_EQ(intruder[2 * k + 1], spec.intruder_height()) << k;
+  }
+}
+
 // The sleep state (who sleeps, their anchors and rest forces) is part of a checkpoint: a drag with sleeping grains
 // resumed at every checkpoint finishes as the one that never stopped.
 TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {
@@ -170,19 +237,11 @@ TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {
   EXPECT_LT(*std::min_element(awake.begin(), awake.end()), 0.97);  // dozens of grains fall asleep (and wake)
   store::write_replica(in.dir / "sleep-straight.h5", straight, config);
 
-  const std::filesystem::path ckpt = in.dir / "sleep-ckpt.h5";
-  std::optional<Replica> r(Replica::from_bed(spec, *in.bed));
   int resumes = 0;
-  for (;;) {
-    const Replica::Stop s = r->advance();
-    if (s == Replica::Stop::Done) break;
-    store::write_checkpoint(ckpt, r->state(), config);
-    r.reset();
-    r.emplace(Replica::resume(spec, store::read_checkpoint(ckpt, config)));
-    ++resumes;
-  }
+  const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "sleep-ckpt.h5",
+                                                     [&](const ReplicaState&) { ++resumes; });
   EXPECT_GE(resumes, 2);
-  store::write_replica(in.dir / "sleep-resumed.h5", *r, config);
+  store::write_replica(in.dir / "sleep-resumed.h5", r, config);
   std::string diff;
   EXPECT_TRUE(io::same_except_provenance(in.dir / "sleep-straight.h5", in.dir / "sleep-resumed.h5",
                                          store::kTimingAttributes, &diff))

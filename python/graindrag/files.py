@@ -78,7 +78,8 @@ def _config(root):
 
 @dataclass
 class Snapshot:
-    """One frame: every grain's position, velocity and radius (grains in the order of their id)."""
+    """One frame: every grain's position, velocity, radius and angular velocity (grains in the order of their id),
+    and the intruder's centre. Results written before frames held the last three have None there."""
     time: float
     step: int
     x: np.ndarray
@@ -86,6 +87,9 @@ class Snapshot:
     vx: np.ndarray
     vy: np.ndarray
     radius: np.ndarray
+    omega: np.ndarray | None = None   # s-1, counter-clockwise positive
+    intruder_x: float | None = None   # m
+    intruder_y: float | None = None   # m
 
 
 @dataclass
@@ -138,11 +142,18 @@ def load_replica(path):
             p = f["particles/all"]
             pos, vel, rad = p["position/value"][:], p["velocity/value"][:], p["radius/value"][:]
             times, steps = p["position/time"][:], p["position/step"][:]
-            for name in ("position", "velocity", "radius"):
-                units[f"particles/{name}"] = _unit(p[name]["value"])
+            omega = p["omega/value"][:] if "omega" in p else None
+            intruder = f["particles/intruder/position/value"][:] if "particles/intruder/position" in f else None
+            for name in ("position", "velocity", "radius", "omega"):
+                if name in p:
+                    units[f"particles/{name}"] = _unit(p[name]["value"])
+            if intruder is not None:
+                units["particles/intruder/position"] = _unit(f["particles/intruder/position/value"])
             for k in range(len(times)):
                 snaps.append(Snapshot(float(times[k]), int(steps[k]), pos[k, :, 0], pos[k, :, 1], vel[k, :, 0],
-                                      vel[k, :, 1], rad[k]))
+                                      vel[k, :, 1], rad[k], None if omega is None else omega[k],
+                                      None if intruder is None else float(intruder[k, 0, 0]),
+                                      None if intruder is None else float(intruder[k, 0, 1])))
         prov = {k: _text(v) if isinstance(v, bytes) else v for k, v in f["provenance"].attrs.items()}
         return Replica(path, summary, settle, ts, profiles, fields, snaps, _config(f), prov, units)
 
