@@ -31,8 +31,8 @@ class Config {
   void set(std::string_view key, const Value& value, std::string_view source);
 
   // Canonical TOML: top-level keys first, then one [table] per table in order of first declaration, keys in
-  // declaration order, no comments. The bytes depend only on the values, and parse() reads them back to an
-  // equal Config.
+  // declaration order, no comments, a key declared later (KeySpec::later) only when it differs from its default.
+  // The bytes depend only on the values, and parse() reads them back to an equal Config.
   std::string to_toml() const;
 
   bool operator==(const Config& other) const { return schema_ == other.schema_ && values_ == other.values_; }

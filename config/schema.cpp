@@ -187,6 +187,12 @@ Schema& Schema::reals(std::string key, std::vector<double> def, std::string unit
   return add({std::move(key), Type::Reals, std::move(def), std::move(units), std::move(help), element, {}});
 }
 
+Schema& Schema::later() {
+  if (keys_.empty()) throw std::invalid_argument("Schema::later: no key declared yet");
+  keys_.back().later = true;
+  return *this;
+}
+
 const KeySpec* Schema::find(std::string_view key) const {
   const auto it = std::find_if(keys_.begin(), keys_.end(), [&](const KeySpec& k) { return k.key == key; });
   return it == keys_.end() ? nullptr : &*it;

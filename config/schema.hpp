@@ -35,6 +35,9 @@ struct KeySpec {
   std::string help;
   Range range;                       // Real, Integer, and each element of Reals
   std::vector<std::string> choices;  // Choice
+  // Declared after results were written: left out of Config::to_toml() at its default, so that the configs of
+  // those results (which do not name it) print, and hash, as they did.
+  bool later = false;
 
   // Everything a value must be, as the end of an error message: "must be a real number > 0 (m/s)".
   std::string requirement() const;
@@ -55,6 +58,8 @@ class Schema {
   Schema& choice(std::string key, std::string def, std::vector<std::string> choices, std::string help);
   Schema& text(std::string key, std::string def, std::string help);
   Schema& reals(std::string key, std::vector<double> def, std::string units, std::string help, Range element = {});
+
+  Schema& later();  // marks the key declared last (KeySpec::later)
 
   const std::vector<KeySpec>& keys() const { return keys_; }
   const KeySpec* find(std::string_view key) const;  // nullptr when not declared

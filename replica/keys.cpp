@@ -159,6 +159,7 @@ Keys declare() {
           MEMBER(measure.snapshot_times));
   k.real("snapshots.interval", 0.0, "s", "a snapshot every interval of drag time from 0, besides the times; 0: none",
          Range::at_least(0), MEMBER(measure.snapshot_interval));
+  k.schema.later();  // the results of the campaign so far do not name it
 
   k.boolean("sleep.enabled", false,
             "sleeping grains during the drag: grains still for sleep.window stop being integrated (docs/model.md)",

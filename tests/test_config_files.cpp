@@ -155,6 +155,19 @@ TEST(ConfigToml, CanonicalBytesOfTheDefaults) {
             "\n[output]\ncompress = true\nlabel = \"run\"\n");
 }
 
+// A key declared after results were written prints only when set, so that the configs of those results print the
+// bytes they were written with; either way the text reads back to the same config.
+TEST(ConfigToml, AKeyDeclaredLaterPrintsOnlyAwayFromItsDefault) {
+  Schema s;
+  s.real("drag.speed", 1.0, "m/s", "V").real("drag.every", 0.0, "s", "added later").later();
+  const Config at_default = defaults(s);
+  EXPECT_EQ(at_default.to_toml(), "[drag]\nspeed = 1.0\n");
+  EXPECT_EQ(parse(s, at_default.to_toml(), "t.toml"), at_default);
+  const Config set = parse(s, "[drag]\nevery = 0.5\n", "t.toml");
+  EXPECT_EQ(set.to_toml(), "[drag]\nspeed = 1.0\nevery = 0.5\n");
+  EXPECT_EQ(parse(s, set.to_toml(), "t.toml"), set);
+}
+
 TEST(ConfigToml, EqualConfigsPrintIdenticalBytesWhateverTheFileLooksLike) {
   const Config a = parse_text("seed = 3\n[drag]\nspeed = 2\n\n[bed]\ngrains = 5   # comment\nwidth = 2.0e0\n");
   const Config b = parse_text("bed = { width = 2, grains = 5 }\n\"drag.speed\" = 2.000\nseed = 3\n");
