@@ -174,6 +174,8 @@ class OlderFiles(unittest.TestCase):
         self.assertEqual(whole.units["timeseries/drag"], "N")
         self.assertEqual(whole.fields["packing_fraction"].shape, (6, 6))
         self.assertEqual(len(whole.snapshots), 1)
+        self.assertIsNone(whole.snapshots[0].omega)  # frames held no spin nor intruder then
+        self.assertIsNone(whole.snapshots[0].intruder_x)
         self.assertEqual(dig.fields, {})
 
     def test_the_older_table_is_read_without_units(self):
