@@ -1,6 +1,7 @@
 #include "shape.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace gd {
 
@@ -54,6 +55,19 @@ double lever_arm(const SurfacePoint& p, double R, double a) {
       return a;
   }
   return a;
+}
+
+std::vector<std::array<double, 2>> outline_polygon(Shape shape, double R, int arc) {
+  // The arc's angles: all round for a circle (its last point would repeat its first), else the upper or lower half.
+  const double from = shape == Shape::InvertedHalfCircle ? std::numbers::pi : 0.0;
+  const double span = shape == Shape::Circle ? 2 * std::numbers::pi : std::numbers::pi;
+  const int points = shape == Shape::Circle ? arc : arc + 1;
+  std::vector<std::array<double, 2>> out;
+  for (int k = 0; k < points; ++k) {
+    const double a = from + span * k / arc;
+    out.push_back({R * std::cos(a), R * std::sin(a)});
+  }
+  return out;
 }
 
 std::string_view shape_name(Shape shape) {

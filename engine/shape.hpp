@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace gd {
 
@@ -29,6 +30,10 @@ SurfacePoint closest_point(Shape shape, double R, double qx, double qy);
 // grain-grain rule with the surface as a disk of its radius of curvature rho: a (s + rho)/(a + rho);
 // rho = R on the arc, 0 at a corner (lever = s), infinite on the flat side (lever = a).
 double lever_arm(const SurfacePoint& p, double R, double a);
+
+// The outline as a closed polygon, relative to the centre, counter-clockwise: `arc` + 1 points along the arc from
+// its one end to the other (a circle: `arc` points round it), the flat side of a half-circle the closing edge.
+std::vector<std::array<double, 2>> outline_polygon(Shape shape, double R, int arc);
 
 // "circle", "half-circle", "inverted-half-circle": the names configs and result files use.
 std::string_view shape_name(Shape shape);

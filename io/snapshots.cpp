@@ -105,9 +105,34 @@ std::string hyperslab(std::string_view file, std::string_view dataset, const h5:
       dataset);
 }
 
+// The intruder's outline at each frame, as one polygon given inline (a few dozen points: no heavy data).
+std::string intruder_collection(const std::vector<Snapshot>& frames, const std::vector<std::array<double, 2>>& outline) {
+  const std::size_t n = outline.size();
+  std::vector<std::size_t> connectivity(n);
+  for (std::size_t k = 0; k < n; ++k) connectivity[k] = k;
+  std::string out = "    <Grid Name=\"intruder\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const Snapshot& f : frames) {
+    std::vector<std::string> xy;
+    for (const auto& [x, y] : outline) xy.push_back(fmt::format("{} {}", f.intruder_x + x, f.intruder_y + y));
+    out += fmt::format(
+        "      <Grid Name=\"intruder step {0}\" GridType=\"Uniform\">\n"
+        "        <Time Value=\"{1}\"/>\n"
+        "        <Topology TopologyType=\"Polygon\" NumberOfElements=\"1\" NodesPerElement=\"{2}\">\n"
+        "          <DataItem Dimensions=\"1 {2}\" NumberType=\"Int\" Format=\"XML\">{3}</DataItem>\n"
+        "        </Topology>\n"
+        "        <Geometry GeometryType=\"XY\">\n"
+        "          <DataItem Dimensions=\"{2} 2\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">{4}</DataItem>\n"
+        "        </Geometry>\n"
+        "      </Grid>\n",
+        f.step, f.time, n, fmt::join(connectivity, " "), fmt::join(xy, " "));
+  }
+  return out + "    </Grid>\n";
+}
+
 }  // namespace
 
-std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames) {
+std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames,
+                          const std::vector<std::array<double, 2>>& outline) {
   if (frames.empty()) return "";
   check_frames(frames, grains, "xdmf_for_h5md");
   const std::string file = xml_escaped(h5_file_name);
@@ -141,7 +166,9 @@ std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, con
     out += attribute("omega", "/particles/all/omega/value", scalars, {f, 0}, {1, grains});
     out += "      </Grid>\n";
   }
-  out += "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  out += "    </Grid>\n";
+  if (!outline.empty()) out += intruder_collection(frames, outline);
+  out += "  </Domain>\n</Xdmf>\n";
   return out;
 }
 

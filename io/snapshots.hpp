@@ -1,5 +1,6 @@
 #pragma once
 // Grain snapshots as H5MD 1.1 particle data, and an XDMF sidecar through which ParaView reads them.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -36,8 +37,11 @@ void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, c
 
 // An XDMF 2 temporal collection over the frames written by write_h5md_snapshots into `h5_file_name`
 // (as the XDMF file will name it, normally relative to it): one point cloud per frame, with radius, vx,
-// vy and omega on the points, each frame a hyperslab of the H5MD datasets. Empty for no frames.
+// vy and omega on the points, each frame a hyperslab of the H5MD datasets; and, for a non-empty `outline`
+// (the intruder's polygon relative to its centre, counter-clockwise), a second temporal collection "intruder":
+// per frame that polygon about the frame's intruder centre, inline. Empty for no frames.
 // ParaView: open with its "XDMF Reader"; its Xdmf3 readers do not support hyperslabs (5.11 crashes).
-std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames);
+std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames,
+                          const std::vector<std::array<double, 2>>& outline);
 
 }  // namespace gd::io

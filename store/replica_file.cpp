@@ -168,7 +168,10 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
     if (!snaps.empty()) {
       std::filesystem::path xdmf = path;
       xdmf.replace_extension(".xdmf");
-      io::write_text_atomically(xdmf, io::xdmf_for_h5md(path.filename().string(), snaps.front().x.size(), snaps));
+      // 5 degrees of arc per edge: the polygon strays at most 0.1 % of the radius inside the arc.
+      const auto outline = outline_polygon(r.spec().shape, 0.5 * r.spec().intruder_diameter, 72);
+      io::write_text_atomically(xdmf,
+                                io::xdmf_for_h5md(path.filename().string(), snaps.front().x.size(), snaps, outline));
     }
   });
 }

@@ -153,6 +153,19 @@ for k, grid in enumerate(grids):
         check(a.get('Center') == 'Node' and a.get('AttributeType') == 'Scalar', name + ' on the points')
         check(np.array_equal(values(a.find('DataItem')).reshape(N), expected[name][k]), '%s of frame %d' % (name, k))
 check(heavy_items_read == sum(1 for d in root.iter('DataItem') if d.get('Format') == 'HDF'), 'all refs read')
+outline = np.array([[0.5, 0.0], [0.0, 0.5], [-0.5, 0.0], [0.0, -0.5]])
+intruder = root.findall('Domain/Grid')
+check(len(intruder) == 2 and intruder[1].get('Name') == 'intruder', 'a second collection: the intruder')
+check(intruder[1].get('CollectionType') == 'Temporal', 'the intruder temporal')
+for k, grid in enumerate(intruder[1].findall('Grid')):
+    check(float(grid.find('Time').get('Value')) == times[k], 'intruder time of frame %d' % k)
+    topology = grid.find('Topology')
+    check(topology.get('TopologyType') == 'Polygon' and topology.get('NodesPerElement') == '4', 'a polygon')
+    check(topology.find('DataItem').text.split() == ['0', '1', '2', '3'], 'its connectivity')
+    xy = np.array(grid.find('Geometry/DataItem').text.split(), dtype=float).reshape(4, 2)
+    centre = np.array([0.0625 * k + 0.25, 0.125 - 0.5 * k])
+    check(np.array_equal(xy, centre + outline), 'outline of frame %d' % k)
+check(len(intruder[1].findall('Grid')) == F, 'one outline per frame')
 check(heavy_items_read == 5 * F, 'five references per frame')
 print('OK')
 )PY";
@@ -182,6 +195,8 @@ int run(const std::string& command, std::string& output) {
 
 constexpr std::size_t kFrames = 4, kGrains = 5;
 constexpr double kWidth = 0.3, kHeight = 0.2;
+// The intruder's outline about its centre: the checker below states it again.
+const std::vector<std::array<double, 2>> kOutline{{0.5, 0.0}, {0.0, 0.5}, {-0.5, 0.0}, {0.0, -0.5}};
 
 // replica.h5 and replica.xdmf beside it, written as a replica would write them.
 fs::path write_replica(const fs::path& dir) {
@@ -193,7 +208,7 @@ fs::path write_replica(const fs::path& dir) {
     io::write_h5md_snapshots(f.root(), s, grains(kGrains), kWidth, kHeight);
     f.close();
   });
-  io::write_text_atomically(dir / "replica.xdmf", io::xdmf_for_h5md("replica.h5", kGrains, s));
+  io::write_text_atomically(dir / "replica.xdmf", io::xdmf_for_h5md("replica.h5", kGrains, s, kOutline));
   return dir / "replica.xdmf";
 }
 
@@ -225,6 +240,8 @@ assert times == [0.25 * k + 0.5 for k in range(F)], times
 for k, t in enumerate(times):
     reader.UpdatePipeline(t)
     grid = servermanager.Fetch(reader)
+    if grid.IsA('vtkMultiBlockDataSet'):  # the grains and the intruder's outline: the grains come first
+        grid = grid.GetBlock(0)
     assert grid.GetNumberOfPoints() == N, grid.GetNumberOfPoints()
     data = grid.GetPointData()
     for i in range(N):
@@ -252,7 +269,7 @@ TEST(IoSnapshots, NoFramesWriteNothing) {
   h5::File f = h5::File::create(scratch_dir() / "empty.h5");
   io::write_h5md_snapshots(f.root(), {}, grains(0), 1.0, 1.0);
   EXPECT_TRUE(f.root().children().empty());
-  EXPECT_EQ(io::xdmf_for_h5md("empty.h5", 0, {}), "");
+  EXPECT_EQ(io::xdmf_for_h5md("empty.h5", 0, {}, kOutline), "");
 }
 
 TEST(IoSnapshots, RaggedFramesAreRejectedBeforeAnythingIsWritten) {
@@ -262,12 +279,12 @@ TEST(IoSnapshots, RaggedFramesAreRejectedBeforeAnythingIsWritten) {
   EXPECT_THROW(io::write_h5md_snapshots(f.root(), s, grains(4), 1.0, 1.0), std::invalid_argument);
   EXPECT_THROW(io::write_h5md_snapshots(f.root(), frames(3, 4), grains(3), 1.0, 1.0), std::invalid_argument);
   EXPECT_TRUE(f.root().children().empty());
-  EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 4, s), std::invalid_argument);
-  EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 5, frames(3, 4)), std::invalid_argument);
+  EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 4, s, {}), std::invalid_argument);
+  EXPECT_THROW(io::xdmf_for_h5md("ragged.h5", 5, frames(3, 4), {}), std::invalid_argument);
 }
 
 TEST(IoSnapshots, XdmfEscapesTheFileName) {
-  const std::string x = io::xdmf_for_h5md("a&b<c>.h5", 2, frames(1, 2));
+  const std::string x = io::xdmf_for_h5md("a&b<c>.h5", 2, frames(1, 2), {});
   EXPECT_NE(x.find("a&amp;b&lt;c&gt;.h5:/particles/all/position/value"), std::string::npos);
   EXPECT_EQ(x.find("a&b"), std::string::npos);
 }

@@ -98,5 +98,26 @@ TEST(Outline, FlatSideNormalsPointAwayFromTheArc) {
   EXPECT_EQ(closest_point(Shape::HalfCircle, R, 0.2 * R, 1.5 * R).feature, Feature::Arc);
 }
 
+
+// The polygon's vertices lie on the outline (distance 0 from it), evenly along the arc, counter-clockwise
+// (positive shoelace area, near the exact area pi R^2 or pi R^2 / 2).
+TEST(Outline, PolygonVerticesLieOnTheOutline) {
+  const double R = 0.0127;
+  for (const Shape shape : shapes) {
+    const std::vector<std::array<double, 2>> p = outline_polygon(shape, R, 64);
+    ASSERT_EQ(p.size(), shape == Shape::Circle ? 64u : 65u) << shape_name(shape);
+    double area = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      EXPECT_NEAR(std::hypot(p[k][0], p[k][1]), R, 1e-15) << shape_name(shape) << ' ' << k;
+      EXPECT_NEAR(closest_point(shape, R, p[k][0], p[k][1]).s, 0.0, 1e-15) << shape_name(shape) << ' ' << k;
+      const auto& q = p[(k + 1) % p.size()];
+      area += 0.5 * (p[k][0] * q[1] - q[0] * p[k][1]);
+    }
+    const double exact = (shape == Shape::Circle ? 1.0 : 0.5) * std::numbers::pi * R * R;
+    EXPECT_GT(area, 0.99 * exact) << shape_name(shape);
+    EXPECT_LT(area, exact) << shape_name(shape);  // a polygon inscribed in the arc
+  }
+}
+
 }  // namespace
 }  // namespace gd
