@@ -56,6 +56,11 @@ for label, wake, tau, impact in [("sleep-a200-instant", 200, 1.749e-5, 1e12), ("
                         "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}",
                         f"sleep.impact_acceleration={impact:g}"])
 
+# The time step of the drag phase (the bed is settled at the paper's dt either way): a multiple of it.
+DT = 1.749e-5
+for factor in (1.5, 2, 3):
+    SETTINGS[f"dt-x{factor:g}"] = ("time step", f"{factor:g} dt", [f"time.dt={factor * DT:.6g}"])
+
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
           "settle_wall_seconds", "commit"]

@@ -6,6 +6,7 @@
 # tables, the figures and REPRODUCTION.md rebuilt (rebuild.sh). Commit results/ after each slice; run again to
 # go on. NAME: figures (the paper's figures, default) or drag-size (drag against d_I, beyond the paper).
 #   sh results/paper/run.sh [HOURS] [THREADS] [NAME]   (from nothing: the same command, slice after slice)
+# GRAINDRAG names the binary (default build/graindrag): a frozen copy lets the tree be rebuilt meanwhile.
 set -eu
 cd "$(dirname "$0")/../.."
 hours=${1:-2}
@@ -13,7 +14,7 @@ threads=${2:-$(nproc)}
 name=${3:-figures}
 [ -f "config/sweep-paper-$name.toml" ] || { echo "run.sh: no campaign $name (config/sweep-paper-$name.toml)" >&2; exit 2; }
 mkdir -p "results/paper/$name/digests"
-timeout --signal=KILL "${hours}h" build/graindrag sweep "config/sweep-paper-$name.toml" --dir "runs/$name" \
+timeout --signal=KILL "${hours}h" "${GRAINDRAG:-build/graindrag}" sweep "config/sweep-paper-$name.toml" --dir "runs/$name" \
   --threads "$threads" --results-from "results/paper/$name/digests" || true
 [ "$name" = figures ] && /usr/bin/python3 results/paper/snapshots.py
 /usr/bin/python3 results/paper/collect.py "$name"
