@@ -14,6 +14,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import numpy as np  # noqa: E402
 
+import table_cli  # noqa: E402
 from figures import DEPTH_BED, SPEED_BED, Table, eigen_fit, load_results  # noqa: E402
 
 SPEEDS = (0.103, 0.206, 0.412, 0.618, 0.824, 1.03, 1.236, 1.442, 1.648, 1.854, 2.06, 2.266, 2.472, 2.678, 2.884, 3.09)
@@ -490,11 +491,7 @@ class Claims:
 
 
 def main():
-    import argparse
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--table", default=os.path.join(ROOT, "results", "paper-figures.csv"))
-    ap.add_argument("--out", default=os.path.join(ROOT, "results", "REPRODUCTION.md"))
-    args = ap.parse_args()
+    args = table_cli.parse_args(__doc__, os.path.join(ROOT, "results", "REPRODUCTION.md"))
     c = Claims(Table(args.table))
     for step in (c.drag_quadratic, c.drag_low_speed_deviation, c.drag_linear_in_depth, c.shapes_compared, c.lift,
                  c.lift_depth, c.lift_depth_onset, c.contacts, c.trail, c.detachment_suppressed, c.flat_plateau,

@@ -9,7 +9,6 @@ Speed studies (figs. 2-5, 8-10, 13-20) are read from the 31276-grain bed's rows,
 21-25) from the 46900-grain bed's, as in the paper. A point with no finished replica is left out; the number of
 seeds behind the points is written on every panel (error bars: standard error over the seeds).
 """
-import argparse
 import csv
 import glob
 import json
@@ -26,6 +25,7 @@ import numpy as np  # noqa: E402
 
 from graindrag.files import load_results  # noqa: E402
 from graindrag.plot import _plt, _save, draw_grains, intruder_outline  # noqa: E402
+import table_cli  # noqa: E402
 
 SPEED_BED, DEPTH_BED = 31276, 46900
 SHAPES = ("circle", "half-circle", "inverted-half-circle")
@@ -390,10 +390,7 @@ class Figures:
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default=os.path.join(ROOT, "results", "figures"))
-    ap.add_argument("--table", default=os.path.join(ROOT, "results", "paper-figures.csv"))
-    args = ap.parse_args()
+    args = table_cli.parse_args(__doc__, os.path.join(ROOT, "results", "figures"))
     os.makedirs(args.out, exist_ok=True)
     F = Figures(Table(args.table), args.out)
     F.snapshots(os.path.join(HERE, "snapshots"))
