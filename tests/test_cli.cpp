@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
+#include <string_view>
 
 #include "cli_support.hpp"
 
@@ -18,6 +20,13 @@ struct Bad {
 };
 
 class BadInput : public ::testing::TestWithParam<Bad> {};
+
+// `command` on the small config, with each of `sets` as a --set option.
+std::string small_with(std::string command, std::initializer_list<std::string_view> sets) {
+  command += " " + small;
+  for (const std::string_view set : sets) (command += " --set ") += set;
+  return command;
+}
 
 TEST_P(BadInput, ExitsWithStatus2NamingTheKeyAndWritesNothing) {
   const auto dir = scratch("cli-bad");
@@ -31,49 +40,50 @@ TEST_P(BadInput, ExitsWithStatus2NamingTheKeyAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInput,
-    ::testing::Values(Bad{"unknown_key", "run " + small + " --set drag.sped=1", "drag.sped"},
-                      Bad{"wrong_type", "run " + small + " --set bed.grains=1.5", "bed.grains"},
-                      Bad{"zero_grains", "run " + small + " --set bed.grains=0", "bed.grains"},
-                      Bad{"negative_dt", "run " + small + " --set time.dt=-1e-5", "time.dt"},
-                      Bad{"speed_out_of_range", "run " + small + " --set drag.speed=0", "drag.speed"},
-                      Bad{"dt_beyond_the_stable_limit", "run " + small + " --set time.dt=2e-4 --set drag.speed=3.09",
+    ::testing::Values(Bad{"unknown_key", small_with("run", {"drag.sped=1"}), "drag.sped"},
+                      Bad{"wrong_type", small_with("run", {"bed.grains=1.5"}), "bed.grains"},
+                      Bad{"zero_grains", small_with("run", {"bed.grains=0"}), "bed.grains"},
+                      Bad{"negative_dt", small_with("run", {"time.dt=-1e-5"}), "time.dt"},
+                      Bad{"speed_out_of_range", small_with("run", {"drag.speed=0"}), "drag.speed"},
+                      Bad{"dt_beyond_the_stable_limit", small_with("run", {"time.dt=2e-4", "drag.speed=3.09"}),
                           "time.dt = 0.0002 s is beyond the stable limit"},
                       Bad{"sleep_distance_a_falling_grain_would_sleep_at",
-                          "run " + small + " --set sleep.enabled=true --set sleep.distance=1e-3", "sleep.distance"},
+                          small_with("run", {"sleep.enabled=true", "sleep.distance=1e-3"}), "sleep.distance"},
                       Bad{"sleep_margin_inside_the_intruder_search",
-                          "run " + small + " --set sleep.enabled=true --set sleep.intruder_margin=1e-3",
+                          small_with("run", {"sleep.enabled=true", "sleep.intruder_margin=1e-3"}),
                           "sleep.intruder_margin"},
-                      Bad{"unknown_shape", "run " + small + " --set intruder.shape=square", "inverted-half-circle"},
-                      Bad{"into_the_floor", "run " + small + " --set intruder.depth=0.2", "into the floor"},
-                      Bad{"through_the_surface", "run " + small + " --set intruder.depth=0.005", "through the surface"},
-                      Bad{"into_the_right_wall", "run " + small + " --set drag.distance=0.2", "right wall"},
+                      Bad{"unknown_shape", small_with("run", {"intruder.shape=square"}), "inverted-half-circle"},
+                      Bad{"into_the_floor", small_with("run", {"intruder.depth=0.2"}), "into the floor"},
+                      Bad{"through_the_surface", small_with("run", {"intruder.depth=0.005"}), "through the surface"},
+                      Bad{"into_the_right_wall", small_with("run", {"drag.distance=0.2"}), "right wall"},
                       // The remedy in the defaults' proportions: 0.127 / 0.81 and 0.0254 / 0.81 of 0.03 m.
-                      Bad{"no_window_in_a_short_drag", "run " + small + " --set drag.distance=0.03",
+                      Bad{"no_window_in_a_short_drag", small_with("run", {"drag.distance=0.03"}),
                           "--set drag.skip_start=0.0047037 --set drag.skip_end=0.000940741"},
-                      Bad{"grains_wider_than_the_container", "run " + small + " --set bed.d_large=1e6", "bed.d_large"},
-                      Bad{"a_billion_grains", "run " + small + " --set bed.grains=1000000000", "bed.grains asks for"},
-                      Bad{"a_billion_bins", "run " + small + " --set profiles.bins=1000000000", "profiles.bins asks for"},
-                      Bad{"fields_of_1e5_cells", "run " + small + " --set fields.cells=100000", "fields.cells asks for"},
-                      Bad{"intruder_larger_than_the_bed", "run " + small + " --set intruder.diameter=0.2",
+                      Bad{"grains_wider_than_the_container", small_with("run", {"bed.d_large=1e6"}), "bed.d_large"},
+                      Bad{"a_billion_grains", small_with("run", {"bed.grains=1000000000"}), "bed.grains asks for"},
+                      Bad{"a_billion_bins", small_with("run", {"profiles.bins=1000000000"}), "profiles.bins asks for"},
+                      Bad{"fields_of_1e5_cells", small_with("run", {"fields.cells=100000"}), "fields.cells asks for"},
+                      Bad{"intruder_larger_than_the_bed", small_with("run", {"intruder.diameter=0.2"}),
                           "intruder.diameter = 0.2 m does not fit"},
-                      Bad{"start_beyond_the_container", "run " + small + " --set intruder.start_x=0.5",
+                      Bad{"start_beyond_the_container", small_with("run", {"intruder.start_x=0.5"}),
                           "intruder.start_x = 0.5 m puts the intruder"},
-                      Bad{"snapshot_outside_the_run", "run " + small + " --set snapshots.times=[0.5]",
+                      Bad{"snapshot_outside_the_run", small_with("run", {"snapshots.times=[0.5]"}),
                           "snapshots.times"},
-                      Bad{"snapshot_interval_shorter_than_dt", "run " + small + " --set snapshots.interval=1e-5",
+                      Bad{"snapshot_interval_shorter_than_dt", small_with("run", {"snapshots.interval=1e-5"}),
                           "snapshots.interval = 1e-05 is shorter than time.dt"},
-                      Bad{"a_snapshot_every_step_of_80_s", "run " + small + " --set drag.speed=1e-3 --set snapshots.interval=1e-5",
+                      Bad{"a_snapshot_every_step_of_80_s",
+                          small_with("run", {"drag.speed=1e-3", "snapshots.interval=1e-5"}),
                           "snapshots.interval asks for"},
-                      Bad{"no_rows_in_the_window", "run " + small + " --set drag.speed=1e4", "drag.sample_interval"},
-                      Bad{"sample_interval_beyond_the_drag", "run " + small + " --set drag.sample_interval=1e308",
+                      Bad{"no_rows_in_the_window", small_with("run", {"drag.speed=1e4"}), "drag.sample_interval"},
+                      Bad{"sample_interval_beyond_the_drag", small_with("run", {"drag.sample_interval=1e308"}),
                           "drag.sample_interval"},
-                      Bad{"check_interval_beyond_the_time_out", "settle " + small + " --set settle.check_interval=9",
+                      Bad{"check_interval_beyond_the_time_out", small_with("settle", {"settle.check_interval=9"}),
                           "settle.check_interval"},
                       Bad{"unknown_subcommand", "frobnicate " + small, "unknown subcommand"},
                       Bad{"set_without_value", "run " + small + " --set drag.speed", "--set"},
                       Bad{"unknown_option", "run " + small + " --frobnicate", "frobnicate"},
                       Bad{"missing_config", "run /no/such/config.toml", "config.toml"},
-                      Bad{"settle_time_out", "settle " + small + " --set settle.max_time=0.1", "settle.max_time"}),
+                      Bad{"settle_time_out", small_with("settle", {"settle.max_time=0.1"}), "settle.max_time"}),
     [](const auto& info) { return info.param.name; });
 
 // Outputs that cannot be written, or would overwrite an input, are refused before anything runs (exit 2, one

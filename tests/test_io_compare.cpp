@@ -139,9 +139,7 @@ class IoCompare : public ::testing::Test {
 TEST_F(IoCompare, IgnoresEverythingUnderProvenance) {
   EXPECT_TRUE(same({}));
   EXPECT_EQ(difference, "");
-  Result b;
-  b.timings_in_provenance = true;
-  EXPECT_TRUE(same(b));
+  EXPECT_TRUE(same({.timings_in_provenance = true}));
 }
 
 TEST_F(IoCompare, DetectsAValueOneUlpAway) {
@@ -160,47 +158,28 @@ TEST_F(IoCompare, DetectsNegativeZero) {
 }
 
 TEST_F(IoCompare, DetectsDimsTypeAndUnits) {
-  Result dims;
-  dims.force_dims = {3, 2};
-  expect_difference(dims, "/drag/force: dims differ ([2, 3] vs [3, 2])");
-  Result type;
-  type.steps_unsigned = true;
-  expect_difference(type, "/drag/step: types differ (int64 vs uint64)");
-  Result units;
-  units.force_units = "kN";
-  expect_difference(units, "/drag/force: attribute 'unit': types differ (string[2] vs string[3])");
-  Result same_length_units;
-  same_length_units.force_units = "M";
-  expect_difference(same_length_units, "/drag/force: attribute 'unit': values differ at element 0 (row-major)");
+  expect_difference({.force_dims = {3, 2}}, "/drag/force: dims differ ([2, 3] vs [3, 2])");
+  expect_difference({.steps_unsigned = true}, "/drag/step: types differ (int64 vs uint64)");
+  expect_difference({.force_units = "kN"}, "/drag/force: attribute 'unit': types differ (string[2] vs string[3])");
+  expect_difference({.force_units = "M"}, "/drag/force: attribute 'unit': values differ at element 0 (row-major)");
 }
 
 // Dimension scales are compared by the objects they refer to; who ran it (H5MD's author) is provenance.
 TEST_F(IoCompare, ComparesDimensionScalesByWhatTheyReferToAndLeavesOutTheAuthor) {
-  Result swapped;
-  swapped.scales_swapped = true;
-  expect_difference(swapped, "/drag/map: attribute 'DIMENSION_LIST': refers to other objects");
-  Result someone_else;
-  someone_else.author = "Somebody Else";
-  EXPECT_TRUE(same(someone_else));
+  expect_difference({.scales_swapped = true}, "/drag/map: attribute 'DIMENSION_LIST': refers to other objects");
+  EXPECT_TRUE(same({.author = "Somebody Else"}));
 }
 
 TEST_F(IoCompare, DetectsAChangedAttributeUnlessIgnored) {
-  Result b;
-  b.mean_force = 0.25;
-  expect_difference(b, "/drag: attribute 'mean_force': values differ at element 0 (row-major)");
-  Result timing;
-  timing.wall_seconds = 4.0;
+  expect_difference({.mean_force = 0.25}, "/drag: attribute 'mean_force': values differ at element 0 (row-major)");
+  const Result timing{.wall_seconds = 4.0};
   expect_difference(timing, "/drag: attribute 'wall_seconds': values differ at element 0 (row-major)");
   EXPECT_TRUE(same(timing, {"wall_seconds"}));
 }
 
 TEST_F(IoCompare, DetectsAMissingDatasetAndAChangedConfig) {
-  Result b;
-  b.with_steps = false;
-  expect_difference(b, "/drag: member 'step' only in the first file");
-  Result config;
-  config.config = "[run]\nseed = 3\n";
-  EXPECT_FALSE(same(config));
+  expect_difference({.with_steps = false}, "/drag: member 'step' only in the first file");
+  EXPECT_FALSE(same({.config = "[run]\nseed = 3\n"}));
   EXPECT_TRUE(difference.starts_with("/config: types differ")) << difference;
 }
 

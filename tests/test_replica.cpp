@@ -47,6 +47,17 @@ const Inline& inline_run() {
   return run;
 }
 
+// Writes r's result to `path`: whether it holds the bits the result at `reference` holds, but for provenance and
+// timings (the first difference otherwise).
+::testing::AssertionResult same_result(const std::filesystem::path& reference, const std::filesystem::path& path,
+                                       const Replica& r, const cfg::Config& config) {
+  store::write_replica(path, r, config);
+  std::string diff;
+  if (io::same_except_provenance(reference, path, store::kTimingAttributes, &diff))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << diff;
+}
+
 TEST(Replica, CircleFeelsPositiveDragAndLift) {
   const auto& s = inline_run().summary;
   EXPECT_GT(s.at("drag_mean"), 3 * s.at("drag_sem"));
@@ -108,24 +119,19 @@ TEST(Replica, BedFromSettleReusedByRunIsBitIdenticalToSettlingInline) {
   store::write_bed(bed, *in.bed, in.config);
   Replica r = Replica::from_bed(in.spec, store::read_bed(bed, in.config));
   run_to_end(r);
-  store::write_replica(reused, r, in.config);
-  std::string diff;
-  EXPECT_TRUE(io::same_except_provenance(in.result, reused, store::kTimingAttributes, &diff)) << diff;
+  EXPECT_TRUE(same_result(in.result, reused, r, in.config));
 }
 
 TEST(Replica, SameSeedSameBitsOtherSeedOtherBits) {
   const Inline& in = inline_run();
   Replica again = Replica::fresh(in.spec);
   run_to_end(again);
-  store::write_replica(in.dir / "again.h5", again, in.config);
-  std::string diff;
-  EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "again.h5", store::kTimingAttributes, &diff)) << diff;
+  EXPECT_TRUE(same_result(in.result, in.dir / "again.h5", again, in.config));
 
   const cfg::Config other_cfg = small_config({"seed=4"});
   Replica other = Replica::fresh(to_spec(other_cfg, "small.toml"));
   run_to_end(other);
-  store::write_replica(in.dir / "other.h5", other, other_cfg);
-  EXPECT_FALSE(io::same_except_provenance(in.result, in.dir / "other.h5", store::kTimingAttributes));
+  EXPECT_FALSE(same_result(in.result, in.dir / "other.h5", other, other_cfg));
 }
 
 TEST(Replica, ResumedFromCheckpointsFinishesBitIdentical) {
@@ -151,9 +157,7 @@ TEST(Replica, ResumedFromCheckpointsFinishesBitIdentical) {
     }
   }
   EXPECT_EQ(resumes, 2);
-  store::write_replica(in.dir / "resumed.h5", *r, in.config);
-  std::string diff;
-  EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "resumed.h5", store::kTimingAttributes, &diff)) << diff;
+  EXPECT_TRUE(same_result(in.result, in.dir / "resumed.h5", *r, in.config));
 }
 
 // A drag from `bed` rebuilt from its checkpoint file at every checkpoint; on_resume sees each state read back.
@@ -196,11 +200,7 @@ TEST(Replica, FramesEveryIntervalBesidesTheTimesSurviveCheckpoints) {
     ++checked;
   });
   EXPECT_EQ(checked, 1);
-  store::write_replica(in.dir / "frames-resumed.h5", r, config);
-  std::string diff;
-  EXPECT_TRUE(io::same_except_provenance(in.dir / "frames-straight.h5", in.dir / "frames-resumed.h5",
-                                         store::kTimingAttributes, &diff))
-      << diff;
+  EXPECT_TRUE(same_result(in.dir / "frames-straight.h5", in.dir / "frames-resumed.h5", r, config));
 
   const h5::File f = h5::File::open((in.dir / "frames-straight.h5").string());
   const h5::Group all = f.root().open_group("particles/all");
@@ -241,11 +241,7 @@ TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {
   const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "sleep-ckpt.h5",
                                                      [&](const ReplicaState&) { ++resumes; });
   EXPECT_GE(resumes, 2);
-  store::write_replica(in.dir / "sleep-resumed.h5", r, config);
-  std::string diff;
-  EXPECT_TRUE(io::same_except_provenance(in.dir / "sleep-straight.h5", in.dir / "sleep-resumed.h5",
-                                         store::kTimingAttributes, &diff))
-      << diff;
+  EXPECT_TRUE(same_result(in.dir / "sleep-straight.h5", in.dir / "sleep-resumed.h5", r, config));
 }
 
 TEST(Replica, BedOfAnotherRunIsRefusedNamingTheKey) {
@@ -281,9 +277,7 @@ TEST(Replica, TwoThreadsGiveTheSameBits) {
   r.set_executor(&exec);
   run_to_end(r);
   r.set_executor(nullptr);
-  store::write_replica(in.dir / "threads.h5", r, in.config);
-  std::string diff;
-  EXPECT_TRUE(io::same_except_provenance(in.result, in.dir / "threads.h5", store::kTimingAttributes, &diff)) << diff;
+  EXPECT_TRUE(same_result(in.result, in.dir / "threads.h5", r, in.config));
 }
 
 }  // namespace
