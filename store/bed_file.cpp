@@ -16,8 +16,7 @@ void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Con
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
     h5::File f = h5::File::create(tmp.string());
     const h5::Group root = f.root();
-    io::write_provenance(root, io::current_provenance(), config.to_toml(),
-                         static_cast<std::uint64_t>(config.integer("seed")));
+    io::write_provenance(root, io::current_provenance(), config.to_toml(), spec_of(config).seed);
     write_particles(root.group("bed/grains"), bed.grains);
     write_intruder(root.group("bed/intruder"), bed.intruder);
     write_settle(root.group("settle"), bed.settle);
@@ -41,8 +40,8 @@ Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
     b.grains = read_particles(root.open_group("bed/grains"));
     b.intruder = read_intruder(root.open_group("bed/intruder"));
     b.settle = read_settle(root.open_group("settle"));
-    check_contents(path, b.grains, b.intruder, &b.settle, run_config.real("bed.width"),
-                   run_config.real("safety.max_overlap"));
+    const ReplicaSpec run = spec_of(run_config);
+    check_contents(path, b.grains, b.intruder, &b.settle, run.bed.width, run.system.max_overlap);
     return b;
   });
 }

@@ -8,6 +8,7 @@
 #include "atomic.hpp"
 #include "contents_check.hpp"
 #include "h5.hpp"
+#include "keys.hpp"
 #include "particles_io.hpp"
 #include "provenance.hpp"
 #include "settle_io.hpp"
@@ -95,8 +96,7 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
     h5::File f = h5::File::create(tmp.string());
     const h5::Group root = f.root();
-    io::write_provenance(root, io::current_provenance(), config.to_toml(),
-                         static_cast<std::uint64_t>(config.integer("seed")));
+    io::write_provenance(root, io::current_provenance(), config.to_toml(), spec_of(config).seed);
     const h5::Group c = root.group("checkpoint");
     c.set_attr("phase", static_cast<std::int64_t>(st.phase));
     c.set_attr("time", st.time);
@@ -176,8 +176,9 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
         if (v->size() != st.grains.size() || st.sleep.anchor_step.size() != st.grains.size())
           throw h5::Error(s.path() + "/" + name + " does not hold one value per grain");
     }
-    check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, config.real("bed.width"),
-                   config.real("safety.max_overlap"));
+    const ReplicaSpec run = spec_of(config);
+    check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width,
+                   run.system.max_overlap);
     return st;
   });
 }

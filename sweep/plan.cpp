@@ -9,15 +9,13 @@
 #include "config/error.hpp"
 #include "config/load.hpp"
 #include "config/value.hpp"
+#include "key_names.hpp"
 #include "schema.hpp"
 #include "text.hpp"
 
 namespace gd::sweep {
 
 namespace {
-
-// Keys every results table has as columns; the others become columns only when they vary.
-constexpr std::string_view kSeed = "seed", kShape = "intruder.shape", kSpeed = "drag.speed", kDepth = "intruder.depth";
 
 std::string numbered(char prefix, std::size_t i, std::size_t count) {
   const int width = std::max<int>(4, static_cast<int>(std::to_string(count ? count - 1 : 0).size()));
@@ -80,11 +78,12 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
   std::vector<std::string> bed_keys;
   for (const cfg::KeySpec& k : schema.keys()) {
     if (decides_bed(k.key)) bed_keys.push_back(k.key);
-    if (k.key == kSeed || k.key == kShape || k.key == kSpeed || k.key == kDepth) continue;
+    // Keys every results table has as columns; the others become columns only when they vary.
+    if (k.key == key::seed || k.key == key::shape || k.key == key::speed || k.key == key::depth) continue;
     const auto differs = [&](const cfg::Config& c) { return !(c.value(k.key) == plan.configs.front().value(k.key)); };
     if (std::any_of(plan.configs.begin(), plan.configs.end(), differs)) t.extra_keys.push_back(k.key);
   }
-  std::vector<std::string> cell_keys{std::string(kShape), std::string(kSpeed), std::string(kDepth)};
+  std::vector<std::string> cell_keys{std::string(key::shape), std::string(key::speed), std::string(key::depth)};
   cell_keys.insert(cell_keys.end(), t.extra_keys.begin(), t.extra_keys.end());
 
   std::map<std::string, std::size_t> beds, cells;
@@ -96,8 +95,8 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
     r.config_hash = config_hash(c.to_toml());
     r.grains = s.bed.grains;
     r.drag_steps = s.drag_steps();
-    r.seed = c.integer(kSeed);
-    r.shape = c.text(kShape);
+    r.seed = static_cast<std::int64_t>(s.seed);
+    r.shape = shape_name(s.shape);
     r.speed = s.drag.speed;
     r.depth = s.depth;
     r.froude = s.froude();

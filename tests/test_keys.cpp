@@ -8,6 +8,7 @@
 
 #include "config/load.hpp"
 #include "config/toml_input.hpp"
+#include "key_names.hpp"
 #include "replica_support.hpp"
 
 namespace gd::test {
@@ -71,6 +72,20 @@ TEST(Keys, TheDefaultsAreThePapersScene) {
   EXPECT_EQ(s.intruder_diameter, 0.0254);
   EXPECT_EQ(s.depth, 0.075);
   EXPECT_EQ(s.drag.speed, 1.03);
+}
+
+// The names that sweep/ uses for a table's columns are the keys declared for these members.
+TEST(Keys, TheNamesUsedOutsideTheDeclarationsAreTheKeysOfTheirMembers) {
+  cfg::Config c = cfg::defaults(replica_schema());
+  c.set(key::seed, std::int64_t{7}, "test");
+  c.set(key::shape, std::string("half-circle"), "test");
+  c.set(key::speed, 0.5, "test");
+  c.set(key::depth, 0.125, "test");
+  const ReplicaSpec s = spec_of(c);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.shape, Shape::HalfCircle);
+  EXPECT_EQ(s.drag.speed, 0.5);
+  EXPECT_EQ(s.depth, 0.125);
 }
 
 TEST(Keys, DefaultTomlStatesEveryKeyInTheSchemasOrderAtItsDefault) {
