@@ -3,10 +3,11 @@
 #include <array>
 #include <stdexcept>
 #include <string>
-#include <tuple>
+#include <string_view>
 
 #include "atomic.hpp"
 #include "contents_check.hpp"
+#include "field_io.hpp"
 #include "h5.hpp"
 #include "keys.hpp"
 #include "particles_io.hpp"
@@ -17,77 +18,103 @@ namespace gd::store {
 
 namespace {
 
+// What a checkpoint holds besides the grains, the intruder and the settling report (particles_io.cpp,
+// settle_io.cpp), each name with its unit once, for the writer and the reader. Units in H5MD's notation.
+using result::Field;
+using result::Kind;
+
+// /checkpoint: the phase (a Phase as an integer) and its clock.
+constexpr std::string_view kPhase = "phase";
+constexpr Field kTime{"time", "s"}, kSteps{"steps", "1", Kind::count}, kWallSeconds{"wall_seconds", "s"};
+
+// /checkpoint/series: the columns (result::kSeries), and the sums of every column over the open row (no one
+// unit) with the number of steps in them.
+constexpr std::string_view kPending = "pending", kPendingSteps = "pending_steps";
+
+// /checkpoint/profiles: the number of bins and of steps summed, and the sums per bin.
+constexpr std::string_view kBins = "bins", kProfileSteps = "steps";
+constexpr std::array<Bound<Profiles, std::vector<double>>, 3> kProfileSums{{{{"lift", "N"}, &Profiles::lift},
+                                                                            {{"drag", "N"}, &Profiles::drag},
+                                                                            {{"contacts", "1"}, &Profiles::contacts}}};
+
+// /checkpoint/fields: the grid, the number of frames summed, and the sums per cell.
+constexpr Field kCells{"cells", "1"}, kWindow{"window", "m"}, kFrames{"frames", "1", Kind::count};
+constexpr std::array<Bound<Fields, std::vector<double>>, 4> kFieldSums{{{{"count", "1"}, &Fields::count},
+                                                                        {{"vx", "m s-1"}, &Fields::vx},
+                                                                        {{"vy", "m s-1"}, &Fields::vy},
+                                                                        {{"area", "m+2"}, &Fields::area}}};
+
+// /checkpoint/frames/<k>, `count` of them: the frames taken so far.
+constexpr std::string_view kFrameCount = "count";
+constexpr Field kFrameTime{"time", "s"}, kFrameStep{"step", "1"}, kIntruderX{"intruder_x", "m"},
+    kIntruderY{"intruder_y", "m"};
+constexpr std::array<Bound<Frame, std::vector<double>>, 6> kFrameArrays{{{{"x", "m"}, &Frame::x},
+                                                                         {{"y", "m"}, &Frame::y},
+                                                                         {{"vx", "m s-1"}, &Frame::vx},
+                                                                         {{"vy", "m s-1"}, &Frame::vy},
+                                                                         {{"radius", "m"}, &Frame::radius},
+                                                                         {{"omega", "s-1"}, &Frame::omega}}};
+
+// /checkpoint/sleep (a drag with sleeping grains): the sleep state, one value per grain.
+constexpr std::array<Bound<SleepState, AlignedVector<double>>, 7> kSleepArrays{{
+    {{"mobile", "1"}, &SleepState::mobile},
+    {{"anchor_x", "m"}, &SleepState::anchor_x},
+    {{"anchor_y", "m"}, &SleepState::anchor_y},
+    {{"mean_fx", "N"}, &SleepState::mean_fx},
+    {{"mean_fy", "N"}, &SleepState::mean_fy},
+    {{"rest_fx", "N"}, &SleepState::rest_fx},
+    {{"rest_fy", "N"}, &SleepState::rest_fy}}};
+constexpr Field kAnchorStep{"anchor_step", "1", Kind::count};
+
 void write_series(const h5::Group& g, const TimeSeries& s) {
   for (int c = 0; c < TimeSeries::kColumns; ++c)
     g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
-  // Sums of every column over the open row: no one unit.
-  g.write("pending", std::span<const double>(s.pending), {s.pending.size()}, "");
-  g.set_attr("pending_steps", static_cast<std::uint64_t>(s.pending_steps));
+  g.write(kPending, std::span<const double>(s.pending), {s.pending.size()}, "");
+  g.set_attr(kPendingSteps, static_cast<std::uint64_t>(s.pending_steps));
 }
 
 TimeSeries read_series(const h5::Group& g) {
   TimeSeries s;
   for (int c = 0; c < TimeSeries::kColumns; ++c) s.columns[c] = g.read<double>(TimeSeries::name(c));
-  const std::vector<double> pending = g.read<double>("pending");
+  const std::vector<double> pending = g.read<double>(kPending);
   if (pending.size() != s.pending.size()) throw std::runtime_error(g.path() + "/pending has the wrong length");
   std::copy(pending.begin(), pending.end(), s.pending.begin());
-  s.pending_steps = g.attr_u64("pending_steps");
+  s.pending_steps = g.attr_u64(kPendingSteps);
   return s;
 }
 
 void write_frames(const h5::Group& g, const std::vector<Frame>& frames) {
-  g.set_attr("count", static_cast<std::uint64_t>(frames.size()));
+  g.set_attr(kFrameCount, static_cast<std::uint64_t>(frames.size()));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Frame& f = frames[k];
     const h5::Group fg = g.group(std::to_string(k));
-    fg.set_attr("time", f.time);
-    fg.set_attr("step", f.step);
-    fg.set_attr("intruder_x", f.intruder_x);
-    fg.set_attr("intruder_y", f.intruder_y);
-    fg.set_units(
-        std::vector<h5::Group::NamedUnit>{{"time", "s"}, {"step", "1"}, {"intruder_x", "m"}, {"intruder_y", "m"}});
-    const h5::Dims d{f.x.size()};
-    fg.write("x", std::span<const double>(f.x), d, "m");
-    fg.write("y", std::span<const double>(f.y), d, "m");
-    fg.write("vx", std::span<const double>(f.vx), d, "m s-1");
-    fg.write("vy", std::span<const double>(f.vy), d, "m s-1");
-    fg.write("radius", std::span<const double>(f.radius), d, "m");
-    fg.write("omega", std::span<const double>(f.omega), d, "s-1");
+    fg.set_attr(kFrameTime.name, f.time);
+    fg.set_attr(kFrameStep.name, f.step);
+    fg.set_attr(kIntruderX.name, f.intruder_x);
+    fg.set_attr(kIntruderY.name, f.intruder_y);
+    set_units(fg, {kFrameTime, kFrameStep, kIntruderX, kIntruderY});
+    for (const auto& [field, v] : kFrameArrays) write_field(fg, field, f.*v, {f.x.size()});
   }
 }
 
 std::vector<Frame> read_frames(const h5::Group& g) {
-  std::vector<Frame> frames(g.attr_u64("count"));
+  std::vector<Frame> frames(g.attr_u64(kFrameCount));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const h5::Group fg = g.open_group(std::to_string(k));
     Frame& f = frames[k];
-    f.time = fg.attr_f64("time");
-    f.step = fg.attr_i64("step");
+    f.time = fg.attr_f64(kFrameTime.name);
+    f.step = fg.attr_i64(kFrameStep.name);
     // A frame without them was written before frames held the grains' spin and the intruder: resuming it would
     // give a result missing them.
-    if (!fg.exists("omega") || !fg.has_attr("intruder_x") || !fg.has_attr("intruder_y"))
+    static_assert(kFrameArrays.back().field.name == "omega");
+    if (!fg.exists(kFrameArrays.back().field.name) || !fg.has_attr(kIntruderX.name) || !fg.has_attr(kIntruderY.name))
       throw std::runtime_error(fg.path() + " has no omega or intruder position (a checkpoint of an older graindrag): "
                                "remove the checkpoint to run the replica afresh");
-    f.intruder_x = fg.attr_f64("intruder_x");
-    f.intruder_y = fg.attr_f64("intruder_y");
-    f.x = fg.read<double>("x");
-    f.y = fg.read<double>("y");
-    f.vx = fg.read<double>("vx");
-    f.vy = fg.read<double>("vy");
-    f.radius = fg.read<double>("radius");
-    f.omega = fg.read<double>("omega");
+    f.intruder_x = fg.attr_f64(kIntruderX.name);
+    f.intruder_y = fg.attr_f64(kIntruderY.name);
+    for (const auto& [field, v] : kFrameArrays) f.*v = fg.read<double>(field.name);
   }
   return frames;
-}
-
-// The sleep state's arrays of doubles, by name, with units.
-template <class State>
-auto sleep_arrays(State& s) {
-  using Entry = std::tuple<const char*, decltype(&s.mobile), const char*>;
-  return std::array<Entry, 7>{Entry{"mobile", &s.mobile, "1"},     Entry{"anchor_x", &s.anchor_x, "m"},
-                              Entry{"anchor_y", &s.anchor_y, "m"}, Entry{"mean_fx", &s.mean_fx, "N"},
-                              Entry{"mean_fy", &s.mean_fy, "N"},   Entry{"rest_fx", &s.rest_fx, "N"},
-                              Entry{"rest_fy", &s.rest_fy, "N"}};
 }
 
 }  // namespace
@@ -98,35 +125,31 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     const h5::Group root = f.root();
     io::write_provenance(root, io::current_provenance(), config.to_toml(), spec_of(config).seed);
     const h5::Group c = root.group("checkpoint");
-    c.set_attr("phase", static_cast<std::int64_t>(st.phase));
-    c.set_attr("time", st.time);
-    c.set_attr("steps", static_cast<std::uint64_t>(st.steps));
-    c.set_attr("wall_seconds", st.wall_seconds);
-    c.set_units(std::vector<h5::Group::NamedUnit>{{"time", "s"}, {"steps", "1"}, {"wall_seconds", "s"}});
+    c.set_attr(kPhase, static_cast<std::int64_t>(st.phase));
+    c.set_attr(kTime.name, st.time);
+    c.set_attr(kSteps.name, static_cast<std::uint64_t>(st.steps));
+    c.set_attr(kWallSeconds.name, st.wall_seconds);
+    set_units(c, {kTime, kSteps, kWallSeconds});
     write_particles(c.group("grains"), st.grains);
     write_intruder(c.group("intruder"), st.intruder);
     write_settle(c.group("settle"), st.settle);
     write_series(c.group("series"), st.series);
     const h5::Group pr = c.group("profiles");
-    pr.set_attr("bins", static_cast<std::int64_t>(st.profiles.bins));
-    pr.set_attr("steps", static_cast<std::uint64_t>(st.profiles.steps));
-    for (const auto& [name, v] : {std::pair{"lift", &st.profiles.lift}, {"drag", &st.profiles.drag},
-                                  {"contacts", &st.profiles.contacts}})
-      pr.write(name, std::span<const double>(*v), {v->size()}, name == std::string("contacts") ? "1" : "N");
+    pr.set_attr(kBins, static_cast<std::int64_t>(st.profiles.bins));
+    pr.set_attr(kProfileSteps, static_cast<std::uint64_t>(st.profiles.steps));
+    for (const auto& [field, v] : kProfileSums) write_field(pr, field, st.profiles.*v, {(st.profiles.*v).size()});
     const h5::Group fi = c.group("fields");
-    fi.set_attr("cells", static_cast<std::int64_t>(st.fields.cells));
-    fi.set_attr("window", st.fields.window);
-    fi.set_attr("frames", static_cast<std::uint64_t>(st.fields.frames));
-    fi.set_units(std::vector<h5::Group::NamedUnit>{{"cells", "1"}, {"window", "m"}, {"frames", "1"}});
-    for (const auto& [name, v, u] : {std::tuple{"count", &st.fields.count, "1"}, {"vx", &st.fields.vx, "m s-1"},
-                                     {"vy", &st.fields.vy, "m s-1"}, {"area", &st.fields.area, "m+2"}})
-      fi.write(name, std::span<const double>(*v), {v->size()}, u);
+    fi.set_attr(kCells.name, static_cast<std::int64_t>(st.fields.cells));
+    fi.set_attr(kWindow.name, st.fields.window);
+    fi.set_attr(kFrames.name, static_cast<std::uint64_t>(st.fields.frames));
+    set_units(fi, {kCells, kWindow, kFrames});
+    for (const auto& [field, v] : kFieldSums) write_field(fi, field, st.fields.*v, {(st.fields.*v).size()});
     write_frames(c.group("frames"), st.frames);
     if (st.sleep.size()) {
       const h5::Group s = c.group("sleep");
       const h5::Dims d{st.sleep.size()};
-      for (const auto& [name, v, u] : sleep_arrays(st.sleep)) s.write(name, std::span<const double>(*v), d, u);
-      s.write("anchor_step", std::span<const std::uint64_t>(st.sleep.anchor_step), d, "1");
+      for (const auto& [field, v] : kSleepArrays) write_field(s, field, st.sleep.*v, d);
+      s.write(kAnchorStep.name, std::span<const std::uint64_t>(st.sleep.anchor_step), d, kAnchorStep.unit);
     }
     f.close();
   });
@@ -142,39 +165,34 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
       throw Mismatch(path.string() + " is the checkpoint of a run with another configuration: remove it to start over");
     const h5::Group c = root.open_group("checkpoint");
     ReplicaState st;
-    st.phase = static_cast<Phase>(c.attr_i64("phase"));
-    st.time = c.attr_f64("time");
-    st.steps = c.attr_u64("steps");
-    st.wall_seconds = c.attr_f64("wall_seconds");
+    st.phase = static_cast<Phase>(c.attr_i64(kPhase));
+    st.time = c.attr_f64(kTime.name);
+    st.steps = c.attr_u64(kSteps.name);
+    st.wall_seconds = c.attr_f64(kWallSeconds.name);
     st.grains = read_particles(c.open_group("grains"));
     st.intruder = read_intruder(c.open_group("intruder"));
     st.settle = read_settle(c.open_group("settle"));
     st.series = read_series(c.open_group("series"));
     const h5::Group pr = c.open_group("profiles");
-    st.profiles.bins = static_cast<int>(pr.attr_i64("bins"));
-    st.profiles.steps = pr.attr_u64("steps");
-    st.profiles.lift = pr.read<double>("lift");
-    st.profiles.drag = pr.read<double>("drag");
-    st.profiles.contacts = pr.read<double>("contacts");
+    st.profiles.bins = static_cast<int>(pr.attr_i64(kBins));
+    st.profiles.steps = pr.attr_u64(kProfileSteps);
+    for (const auto& [field, v] : kProfileSums) st.profiles.*v = pr.read<double>(field.name);
     const h5::Group fi = c.open_group("fields");
-    st.fields.cells = static_cast<int>(fi.attr_i64("cells"));
-    st.fields.window = fi.attr_f64("window");
-    st.fields.frames = fi.attr_u64("frames");
-    st.fields.count = fi.read<double>("count");
-    st.fields.vx = fi.read<double>("vx");
-    st.fields.vy = fi.read<double>("vy");
-    st.fields.area = fi.read<double>("area");
+    st.fields.cells = static_cast<int>(fi.attr_i64(kCells.name));
+    st.fields.window = fi.attr_f64(kWindow.name);
+    st.fields.frames = fi.attr_u64(kFrames.name);
+    for (const auto& [field, v] : kFieldSums) st.fields.*v = fi.read<double>(field.name);
     st.frames = read_frames(c.open_group("frames"));
     if (c.exists("sleep")) {
       const h5::Group s = c.open_group("sleep");
-      for (const auto& [name, v, u] : sleep_arrays(st.sleep)) {
-        const std::vector<double> data = s.read<double>(name);
-        v->assign(data.begin(), data.end());
+      for (const auto& [field, v] : kSleepArrays) {
+        const std::vector<double> data = s.read<double>(field.name);
+        (st.sleep.*v).assign(data.begin(), data.end());
       }
-      st.sleep.anchor_step = s.read<std::uint64_t>("anchor_step");
-      for (const auto& [name, v, u] : sleep_arrays(st.sleep))
-        if (v->size() != st.grains.size() || st.sleep.anchor_step.size() != st.grains.size())
-          throw h5::Error(s.path() + "/" + name + " does not hold one value per grain");
+      st.sleep.anchor_step = s.read<std::uint64_t>(kAnchorStep.name);
+      for (const auto& [field, v] : kSleepArrays)
+        if ((st.sleep.*v).size() != st.grains.size() || st.sleep.anchor_step.size() != st.grains.size())
+          throw h5::Error(s.path() + "/" + std::string(field.name) + " does not hold one value per grain");
     }
     const ReplicaSpec run = spec_of(config);
     check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width,

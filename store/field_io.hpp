@@ -22,11 +22,32 @@ inline void write_count(const h5::Group& g, const result::Field& f, std::span<co
   g.write(f.name, std::span<const std::uint64_t>(n), dims, f.unit);
 }
 
-// The group's `unit` compound for the scalar attributes of these fields.
-inline void set_units(const h5::Group& g, std::initializer_list<result::Field> fields) {
+// A stored value and the member of S that holds it: a table of these is what a group's writer and its reader
+// share, so that each name and unit is written once.
+template <class S, class T>
+struct Bound {
+  result::Field field;
+  T S::*member;
+};
+
+inline const result::Field& field_of(const result::Field& f) { return f; }
+template <class S, class T>
+const result::Field& field_of(const Bound<S, T>& b) {
+  return b.field;
+}
+
+// The group's `unit` compound for the scalar attributes of these fields (Fields or Bounds).
+template <class Fields>
+void set_units(const h5::Group& g, const Fields& fields) {
   std::vector<h5::Group::NamedUnit> units;
-  for (const result::Field& f : fields) units.push_back({std::string(f.name), std::string(f.unit)});
+  for (const auto& entry : fields) {
+    const result::Field& f = field_of(entry);
+    units.push_back({std::string(f.name), std::string(f.unit)});
+  }
   g.set_units(units);
+}
+inline void set_units(const h5::Group& g, std::initializer_list<result::Field> fields) {
+  set_units<std::initializer_list<result::Field>>(g, fields);
 }
 
 // /profiles' bins on the scale phi (bin centres); /fields' [y][x] maps on the scales y (dimension 0) and x (1).

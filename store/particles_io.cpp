@@ -2,40 +2,38 @@
 
 #include <array>
 #include <string>
-#include <utility>
+#include <string_view>
 
+#include "field_io.hpp"
 #include "shape.hpp"
 
 namespace gd::store {
 
 namespace {
 
-// The stored arrays; the inverses are recomputed on reading exactly as Particles::add computes them.
-template <class P>
-auto arrays(P& p) {
-  using V = decltype(&p.x);
-  return std::array<std::pair<const char*, V>, 11>{{{"x", &p.x},
-                                                    {"y", &p.y},
-                                                    {"vx", &p.vx},
-                                                    {"vy", &p.vy},
-                                                    {"omega", &p.omega},
-                                                    {"fx", &p.fx},
-                                                    {"fy", &p.fy},
-                                                    {"torque", &p.torque},
-                                                    {"radius", &p.radius},
-                                                    {"mass", &p.mass},
-                                                    {"inertia", &p.inertia}}};
-}
+// The stored arrays, one value per grain, with their units; the inverses are recomputed on reading exactly as
+// Particles::add computes them.
+constexpr std::array<Bound<Particles, AlignedVector<double>>, 11> kArrays{{
+    {{"x", "m"}, &Particles::x},
+    {{"y", "m"}, &Particles::y},
+    {{"vx", "m s-1"}, &Particles::vx},
+    {{"vy", "m s-1"}, &Particles::vy},
+    {{"omega", "rad s-1"}, &Particles::omega},
+    {{"fx", "N"}, &Particles::fx},
+    {{"fy", "N"}, &Particles::fy},
+    {{"torque", "N m"}, &Particles::torque},
+    {{"radius", "m"}, &Particles::radius},
+    {{"mass", "kg"}, &Particles::mass},
+    {{"inertia", "kg m+2"}, &Particles::inertia}}};
+constexpr std::string_view kId = "id";  // uint32, no unit
 
-const char* unit(std::string_view name) {
-  if (name == "x" || name == "y" || name == "radius") return "m";
-  if (name == "vx" || name == "vy") return "m s-1";
-  if (name == "omega") return "rad s-1";
-  if (name == "fx" || name == "fy") return "N";
-  if (name == "torque") return "N m";
-  if (name == "mass") return "kg";
-  return "kg m+2";
-}
+// The intruder's attributes: its shape's name, and these.
+constexpr std::string_view kShape = "shape";
+constexpr std::array<Bound<Intruder, double>, 5> kIntruder{{{{"radius", "m"}, &Intruder::radius},
+                                                            {{"x", "m"}, &Intruder::x},
+                                                            {{"y", "m"}, &Intruder::y},
+                                                            {{"vx", "m s-1"}, &Intruder::vx},
+                                                            {{"vy", "m s-1"}, &Intruder::vy}}};
 
 Shape shape_from(std::string_view name) {
   if (const std::optional<Shape> shape = shape_named(name)) return *shape;
@@ -46,20 +44,22 @@ Shape shape_from(std::string_view name) {
 
 void write_particles(const h5::Group& g, const Particles& p) {
   const h5::Dims dims{p.size()};
-  for (const auto& [name, v] : arrays(p)) g.write(name, std::span<const double>(v->data(), v->size()), dims, unit(name));
-  g.write("id", std::span<const std::uint32_t>(p.id), dims, "");
+  for (const auto& [f, v] : kArrays) write_field(g, f, p.*v, dims);
+  g.write(kId, std::span<const std::uint32_t>(p.id), dims, "");
 }
 
 Particles read_particles(const h5::Group& g) {
   Particles p;
-  for (const auto& [name, v] : arrays(p)) {
-    const std::vector<double> data = g.read<double>(name);
-    v->assign(data.begin(), data.end());
+  for (const auto& [f, v] : kArrays) {
+    const std::vector<double> data = g.read<double>(f.name);
+    (p.*v).assign(data.begin(), data.end());
   }
-  p.id = g.read<std::uint32_t>("id");
+  p.id = g.read<std::uint32_t>(kId);
   const std::size_t n = p.x.size();
-  for (const auto& [name, v] : arrays(p))
-    if (v->size() != n) throw h5::Error(g.path() + "/" + name + " has " + std::to_string(v->size()) + " values, x has " + std::to_string(n));
+  for (const auto& [f, v] : kArrays)
+    if ((p.*v).size() != n)
+      throw h5::Error(g.path() + "/" + std::string(f.name) + " has " + std::to_string((p.*v).size()) +
+                      " values, x has " + std::to_string(n));
   p.inv_mass.resize(n);
   p.inv_inertia.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -70,24 +70,15 @@ Particles read_particles(const h5::Group& g) {
 }
 
 void write_intruder(const h5::Group& g, const Intruder& in) {
-  g.set_attr("shape", shape_name(in.shape));
-  g.set_attr("radius", in.radius);
-  g.set_attr("x", in.x);
-  g.set_attr("y", in.y);
-  g.set_attr("vx", in.vx);
-  g.set_attr("vy", in.vy);
-  g.set_units(std::vector<h5::Group::NamedUnit>{
-      {"radius", "m"}, {"x", "m"}, {"y", "m"}, {"vx", "m s-1"}, {"vy", "m s-1"}});
+  g.set_attr(kShape, shape_name(in.shape));
+  for (const auto& [f, v] : kIntruder) g.set_attr(f.name, in.*v);
+  set_units(g, kIntruder);
 }
 
 Intruder read_intruder(const h5::Group& g) {
   Intruder in;
-  in.shape = shape_from(g.attr_str("shape"));
-  in.radius = g.attr_f64("radius");
-  in.x = g.attr_f64("x");
-  in.y = g.attr_f64("y");
-  in.vx = g.attr_f64("vx");
-  in.vy = g.attr_f64("vy");
+  in.shape = shape_from(g.attr_str(kShape));
+  for (const auto& [f, v] : kIntruder) in.*v = g.attr_f64(f.name);
   return in;
 }
 
