@@ -14,4 +14,4 @@ add_library(graindrag_engine STATIC
   system.cpp
 )
 target_include_directories(graindrag_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(graindrag_engine PUBLIC Eigen3::Eigen PRIVATE hwy::hwy)
+target_link_libraries(graindrag_engine PRIVATE hwy::hwy)
