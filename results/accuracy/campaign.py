@@ -56,10 +56,9 @@ for label, wake, tau, impact in [("sleep-a200-instant", 200, 1.749e-5, 1e12), ("
                         "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}",
                         f"sleep.impact_acceleration={impact:g}"])
 
-# The time step of the drag phase (the bed is settled at the paper's dt either way): a multiple of it.
-DT = 1.749e-5
-for factor in (1.5, 2, 3):
-    SETTINGS[f"dt-x{factor:g}"] = ("time step", f"{factor:g} dt", [f"time.dt={factor * DT:.6g}"])
+# The time step of the drag phase as a multiple of the paper's (the bed is settled at the paper's dt either way).
+for factor in (1.5, 2, 3, 4):
+    SETTINGS[f"dt-x{factor:g}"] = ("time step", f"{factor:g} dt", [f"drag.dt_factor={factor:g}"])
 
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
@@ -78,7 +77,9 @@ def read_rows():
 
 
 def append_row(row):
-    with lock:
+    # Several campaign processes may append at once: the lock file serialises them across processes too.
+    with lock, open(REPLICAS + ".lock", "w") as lk:
+        fcntl.flock(lk, fcntl.LOCK_EX)
         rows = read_rows() + [row]
         rows.sort(key=lambda r: (r["setting"], r["point"], int(r["seed"])))
         fd, tmp = tempfile.mkstemp(dir=HERE, prefix=".replicas.", suffix=".tmp")
