@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
 
   CLI::App* run = app.add_subcommand("run", "one replica: settle (or reuse a bed), drag, measure");
   add_config(run);
-  run->add_option("--out", ra.out, "result (HDF5; snapshots add an .xdmf beside it)")->required();
+  run->add_option("--out", ra.out, "result (HDF5; snapshots add .xdmf files beside it)")->required();
   run->add_option("--bed", ra.bed, "start from this settled bed (HDF5, or a LAMMPS data file) instead of settling");
   run->add_option("--checkpoint", ra.checkpoint, "write checkpoints here; resume from it if it exists");
   run->add_option("--threads", ra.threads, "threads for this replica")->check(threads_check);

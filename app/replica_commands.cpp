@@ -40,8 +40,8 @@ Loaded load(const ReplicaArgs& a, bool drag = true) {
 namespace fs = std::filesystem;
 
 // Every output is checked before anything runs: a file name (not empty, not a directory), short enough for its
-// temporary twin (io/atomic.hpp adds ".", ".tmp.", a pid and a counter) and an .xdmf sidecar, in an existing
-// directory we may write, not an existing file that is not a regular one (a device, a directory), not one of
+// temporary twin (io/atomic.hpp adds ".", ".tmp.", a pid and a counter) and its .intruder.xdmf sidecar's, in an
+// existing directory we may write, not an existing file that is not a regular one (a device, a directory), not one of
 // the inputs, and no two outputs the same file.
 void check_outputs(const ReplicaArgs& a, const std::vector<std::pair<fs::path, const char*>>& outputs) {
   std::vector<std::pair<fs::path, const char*>> inputs{{a.config, "the config"}};

@@ -8,6 +8,7 @@ add_library(graindrag_io STATIC
   h5_detail.cpp
   provenance.cpp
   snapshots.cpp
+  xdmf.cpp
 )
 target_include_directories(graindrag_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graindrag_io PRIVATE HDF5::HDF5 ${HDF5_HL_LIBRARIES} fmt::fmt)  # HL: dimension scales

@@ -35,8 +35,9 @@ Handle creation_plist(Id cls, Id loc, std::string_view name) {
 
 Handle access_plist(const std::string& path) {
   Handle p(H5Pcreate(H5P_FILE_ACCESS));
-  // A pinned format version keeps the bytes stable across library upgrades; 1.8's is read everywhere.
-  if (p.get() < 0 || H5Pset_libver_bounds(p.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) < 0 ||
+  // A pinned format version keeps the bytes stable across library upgrades; 1.8's is read everywhere. Objects
+  // are written in it; only what 1.8 cannot store (virtual datasets: write_view) takes 1.10's.
+  if (p.get() < 0 || H5Pset_libver_bounds(p.get(), H5F_LIBVER_V18, H5F_LIBVER_V110) < 0 ||
       H5Pset_fclose_degree(p.get(), H5F_CLOSE_STRONG) < 0)
     fail(path, "/", "cannot set up file access" + hdf5_says());
   return p;
@@ -254,6 +255,40 @@ void Group::attach_scale(std::string_view dataset, std::string_view scale, unsig
 void Group::link(std::string_view target, std::string_view name) const {
   check(H5Lcreate_hard(id(), str(target).c_str(), id(), str(name).c_str(), H5P_DEFAULT, H5P_DEFAULT), id(), name,
         fmt::format("cannot link to {}", target));
+}
+
+void Group::write_view(std::string_view name, const Dims& dims, std::string_view source, const Dims& start,
+                       const Dims& count, std::string_view unit) const {
+  const Id loc = id();
+  Handle src = open_dataset(loc, source);
+  Handle type = own(H5Dget_type(src.get()), loc, source, "cannot get the type");
+  if (H5Tequal(type.get(), file_type<double>()) <= 0)
+    fail_at(loc, source, fmt::format("holds {}, viewed as float64", describe_type(type.get())));
+  Handle src_space = own(H5Dget_space(src.get()), loc, source, "cannot get the dataspace");
+  const Dims src_dims = extent(src_space.get());
+  const auto product = [](const Dims& d) {
+    return std::accumulate(d.begin(), d.end(), std::size_t{1}, std::multiplies<>());
+  };
+  bool inside = start.size() == src_dims.size() && count.size() == src_dims.size();
+  for (std::size_t k = 0; inside && k < start.size(); ++k) inside = count[k] > 0 && start[k] + count[k] <= src_dims[k];
+  if (!inside || product(count) != product(dims))
+    fail_at(loc, name, fmt::format("a view of [{}] from [{}] of {} [{}] does not fit", fmt::join(dims, ", "),
+                                   fmt::join(start, ", "), source, fmt::join(src_dims, ", ")));
+  const std::vector<hsize_t> first(start.begin(), start.end()), block(count.begin(), count.end());
+  check(H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, first.data(), nullptr, block.data(), nullptr), loc,
+        source, "cannot select the block");
+  Handle view_space = dataspace(dims, loc, name);
+  Handle dcpl = creation_plist(H5P_DATASET_CREATE, loc, name);
+  // "." names this very file, whatever it is called later (written under a temporary name, then renamed); HDF5
+  // looks the source up from the root.
+  const std::string here = path() == "/" ? "" : path();
+  const std::string absolute = source.starts_with('/') ? str(source) : fmt::format("{}/{}", here, source);
+  check(H5Pset_virtual(dcpl.get(), view_space.get(), ".", absolute.c_str(), src_space.get()), loc, name,
+        "cannot map the view");
+  Handle ds = own(H5Dcreate2(loc, str(name).c_str(), file_type<double>(), view_space.get(), H5P_DEFAULT, dcpl.get(),
+                             H5P_DEFAULT),
+                  loc, name, "cannot create the view");
+  write_unit(ds.get(), unit);
 }
 
 template <Element T>

@@ -86,6 +86,12 @@ class Group {
   void attach_scale(std::string_view dataset, std::string_view scale, unsigned dim) const;
   // A second name, `name`, in this group for the existing object at `target` (a hard link: no copy).
   void link(std::string_view target, std::string_view name) const;
+  // A float64 dataset `name` of `dims` that is a view (HDF5's virtual dataset: no copy) of the block of the
+  // float64 dataset `source` (in this file: absolute, or relative to this group) from `start` with `count` values
+  // per dimension, unit stride, in row-major order; product(count) == product(dims). For readers that take whole
+  // datasets only (XDMF's meshio and Xdmf3 readers: one frame of a [frames][grains] array).
+  void write_view(std::string_view name, const Dims& dims, std::string_view source, const Dims& start,
+                  const Dims& count, std::string_view unit) const;
 
   // The element type must match the stored one exactly: no silent conversions.
   template <Element T>

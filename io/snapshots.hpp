@@ -1,5 +1,5 @@
 #pragma once
-// Grain snapshots as H5MD 1.1 particle data, and an XDMF sidecar through which ParaView reads them.
+// Grain snapshots as H5MD 1.1 particle data (io/xdmf.hpp: the XDMF files through which ParaView and meshio read them).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -28,20 +28,14 @@ struct Grains {
   std::vector<double> mass;
 };
 
+// Throws std::invalid_argument, naming `who`, unless every frame holds `grains` values in each array.
+void check_frames(const std::vector<Snapshot>& frames, std::size_t grains, std::string_view who);
+
 // Writes /particles/all (with /h5md: write_h5md_metadata): box (dimension 2, walls, edges [width, height]), the
 // time-dependent elements position and velocity (value [frames, grains, 2]), radius and omega (value [frames,
 // grains]), each with its step and time, and the time-independent id, species and mass; and /particles/intruder:
 // the same box and position (value [frames, 1, 2]). Writes nothing for no frames.
 void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, const Grains& grains, double box_width,
                           double box_height);
-
-// An XDMF 2 temporal collection over the frames written by write_h5md_snapshots into `h5_file_name`
-// (as the XDMF file will name it, normally relative to it): one point cloud per frame, with radius, vx,
-// vy and omega on the points, each frame a hyperslab of the H5MD datasets; and, for a non-empty `outline`
-// (the intruder's polygon relative to its centre, counter-clockwise), a second temporal collection "intruder":
-// per frame that polygon about the frame's intruder centre, inline. Empty for no frames.
-// ParaView: open with its "XDMF Reader"; its Xdmf3 readers do not support hyperslabs (5.11 crashes).
-std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, const std::vector<Snapshot>& frames,
-                          const std::vector<std::array<double, 2>>& outline);
 
 }  // namespace gd::io

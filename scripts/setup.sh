@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 packages="build-essential cmake git pkg-config ca-certificates
   libeigen3-dev libtbb-dev libhdf5-dev libbenchmark-dev libgtest-dev
   libtomlplusplus-dev libcli11-dev libhwy-dev libfmt-dev
-  python3 python3-numpy python3-h5py python3-matplotlib
+  python3 python3-numpy python3-h5py python3-matplotlib python3-meshio
   slurmctld slurmd slurm-client munge"
 missing=""
 for p in $packages; do

@@ -10,6 +10,7 @@
 #include "provenance.hpp"
 #include "settle_io.hpp"
 #include "snapshots.hpp"
+#include "xdmf.hpp"
 
 namespace gd::store {
 
@@ -149,6 +150,13 @@ double top_of(const std::vector<Frame>& frames) {
 
 }  // namespace
 
+std::filesystem::path xdmf_path(const std::filesystem::path& path) {
+  return std::filesystem::path(path).replace_extension(".xdmf");
+}
+std::filesystem::path intruder_xdmf_path(const std::filesystem::path& path) {
+  return std::filesystem::path(path).replace_extension(".intruder.xdmf");
+}
+
 void write_replica(const std::filesystem::path& path, const Replica& r, const cfg::Config& config) {
   const std::vector<io::Snapshot> snaps = snapshots(r.frames());
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
@@ -162,16 +170,16 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
     write_profiles(root.group("profiles"), r.profiles());
     write_fields(root.group("fields"), r.fields());
     io::write_h5md_snapshots(root, snaps, grains_of(r), r.spec().bed.width, top_of(r.frames()));
+    if (!snaps.empty()) io::write_xdmf_views(root, snaps.size(), snaps.front().x.size());
     f.close();
-    // The sidecar before the result's rename, so that a result file (what marks a replica done) always has
-    // one; a sidecar left by a kill in between is rewritten by the replica's next attempt.
+    // The sidecars before the result's rename, so that a result file (what marks a replica done) always has
+    // them; sidecars left by a kill in between are rewritten by the replica's next attempt.
     if (!snaps.empty()) {
-      std::filesystem::path xdmf = path;
-      xdmf.replace_extension(".xdmf");
       // 5 degrees of arc per edge: the polygon strays at most 0.1 % of the radius inside the arc.
       const auto outline = outline_polygon(r.spec().shape, 0.5 * r.spec().intruder_diameter, 72);
-      io::write_text_atomically(xdmf,
+      io::write_text_atomically(xdmf_path(path),
                                 io::xdmf_for_h5md(path.filename().string(), snaps.front().x.size(), snaps, outline));
+      io::write_text_atomically(intruder_xdmf_path(path), io::xdmf_for_intruder(snaps, outline));
     }
   });
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The result of one replica: resolved config and provenance, /summary, /settle, /timeseries, /profiles,
-// /fields and the snapshots (H5MD, with an XDMF sidecar beside the file for ParaView).
+// /fields and the snapshots (H5MD, with XDMF sidecars beside the file for ParaView and meshio).
 #include <filesystem>
 
 #include "config/config.hpp"
@@ -11,8 +11,13 @@ namespace gd::store {
 // Attributes that change from run to run of the same inputs (timings): left out of bit-for-bit comparisons.
 inline const std::vector<std::string> kTimingAttributes{"wall_seconds"};
 
-// Writes `path` atomically and, when the replica took snapshots, `path` with the extension .xdmf, just before
-// the result is renamed into place: a result file always has its sidecar.
+// The sidecars of a result with snapshots: `path` with the extension .xdmf (grains and intruder, io/xdmf.hpp) and
+// .intruder.xdmf (the intruder alone).
+std::filesystem::path xdmf_path(const std::filesystem::path& path);
+std::filesystem::path intruder_xdmf_path(const std::filesystem::path& path);
+
+// Writes `path` atomically and, when the replica took snapshots, its sidecars, just before the result is renamed
+// into place: a result file always has them.
 void write_replica(const std::filesystem::path& path, const Replica& replica, const cfg::Config& config);
 
 // Whether `path` is a whole result: an HDF5 file with /config, /provenance and the /summary's drag_mean (written

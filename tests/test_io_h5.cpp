@@ -7,6 +7,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <thread>
 
@@ -208,6 +209,50 @@ TEST(IoH5, StringColumnsEnumerationsIntegersReadAsRealsLinksAndDimensionScales) 
   const std::vector<double> runs = r.root().read_reals("runs");
   EXPECT_EQ(runs, (std::vector<double>{2.0, 0.0, 9007199254740992.0}));
   EXPECT_THROW(r.root().read_reals("shape"), h5::Error);
+}
+
+// A view is HDF5's virtual dataset of the same file (source ".") holding the selected block, read as any dataset,
+// also after the file is renamed; blocks that do not fit and sources that are not float64 are refused.
+TEST(IoH5, ViewsHoldTheirBlockWithoutACopy) {
+  const auto dir = scratch_dir();
+  const std::string file = (dir / "views.h5").string(), moved = (dir / "moved.h5").string();
+  std::vector<double> cube(3 * 4 * 2);
+  for (std::size_t k = 0; k < cube.size(); ++k) cube[k] = static_cast<double>(k);  // [f][i][c] = 8 f + 2 i + c
+  {
+    h5::File f = h5::File::create(file);
+    const h5::Group g = f.root().group("frames");
+    g.write("cube", cube, {3, 4, 2}, "m");
+    g.write("ids", std::vector<std::int64_t>{0, 1, 2, 3}, {4}, "");
+    g.write_view("second", {4, 2}, "/frames/cube", {1, 0, 0}, {1, 4, 2}, "m");
+    g.write_view("second_y", {4}, "cube", {1, 0, 1}, {1, 4, 1}, "m s-1");
+    EXPECT_THROW(g.write_view("beyond", {4}, "cube", {3, 0, 0}, {1, 4, 1}, "m"), h5::Error);
+    EXPECT_THROW(g.write_view("too_many", {5}, "cube", {0, 0, 0}, {1, 4, 1}, "m"), h5::Error);
+    EXPECT_THROW(g.write_view("rank", {4}, "cube", {0, 0}, {1, 4}, "m"), h5::Error);
+    EXPECT_THROW(g.write_view("ints", {4}, "ids", {0}, {4}, "m"), h5::Error);
+    f.close();
+  }
+  std::filesystem::rename(file, moved);
+  const hid_t f = H5Fopen(moved.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, "frames/second_y", H5P_DEFAULT), plist = H5Dget_create_plist(d);
+  EXPECT_EQ(H5Pget_layout(plist), H5D_VIRTUAL);
+  size_t count = 0;
+  H5Pget_virtual_count(plist, &count);
+  EXPECT_EQ(count, 1u);
+  char source_file[8] = "", source[32] = "";
+  H5Pget_virtual_filename(plist, 0, source_file, sizeof source_file);
+  H5Pget_virtual_dsetname(plist, 0, source, sizeof source);
+  EXPECT_STREQ(source_file, ".");
+  EXPECT_STREQ(source, "/frames/cube");  // a relative source, found from the root
+  H5Pclose(plist), H5Dclose(d), H5Fclose(f);
+  const h5::File r = h5::File::open(moved);
+  const h5::Group g = r.root().open_group("frames");
+  Dims dims;
+  EXPECT_EQ(g.read<double>("second", &dims), (std::vector<double>{8, 9, 10, 11, 12, 13, 14, 15}));
+  EXPECT_EQ(dims, (Dims{4, 2}));
+  EXPECT_EQ(g.read<double>("second_y", &dims), (std::vector<double>{9, 11, 13, 15}));
+  EXPECT_EQ(dims, (Dims{4}));
+  EXPECT_EQ(g.unit("second_y"), "m s-1");
+  EXPECT_FALSE(g.exists("beyond") || g.exists("too_many") || g.exists("rank") || g.exists("ints"));
 }
 
 TEST(IoH5, AttributesOfEveryKindRoundTripAndReplace) {

@@ -1,11 +1,13 @@
 // Snapshots: an independent reader (h5py, with the standard library's XML parser) checks the H5MD layout
-// and that every XDMF reference names a dataset of the stated dims whose selected block is the frame's data.
+// and that every XDMF reference names a dataset of the stated dims that holds the frame's data; meshio and,
+// where installed, ParaView read the XDMF files.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +16,7 @@
 #include "h5.hpp"
 #include "h5md.hpp"
 #include "snapshots.hpp"
+#include "xdmf.hpp"
 #include "test_io_support.hpp"
 
 namespace gd::test {
@@ -50,9 +53,9 @@ import numpy as np
 import h5py
 import xml.etree.ElementTree as ET
 
-h5_path, xdmf_path = sys.argv[1], sys.argv[2]
-F, N = int(sys.argv[3]), int(sys.argv[4])
-W, H = float(sys.argv[5]), float(sys.argv[6])
+h5_path, xdmf_path, intruder_path = sys.argv[1], sys.argv[2], sys.argv[3]
+F, N = int(sys.argv[4]), int(sys.argv[5])
+W, H = float(sys.argv[6]), float(sys.argv[7])
 
 f = np.arange(F, dtype=float)[:, None]
 i = np.arange(N, dtype=float)[None, :]
@@ -107,66 +110,74 @@ check(list(h5['particles/intruder/box/edges'][()]) == [W, H], 'intruder box edge
 
 heavy_items_read = 0
 
-def hdf_dataset(item):
+def hdf_dataset(item, kind='f'):
     global heavy_items_read
     check(item.get('Format') == 'HDF', 'heavy data in HDF')
-    check(item.get('NumberType') == 'Float' and item.get('Precision') == '8', 'float64 declared')
+    check(item.get('NumberType') == ('Float' if kind == 'f' else 'Int') and item.get('Precision') == '8', '64 bits')
     file, path = item.text.strip().split(':', 1)
     check(file == os.path.basename(h5_path), 'file name ' + file)
     check(path in h5, path + ' exists')
     ds = h5[path]
     check(list(ds.shape) == dims(item), path + ' has the stated dims')
-    check(ds.dtype == np.float64, path + ' is float64')
+    check(ds.dtype.kind == kind and ds.dtype.itemsize == 8, path + ' holds the stated type')
     heavy_items_read += 1
     return ds
 
-def values(item):
-    if item.get('ItemType') != 'HyperSlab':
-        return hdf_dataset(item)[()]
-    selection, data = list(item)
-    start, stride, count = np.array(selection.text.split(), dtype=int).reshape(3, -1)
-    check(dims(selection) == [3, len(start)], 'hyperslab selection dims')
-    ds = hdf_dataset(data)
-    check(len(start) == ds.ndim, 'hyperslab rank')
-    check(all(start + (count - 1) * stride < ds.shape), 'hyperslab inside the dataset')
-    block = ds[tuple(slice(a, a + c * s, s) for a, s, c in zip(start, stride, count))]
-    check(list(block.shape) == list(count) == dims(item), 'hyperslab block matches its Dimensions')
-    return block
+def view(item):
+    ds = hdf_dataset(item)
+    check(ds.is_virtual and all(s.file_name == '.' for s in ds.virtual_sources()), ds.name + ': a view, no copy')
+    check('unit' in ds.attrs, ds.name + ' has a unit')
+    return ds[()]
+
+def inline(item, kind):
+    check(item.get('Format') == 'XML', 'inline')
+    return np.array(item.text.split(), dtype=kind).reshape(dims(item))
 
 root = ET.parse(xdmf_path).getroot()
-check(root.tag == 'Xdmf' and root.get('Version') == '2.0', 'Xdmf 2.0 root')
-collection = root.find('Domain/Grid')
-check(collection.get('GridType') == 'Collection' and collection.get('CollectionType') == 'Temporal', 'temporal')
-grids = collection.findall('Grid')
+check(root.tag == 'Xdmf' and root.get('Version') == '3.0', 'Xdmf 3.0 root')
+collections = root.findall('Domain/Grid')
+check([c.get('Name') for c in collections] == ['intruder', 'grains'], 'the intruder, then the grains (meshio: last)')
+for c in collections:
+    check(c.get('GridType') == 'Collection' and c.get('CollectionType') == 'Temporal', c.get('Name') + ' temporal')
+grids = collections[1].findall('Grid')
 check(len(grids) == F, 'one grid per frame')
 for k, grid in enumerate(grids):
     check(float(grid.find('Time').get('Value')) == times[k], 'time of frame %d' % k)
     topology = grid.find('Topology')
     check(topology.get('TopologyType') == 'Polyvertex' and int(topology.get('NumberOfElements')) == N, 'points')
+    check(np.array_equal(hdf_dataset(topology.find('DataItem'), 'i')[()], np.arange(N)), 'point k is grain k')
     geometry = grid.find('Geometry')
     check(geometry.get('GeometryType') == 'XY', 'XY geometry')
-    xy = values(geometry.find('DataItem')).reshape(N, 2)
+    xy = view(geometry.find('DataItem'))
     check(np.array_equal(xy[:, 0], expected['x'][k]) and np.array_equal(xy[:, 1], expected['y'][k]), 'xy %d' % k)
     attributes = {a.get('Name'): a for a in grid.findall('Attribute')}
-    check(sorted(attributes) == ['omega', 'radius', 'vx', 'vy'], 'attributes')
+    check(sorted(attributes) == ['omega', 'radius', 'vx', 'vy', 'x', 'y'], 'attributes')
     for name, a in attributes.items():
         check(a.get('Center') == 'Node' and a.get('AttributeType') == 'Scalar', name + ' on the points')
-        check(np.array_equal(values(a.find('DataItem')).reshape(N), expected[name][k]), '%s of frame %d' % (name, k))
+        check(np.array_equal(view(a.find('DataItem')), expected[name][k]), '%s of frame %d' % (name, k))
 check(heavy_items_read == sum(1 for d in root.iter('DataItem') if d.get('Format') == 'HDF'), 'all refs read')
+check(heavy_items_read == 8 * F, 'eight references per frame')
+check(sorted(h5['xdmf']) == ['frame%d' % k for k in range(F)], 'a group of views per frame, no more')
 outline = np.array([[0.5, 0.0], [0.0, 0.5], [-0.5, 0.0], [0.0, -0.5]])
-intruder = root.findall('Domain/Grid')
-check(len(intruder) == 2 and intruder[1].get('Name') == 'intruder', 'a second collection: the intruder')
-check(intruder[1].get('CollectionType') == 'Temporal', 'the intruder temporal')
-for k, grid in enumerate(intruder[1].findall('Grid')):
+frames = collections[0].findall('Grid')
+check(len(frames) == F, 'one outline per frame')
+for k, grid in enumerate(frames):
     check(float(grid.find('Time').get('Value')) == times[k], 'intruder time of frame %d' % k)
     topology = grid.find('Topology')
-    check(topology.get('TopologyType') == 'Polygon' and topology.get('NodesPerElement') == '4', 'a polygon')
-    check(topology.find('DataItem').text.split() == ['0', '1', '2', '3'], 'its connectivity')
-    xy = np.array(grid.find('Geometry/DataItem').text.split(), dtype=float).reshape(4, 2)
+    check(topology.get('TopologyType') == 'Polyline' and topology.get('NodesPerElement') == '2', 'segments')
+    check(topology.get('NumberOfElements') == '4', 'four of them')
+    check(inline(topology.find('DataItem'), int).tolist() == [[0, 1], [1, 2], [2, 3], [3, 0]], 'a closed loop')
+    xy = inline(grid.find('Geometry/DataItem'), float)
     centre = np.array([0.0625 * k + 0.25, 0.125 - 0.5 * k])
     check(np.array_equal(xy, centre + outline), 'outline of frame %d' % k)
-check(len(intruder[1].findall('Grid')) == F, 'one outline per frame')
-check(heavy_items_read == 5 * F, 'five references per frame')
+    attributes = {a.get('Name'): inline(a.find('DataItem'), float) for a in grid.findall('Attribute')}
+    check(sorted(attributes) == ['x', 'y'], 'x and y on the outline')
+    check(np.array_equal(attributes['x'], xy[:, 0]) and np.array_equal(attributes['y'], xy[:, 1]), 'its x and y')
+alone = ET.parse(intruder_path).getroot()
+check(alone.get('Version') == '3.0' and len(alone.findall('Domain/Grid')) == 1, 'the intruder alone: one collection')
+mine = alone.find('Domain/Grid')
+mine.tail = collections[0].tail = None  # the whitespace after it
+check(ET.tostring(mine) == ET.tostring(collections[0]), "the scene's intruder collection")
 print('OK')
 )PY";
 
@@ -198,7 +209,7 @@ constexpr double kWidth = 0.3, kHeight = 0.2;
 // The intruder's outline about its centre: the checker below states it again.
 const std::vector<std::array<double, 2>> kOutline{{0.5, 0.0}, {0.0, 0.5}, {-0.5, 0.0}, {0.0, -0.5}};
 
-// replica.h5 and replica.xdmf beside it, written as a replica would write them.
+// replica.h5 with replica.xdmf and replica.intruder.xdmf beside it, written as a replica would write them.
 fs::path write_replica(const fs::path& dir) {
   const std::vector<io::Snapshot> s = frames(kFrames, kGrains);
   io::write_atomically(dir / "replica.h5", [&](const fs::path& tmp) {
@@ -206,9 +217,11 @@ fs::path write_replica(const fs::path& dir) {
     setenv("GRAINDRAG_AUTHOR", "Ada Lovelace", 1);
     io::write_h5md_metadata(f.root());
     io::write_h5md_snapshots(f.root(), s, grains(kGrains), kWidth, kHeight);
+    io::write_xdmf_views(f.root(), kFrames, kGrains);
     f.close();
   });
   io::write_text_atomically(dir / "replica.xdmf", io::xdmf_for_h5md("replica.h5", kGrains, s, kOutline));
+  io::write_text_atomically(dir / "replica.intruder.xdmf", io::xdmf_for_intruder(s, kOutline));
   return dir / "replica.xdmf";
 }
 
@@ -221,44 +234,68 @@ TEST(IoSnapshots, H5mdAndXdmfReadByH5pyMatchTheFrames) {
   std::ofstream(script) << checker;
   std::ostringstream command;  // paths print quoted
   command.precision(17);
-  command << "/usr/bin/python3 " << script << ' ' << dir / "replica.h5" << ' ' << xdmf << ' ' << kFrames << ' '
-          << kGrains << ' ' << kWidth << ' ' << kHeight;
+  command << "/usr/bin/python3 " << script << ' ' << dir / "replica.h5" << ' ' << xdmf << ' '
+          << dir / "replica.intruder.xdmf" << ' ' << kFrames << ' ' << kGrains << ' ' << kWidth << ' ' << kHeight;
   EXPECT_EQ(run(command.str(), out), 0) << out;
   EXPECT_EQ(out, "OK\n");
 }
 
-// ParaView's own reader, where ParaView is installed (the project does not require it).
+// meshio reads the frames' values and the outline (kOutline: four points at distance 0.5 from the centre).
+TEST(IoSnapshots, MeshioReadsTheFramesAndTheOutline) {
+  const fs::path dir = scratch_dir(), xdmf = write_replica(dir);
+  std::ostringstream command;
+  command << "/usr/bin/python3 " << fs::path(GRAINDRAG_SOURCE_DIR) / "tests/check_xdmf_meshio.py" << ' '
+          << dir / "replica.h5" << ' ' << xdmf << ' ' << dir / "replica.intruder.xdmf" << " 0.5";
+  std::string out;
+  EXPECT_EQ(run(command.str(), out), 0) << out;
+  EXPECT_EQ(out, "ok\n");
+}
+
+// ParaView's readers, where ParaView is installed (the project does not require it): the legacy "XDMF Reader"
+// and both Xdmf3 readers see the intruder's outline, then the grains, with their values, in every frame.
 constexpr const char* paraview_checker = R"PY(
 import sys
-from paraview.simple import XDMFReader
-from paraview import servermanager
+from paraview import servermanager, simple
 xdmf, F, N = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-reader = XDMFReader(FileNames=[xdmf])
-reader.UpdatePipelineInformation()
-times = list(reader.TimestepValues)
-assert times == [0.25 * k + 0.5 for k in range(F)], times
-for k, t in enumerate(times):
-    reader.UpdatePipeline(t)
-    grid = servermanager.Fetch(reader)
-    if grid.IsA('vtkMultiBlockDataSet'):  # the grains and the intruder's outline: the grains come first
-        grid = grid.GetBlock(0)
-    assert grid.GetNumberOfPoints() == N, grid.GetNumberOfPoints()
-    data = grid.GetPointData()
-    for i in range(N):
-        assert grid.GetPoint(i) == (0.5 * i + 0.125 * k, -0.25 * i + k, 0.0), (k, i, grid.GetPoint(i))
-        assert data.GetArray('radius').GetValue(i) == 0.125 + 0.0625 * i, (k, i)
-        assert data.GetArray('vx').GetValue(i) == 0.0625 * i - k, (k, i)
-        assert data.GetArray('vy').GetValue(i) == 2.0 * i + 0.5 * k, (k, i)
-        assert data.GetArray('omega').GetValue(i) == 3.0 * i - 0.5 * k, (k, i)
+outline = [(0.5, 0.0), (0.0, 0.5), (-0.5, 0.0), (0.0, -0.5)]
+for reader in (simple.XDMFReader(FileNames=[xdmf]), simple.Xdmf3ReaderT(FileName=[xdmf]),
+               simple.Xdmf3ReaderS(FileName=[xdmf])):
+    reader.UpdatePipelineInformation()
+    times = list(reader.TimestepValues)
+    assert times == [0.25 * k + 0.5 for k in range(F)], times
+    for k, t in enumerate(times):
+        reader.UpdatePipeline(t)
+        leaves, it = [], servermanager.Fetch(reader).NewIterator()
+        it.InitTraversal()
+        while not it.IsDoneWithTraversal():
+            leaves.append(it.GetCurrentDataObject())
+            it.GoToNextItem()
+        assert len(leaves) == 2, (reader, len(leaves))
+        intruder, grid = leaves
+        assert intruder.GetNumberOfPoints() == 4 and intruder.GetNumberOfCells() == 4, reader
+        for j, (dx, dy) in enumerate(outline):
+            assert intruder.GetPoint(j) == (0.0625 * k + 0.25 + dx, 0.125 - 0.5 * k + dy, 0.0), (reader, k, j)
+        assert grid.GetNumberOfPoints() == N, grid.GetNumberOfPoints()
+        data = grid.GetPointData()
+        for i in range(N):
+            assert grid.GetPoint(i) == (0.5 * i + 0.125 * k, -0.25 * i + k, 0.0), (k, i, grid.GetPoint(i))
+            assert data.GetArray('radius').GetValue(i) == 0.125 + 0.0625 * i, (k, i)
+            assert data.GetArray('vx').GetValue(i) == 0.0625 * i - k, (k, i)
+            assert data.GetArray('vy').GetValue(i) == 2.0 * i + 0.5 * k, (k, i)
+            assert data.GetArray('omega').GetValue(i) == 3.0 * i - 0.5 * k, (k, i)
+    simple.Delete(reader)
 print('OK')
 )PY";
 
-TEST(IoSnapshots, ParaViewsXdmfReaderShowsTheFrames) {
-  if (access("/usr/bin/pvbatch", X_OK) != 0) GTEST_SKIP() << "ParaView's pvbatch is not installed";
+TEST(IoSnapshots, ParaViewsXdmfReadersShowTheFrames) {
+  // GRAINDRAG_PVBATCH: a ParaView installed elsewhere than Debian's.
+  const char* env = std::getenv("GRAINDRAG_PVBATCH");
+  const std::string pvbatch = env && *env ? env : "/usr/bin/pvbatch";
+  if (access(pvbatch.c_str(), X_OK) != 0) GTEST_SKIP() << "ParaView's pvbatch is not installed";
   const fs::path dir = scratch_dir(), xdmf = write_replica(dir), script = dir / "check_paraview.py";
   std::ofstream(script) << paraview_checker;
   std::ostringstream command;
-  command << "/usr/bin/pvbatch --force-offscreen-rendering " << script << ' ' << fs::absolute(xdmf) << ' ' << kFrames
+  command << pvbatch << " --force-offscreen-rendering " << script << ' ' << fs::absolute(xdmf) << ' ' << kFrames
           << ' ' << kGrains;
   std::string out;
   EXPECT_EQ(run(command.str(), out), 0) << out;
@@ -270,6 +307,8 @@ TEST(IoSnapshots, NoFramesWriteNothing) {
   io::write_h5md_snapshots(f.root(), {}, grains(0), 1.0, 1.0);
   EXPECT_TRUE(f.root().children().empty());
   EXPECT_EQ(io::xdmf_for_h5md("empty.h5", 0, {}, kOutline), "");
+  EXPECT_EQ(io::xdmf_for_intruder({}, kOutline), "");
+  EXPECT_EQ(io::xdmf_for_intruder(frames(2, 3), {}), "");
 }
 
 TEST(IoSnapshots, RaggedFramesAreRejectedBeforeAnythingIsWritten) {
@@ -285,7 +324,7 @@ TEST(IoSnapshots, RaggedFramesAreRejectedBeforeAnythingIsWritten) {
 
 TEST(IoSnapshots, XdmfEscapesTheFileName) {
   const std::string x = io::xdmf_for_h5md("a&b<c>.h5", 2, frames(1, 2), {});
-  EXPECT_NE(x.find("a&amp;b&lt;c&gt;.h5:/particles/all/position/value"), std::string::npos);
+  EXPECT_NE(x.find("a&amp;b&lt;c&gt;.h5:/xdmf/frame0/position"), std::string::npos);
   EXPECT_EQ(x.find("a&b"), std::string::npos);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <sstream>
 
 #include "bed_file.hpp"
 #include "checkpoint_file.hpp"
@@ -89,6 +90,7 @@ TEST(Replica, ResultFileHoldsEveryDatasetWithConsistentShapes) {
   root.open_group("particles/all/position").read<double>("value", &d);
   EXPECT_EQ(d, (h5::Dims{2, 1200, 2}));
   EXPECT_TRUE(std::filesystem::exists(inline_run().dir / "inline.xdmf"));
+  EXPECT_TRUE(std::filesystem::exists(inline_run().dir / "inline.intruder.xdmf"));
   EXPECT_FALSE(root.read_string("config").empty());
   // Profiles sum to the totals: the mean lift over the window equals the sum over the bins.
   double lift = 0;
@@ -100,6 +102,18 @@ TEST(Replica, ReadableByH5py) {
   const std::string cmd = "/usr/bin/python3 " + source_path("tests/check_replica_h5.py").string() + " " +
                           inline_run().result.string();
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+// The XDMF files of a real run, read by meshio (Debian's python3-meshio, which scripts/setup.sh installs), give
+// the frames of the HDF5 file and the intruder's outline, a circle of its radius about its centre in each frame.
+TEST(Replica, XdmfReadByMeshioMatchesTheSnapshots) {
+  const Inline& in = inline_run();
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << "/usr/bin/python3 " << source_path("tests/check_xdmf_meshio.py").string() << ' ' << in.result.string() << ' '
+      << store::xdmf_path(in.result).string() << ' ' << store::intruder_xdmf_path(in.result).string() << ' '
+      << 0.5 * in.spec.intruder_diameter;
+  EXPECT_EQ(std::system(cmd.str().c_str()), 0) << cmd.str();
 }
 
 TEST(Replica, BedFromSettleReusedByRunIsBitIdenticalToSettlingInline) {
