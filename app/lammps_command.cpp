@@ -43,7 +43,7 @@ int export_lammps_command(const ExportLammpsArgs& a) {
     const cfg::Config config = config_of(a.file);
     const ReplicaSpec spec = to_spec(config, a.file.string() + ":/config");
     Particles grains;
-    double intruder_x = spec.start_x;
+    double intruder_x = spec.start_x, intruder_y = spec.intruder_height();
     std::uint64_t steps = spec.drag_steps();
     std::string name = a.file.stem().string(), source = a.file.filename().string();
     if (is_bed(a.file)) {
@@ -61,7 +61,8 @@ int export_lammps_command(const ExportLammpsArgs& a) {
       if (f.step < 0 || static_cast<std::uint64_t>(f.step) >= steps)
         throw cfg::Error("--frame", "", fmt::format("frame {} is at drag step {}, the end of the drag", *a.frame, f.step));
       grains = f.grains;
-      intruder_x = spec.start_x + spec.drag.speed * f.time;
+      intruder_x = f.intruder_x;
+      intruder_y = f.intruder_y;
       steps -= static_cast<std::uint64_t>(f.step);
       name += fmt::format("-frame{}", *a.frame);
       source += fmt::format(", snapshot frame {} (drag time {} s)", *a.frame, f.time);
@@ -74,9 +75,9 @@ int export_lammps_command(const ExportLammpsArgs& a) {
       throw cfg::Error("--out", "", fmt::format("{}: directory {} does not exist", a.out.string(), parent.string()));
 
     std::vector<int> type_of;
-    store::LammpsScene scene{name + ".data", source, store::lammps_types(grains, type_of), intruder_x, steps,
-                             store::reference_overlap(grains)};
-    double top = spec.intruder_height() + spec.intruder_diameter, d_max = 0;
+    store::LammpsScene scene{name + ".data", source, store::lammps_types(grains, type_of), intruder_x, intruder_y,
+                             steps, store::reference_overlap(grains)};
+    double top = intruder_y + spec.intruder_diameter, d_max = 0;
     for (std::size_t i = 0; i < grains.size(); ++i) {
       top = std::max(top, grains.y[i] + grains.radius[i]);
       d_max = std::max(d_max, 2 * grains.radius[i]);

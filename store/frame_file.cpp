@@ -29,12 +29,21 @@ FrameGrains read_frame(const std::filesystem::path& result, std::size_t index, c
     const std::vector<double> radius = all.open_group("radius").read<double>("value");
     const std::vector<double> times = all.open_group("position").read<double>("time");
     const std::vector<std::int64_t> steps = all.open_group("position").read<std::int64_t>("step");
+    const std::vector<double> omega =
+        all.exists("omega") ? all.open_group("omega").read<double>("value") : std::vector<double>(radius.size(), 0.0);
+    std::vector<double> intruder;
+    if (f.root().exists("particles/intruder/position"))
+      intruder = f.root().open_group("particles/intruder/position").read<double>("value");
+    else
+      for (const double t : times)
+        intruder.insert(intruder.end(), {spec.start_x + spec.drag.speed * t, spec.intruder_height()});
     if (dims.size() != 3 || dims[2] != 2 || index >= dims[0] || times.size() != dims[0] || steps.size() != dims[0] ||
-        velocity.size() != position.size() || radius.size() != dims[0] * dims[1])
+        velocity.size() != position.size() || radius.size() != dims[0] * dims[1] || omega.size() != radius.size() ||
+        intruder.size() != 2 * dims[0])
       throw Mismatch(fmt::format("{}: /particles/all does not hold frame {} as graindrag writes it", result.string(), index));
     const std::size_t n = dims[1];
     const double factor = inertia_factor(spec.bed.inertia);
-    FrameGrains out{{}, times[index], steps[index]};
+    FrameGrains out{{}, times[index], steps[index], intruder[2 * index], intruder[2 * index + 1]};
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t at = index * n + i;
       const double a = radius[at];
@@ -45,6 +54,7 @@ FrameGrains read_frame(const std::filesystem::path& result, std::size_t index, c
       out.grains.add(position[2 * at], position[2 * at + 1], a, m, factor * m * a * a);
       out.grains.vx.back() = velocity[2 * at];
       out.grains.vy.back() = velocity[2 * at + 1];
+      out.grains.omega.back() = omega[at];
     }
     return out;
   });

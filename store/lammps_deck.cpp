@@ -85,7 +85,7 @@ std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene) 
                                shape_name(spec.shape)));
   const ContactLaw& law = spec.system.law;
   const double f = inertia_factor(spec.bed.inertia), spin = 1.0 + 1.0 / f;  // w m = 1 + a^2 m / I
-  const double R = 0.5 * spec.intruder_diameter, H = spec.intruder_height(), V = spec.drag.speed;
+  const double R = 0.5 * spec.intruder_diameter, V = spec.drag.speed;
   const std::size_t n = scene.types.size();
   std::string out = fmt::format(
       "# LAMMPS input deck written by graindrag export-lammps from {}\n"
@@ -125,7 +125,7 @@ std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene) 
   // which R_eff takes). Its x at the deck's time t is intruder_x + V t.
   out += fmt::format("variable        travel equal {}*time\n", V);
   out += fmt::format("region          intruder cylinder z {} {} {} INF INF side out move v_travel NULL NULL units box\n",
-                     scene.intruder_x, H, R);
+                     scene.intruder_x, scene.intruder_y, R);
   out += "\n# Walls and intruder per grain type (R_eff and m_eff differ): walls flat, R_eff = a, m_eff = m.\n";
   std::string drag = "0", lift = "0";
   for (std::size_t i = 0; i < n; ++i) {

@@ -30,7 +30,7 @@ struct LammpsScene {
   std::string data_file;         // as read_data names it (relative to the deck)
   std::string source;            // what was exported, for the deck's first line
   std::vector<LammpsType> types;
-  double intruder_x;             // the intruder's centre when the deck's run starts; it moves at drag.speed along +x
+  double intruder_x, intruder_y; // the intruder's centre when the deck's run starts; it moves at drag.speed along +x
   std::uint64_t steps;           // run length
   double delta_ref;              // reference_overlap()
 };

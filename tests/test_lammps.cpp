@@ -280,7 +280,7 @@ TEST_F(Exported, ARunFromTheDataFileIsTheRunFromTheBed) {
     EXPECT_EQ(a.root().open_group("summary").attr_f64(name), b.root().open_group("summary").attr_f64(name)) << name;
 }
 
-TEST_F(Exported, AFrameOfAResultIsExportedWithTheIntruderWhereItWasAndTheRestOfTheDrag) {
+TEST_F(Exported, AFrameOfAResultIsExportedWithItsSpinsTheIntruderWhereItWasAndTheRestOfTheDrag) {
   const Outcome run = graindrag("run " + small + " --bed " + (dir / "bed.h5").string() + " --out " + (dir / "r.h5").string());
   ASSERT_EQ(run.status, 0) << run.err;
   const Outcome o = graindrag("export-lammps " + (dir / "r.h5").string() + " --out " + (dir / "f").string() + " --frame 1");
@@ -291,12 +291,17 @@ TEST_F(Exported, AFrameOfAResultIsExportedWithTheIntruderWhereItWasAndTheRestOfT
   const std::vector<double> position = all.open_group("position").read<double>("value"),
                             velocity = all.open_group("velocity").read<double>("value"),
                             radius = all.open_group("radius").read<double>("value"),
+                            omega = all.open_group("omega").read<double>("value"),
+                            intruder = f.root().open_group("particles/intruder/position").read<double>("value"),
                             times = all.open_group("position").read<double>("time");
   const std::vector<std::int64_t> steps = all.open_group("position").read<std::int64_t>("step");
   const std::size_t n = bed.grains.size();
   const Particles q = store::read_lammps_data(dir / "f" / "r-frame1.data", 0.4, spec.bed.width);
   ASSERT_EQ(q.size(), n);
+  std::size_t spinning = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(q.omega[i], omega[n + i]);  // the Velocities section's wz
+    spinning += omega[n + i] != 0.0;
     EXPECT_EQ(q.x[i], position[2 * (n + i)]);
     EXPECT_EQ(q.y[i], position[2 * (n + i) + 1]);
     EXPECT_EQ(q.vx[i], velocity[2 * (n + i)]);
@@ -304,8 +309,15 @@ TEST_F(Exported, AFrameOfAResultIsExportedWithTheIntruderWhereItWasAndTheRestOfT
     EXPECT_EQ(q.radius[i], radius[n + i]);
     EXPECT_EQ(q.mass[i], q.radius[i] < 0.0016 ? config.real("bed.m_small") : config.real("bed.m_large"));
   }
+  EXPECT_GT(spinning, n / 2);  // grains dragged aside turn
   const std::string frame_deck = read(dir / "f" / "r-frame1.in");
-  EXPECT_DOUBLE_EQ(std::stod(lines_of(frame_deck, "region").at(0).at(4)), spec.start_x + spec.drag.speed * times[1]);
+  // The intruder's centre of frame 1 (/particles/intruder/position), bit for bit: at x = start_x + V t up to the
+  // rounding of its step-by-step motion.
+  const auto region = lines_of(frame_deck, "region").at(0);
+  EXPECT_EQ(std::stod(region.at(4)), intruder[2]);
+  EXPECT_EQ(std::stod(region.at(5)), intruder[3]);
+  EXPECT_NEAR(intruder[2], spec.start_x + spec.drag.speed * times[1], 1e-12);
+  EXPECT_EQ(intruder[3], spec.intruder_height());
   EXPECT_EQ(std::stoll(lines_of(frame_deck, "run").at(0).at(1)), static_cast<long long>(spec.drag_steps()) - steps[1]);
   const Outcome no_frame = graindrag("export-lammps " + (dir / "r.h5").string() + " --out " + (dir / "g").string());
   EXPECT_EQ(no_frame.status, 2);
@@ -346,7 +358,8 @@ TEST(LammpsForces, TheDecksNormalForceIsOursGrainOnGrainAndGrainOnIntruder) {
   p.add(spec.start_x + R + a1 - delta_i, spec.intruder_height(), a1, config.real("bed.m_small"),
         0.4 * config.real("bed.m_small") * a1 * a1);
   std::vector<int> type_of;
-  const store::LammpsScene scene{"s.data", "two grains", store::lammps_types(p, type_of), spec.start_x, 1, 1e-5};
+  const store::LammpsScene scene{"s.data", "two grains", store::lammps_types(p, type_of), spec.start_x,
+                                 spec.intruder_height(), 1, 1e-5};
   write(dir / "s.data", store::lammps_data_text(p, type_of, 2, {0, 0.15, 0, 0.1, -0.01, 0.01}, "forces"));
   std::string deck = store::lammps_deck_text(spec, scene);
   deck = deck.substr(0, deck.find("\nrun ")) +
