@@ -19,8 +19,9 @@ struct FrameGrains {
 std::size_t frame_count(const std::filesystem::path& result);
 
 // Frame `index` (0-based), as /particles/all and /particles/intruder hold it; a result written before frames held
-// the spin (/particles/all/omega) and the intruder gives its grains no spin and the intruder where the spec puts it. Masses and moments of inertia come from the spec: a grain of diameter bed.d_small
-// has bed.m_small, one of bed.d_large has bed.m_large; any other radius is refused (Mismatch).
+// the spin (/particles/all/omega) and the intruder gives its grains no spin and the intruder where the spec puts
+// it. Masses and moments of inertia come from the spec: a grain of diameter bed.d_small has bed.m_small, one of
+// bed.d_large has bed.m_large; any other radius is refused (Mismatch).
 FrameGrains read_frame(const std::filesystem::path& result, std::size_t index, const ReplicaSpec& spec);
 
 }  // namespace gd::store
