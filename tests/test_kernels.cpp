@@ -30,9 +30,9 @@ ForceResult simd(const ForceSetup& s, Particles& p, const NeighbourList& nl, con
 }
 
 void expect_kernels_agree(Particles p, const Intruder* in, double width) {
-  ForceSetup setup;
-  setup.dt = 1.749e-5;
-  setup.box.width = width;
+  // The paper's law (an engine struct has no defaults of its own: a ForceSetup left default-initialised held
+  // whatever the stack did, and the kernels disagreed on that garbage now and then).
+  ForceSetup setup{quiet_params(1.749e-5).law, 1.749e-5, {width}};
   NeighbourList nl(0.2 * d1);
   nl.build(p, in);
   EachTarget each;
