@@ -56,8 +56,9 @@ for label, wake, tau, impact in [("sleep-a200-instant", 200, 1.749e-5, 1e12), ("
                         "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}",
                         f"sleep.impact_acceleration={impact:g}"])
 
-# The time step of the drag phase as a multiple of the paper's (the bed is settled at the paper's dt either way).
-for factor in (1.5, 2, 3, 4):
+# The time step of the drag phase as a multiple of the paper's (the bed is settled at the paper's dt either way);
+# 0.5 measures how far the reference itself is from the small-step limit.
+for factor in (0.5, 1.5, 2, 3, 4):
     SETTINGS[f"dt-x{factor:g}"] = ("time step", f"{factor:g} dt", [f"drag.dt_factor={factor:g}"])
 
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
