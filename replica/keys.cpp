@@ -149,6 +149,9 @@ Keys declare() {
          Range::at_least(0), MEMBER(drag.skip_start));
   k.real("drag.skip_end", 0.0254, "m", "travel left out of the averages at the end", Range::at_least(0),
          MEMBER(drag.skip_end));
+  k.real("drag.dt_factor", 1.0, "", "time step of the drag as a multiple of time.dt (the settling's); docs/accuracy.md",
+         {0.0, 16.0, false, true}, MEMBER(drag.dt_factor));
+  k.schema.later();  // the results of the campaign so far do not name it
 
   k.integer("profiles.bins", 72, "angular bins of phi over [-pi, pi)", Range::at_least(1), MEMBER(measure.phi_bins));
   k.real("fields.window", 0.30, "m", "side of the square window centred on the intruder", Range::above(0),

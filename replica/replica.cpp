@@ -36,10 +36,11 @@ SpeedStats speed_stats(const Particles& p) {
   return {p.kinetic_energy() / static_cast<double>(p.size()), median, max};
 }
 
-// Grains sleep during the drag only (the settling bed is integrated whole).
+// Grains sleep during the drag only (the settling bed is integrated whole), and the drag has its own step.
 SystemParams params_of(const ReplicaSpec& spec, Phase phase) {
   SystemParams p = spec.system;
   p.sleep.enabled = p.sleep.enabled && phase == Phase::Drag;
+  if (phase == Phase::Drag) p.dt = spec.drag_dt();
   return p;
 }
 
@@ -135,7 +136,7 @@ void Replica::start_drag(Bed bed) {
   fields_.reset(spec_.measure.field_cells, spec_.measure.field_window);
   frames_.clear();
   wall_seconds_ = 0.0;
-  if (!frame_times_.empty() && frame_times_.front() <= 0.5 * spec_.system.dt)
+  if (!frame_times_.empty() && frame_times_.front() <= 0.5 * spec_.drag_dt())
     frames_.push_back(capture(sys_->grains(), *sys_->intruder(), 0.0, 0));
 }
 
@@ -177,8 +178,8 @@ void Replica::report(const ProgressFn& progress, Clock::time_point t0, std::uint
 
 Replica::Stop Replica::settle_until_event(const ProgressFn& progress) {
   const SettleSpec& s = spec_.settle;
-  const std::uint64_t check = spec_.steps_per(s.check_interval);
-  const std::uint64_t checkpoint = spec_.steps_per(spec_.checkpoint_interval);
+  const std::uint64_t check = spec_.settle_steps_per(s.check_interval);
+  const std::uint64_t checkpoint = spec_.settle_steps_per(spec_.checkpoint_interval);
   const Clock::time_point t0 = Clock::now();
   const std::uint64_t s0 = sys_->steps();
   System& sys = *sys_;
@@ -227,9 +228,9 @@ bool Replica::in_window(double displacement) const {
 
 Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
   const std::uint64_t total = spec_.drag_steps();
-  const std::uint64_t sample = spec_.steps_per(spec_.drag.sample_interval);
-  const std::uint64_t field = spec_.steps_per(spec_.measure.field_interval);
-  const std::uint64_t checkpoint = spec_.steps_per(spec_.checkpoint_interval);
+  const std::uint64_t sample = spec_.drag_steps_per(spec_.drag.sample_interval);
+  const std::uint64_t field = spec_.drag_steps_per(spec_.measure.field_interval);
+  const std::uint64_t checkpoint = spec_.drag_steps_per(spec_.checkpoint_interval);
   const auto& snaps = frame_times_;
   const Clock::time_point t0 = Clock::now();
   const std::uint64_t s0 = sys_->steps();
@@ -245,7 +246,7 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
       profiles_.add_step(sys.forces());
       if (n % field == 0) fields_.add_frame(sys.grains(), in);
     }
-    if (frames_.size() < snaps.size() && sys.time() >= snaps[frames_.size()] - 0.5 * spec_.system.dt)
+    if (frames_.size() < snaps.size() && sys.time() >= snaps[frames_.size()] - 0.5 * spec_.drag_dt())
       frames_.push_back(capture(sys.grains(), in, sys.time(), static_cast<std::int64_t>(n)));
     if (n % 256 == 0) report(progress, t0, s0);
     if (n % checkpoint == 0 && n < total) {
@@ -260,7 +261,7 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
 }
 
 std::vector<std::int64_t> Replica::series_steps() const {
-  const std::uint64_t sample = spec_.steps_per(spec_.drag.sample_interval), total = spec_.drag_steps();
+  const std::uint64_t sample = spec_.drag_steps_per(spec_.drag.sample_interval), total = spec_.drag_steps();
   std::vector<std::int64_t> steps;
   for (std::uint64_t r = 0; r < series_.rows(); ++r)
     steps.push_back(static_cast<std::int64_t>(std::min((r + 1) * sample, total)));

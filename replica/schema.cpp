@@ -125,17 +125,21 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
                      num(default_spec().drag.skip_start / default_spec().drag.distance * s.drag.distance) +
                      " --set drag.skip_end=" +
                      num(default_spec().drag.skip_end / default_spec().drag.distance * s.drag.distance));
-  for (const auto& [key, value] : {std::pair{"drag.sample_interval", s.drag.sample_interval},
-                                   {"fields.interval", s.measure.field_interval},
-                                   {"settle.check_interval", s.settle.check_interval},
-                                   {"checkpoint.interval", s.checkpoint_interval}})
-    if (value < p.dt)
-      inconsistent(source, key,
-                   std::string(key) + " = " + num(value) + " is shorter than time.dt = " + num(p.dt) + " s");
-  if (s.measure.snapshot_interval > 0 && s.measure.snapshot_interval < p.dt)
-    inconsistent(source, "snapshots.interval",
-                 "snapshots.interval = " + num(s.measure.snapshot_interval) + " is shorter than time.dt = " + num(p.dt) +
-                     " s (0 for no snapshots at an interval)");
+  // The settling steps by time.dt, the drag by time.dt * drag.dt_factor: an interval shorter than its phase's step.
+  const double drag_dt = s.drag_dt();
+  const std::string drag_step = s.drag.dt_factor == 1.0 ? "time.dt = " + num(p.dt) + " s"
+                                                         : "the drag's step time.dt * drag.dt_factor = " + num(drag_dt) + " s";
+  auto at_least_a_step = [&](const std::string& key, double value, double dt, const std::string& step) {
+    if (value < dt) inconsistent(source, key, key + " = " + num(value) + " is shorter than " + step);
+  };
+  at_least_a_step("settle.check_interval", s.settle.check_interval, p.dt, "time.dt = " + num(p.dt) + " s");
+  at_least_a_step("checkpoint.interval", s.checkpoint_interval, p.dt, "time.dt = " + num(p.dt) + " s");
+  at_least_a_step("checkpoint.interval", s.checkpoint_interval, drag_dt, drag_step);
+  at_least_a_step("drag.sample_interval", s.drag.sample_interval, drag_dt, drag_step);
+  at_least_a_step("fields.interval", s.measure.field_interval, drag_dt, drag_step);
+  if (s.measure.snapshot_interval > 0)
+    at_least_a_step("snapshots.interval", s.measure.snapshot_interval, drag_dt,
+                    drag_step + " (0 for no snapshots at an interval)");
   const double reach = 0.5 * std::max(b.d_small, b.d_large) + p.skin;
   if (p.sleep.enabled && p.sleep.intruder_margin < reach)
     inconsistent(source, "sleep.intruder_margin",
@@ -144,16 +148,26 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   // Leapfrog with these Hertz contacts blows up below ~2.3 steps per contact (results/stability.csv, .png):
   // refuse fewer than 3 at the fastest impact, the lightest pair (reduced mass m/2) at twice the drag speed (a
   // grain thrown off the intruder) or at the speed of a grain falling the height of the initial gas.
+  // The settling's fastest impact is the fall of the gas; the drag's that fall too when it steps by time.dt (the
+  // drag of the paper), else 2 V alone (drag.dt_factor is the drag's own step, for slow drags: docs/accuracy.md).
   {
     const double m = 0.5 * std::min(b.m_small, b.m_large);
     const double gas = expected_surface_height(b) * b.packing_fraction / b.generation_fraction;
-    const double v = std::max(drag ? 2.0 * s.drag.speed : 0.0, std::sqrt(2.0 * p.g * gas));
-    const double contact = 2.943 * std::pow(1.25 * m * v * v / p.law.kappa, 0.4) / v;
-    if (contact < 3.0 * p.dt)
-      inconsistent(source, "time.dt",
-                   "time.dt = " + num(p.dt) + " s is beyond the stable limit " + num(contact / 3.0) +
-                       " s: a contact at the fastest impact (" + num(v) + " m/s) lasts " + num(contact) +
-                       " s, and leapfrog needs at least 3 steps per contact (docs/model.md, \"Time integration\")");
+    auto stable = [&](const std::string& key, const std::string& step, double dt, double v) {
+      const double contact = 2.943 * std::pow(1.25 * m * v * v / p.law.kappa, 0.4) / v;
+      if (contact < 3.0 * dt)
+        inconsistent(source, key,
+                     step + " is beyond the stable limit " + num(contact / 3.0) + " s: a contact at the fastest impact (" +
+                         num(v) + " m/s) lasts " + num(contact) +
+                         " s, and leapfrog needs at least 3 steps per contact (docs/model.md, \"Time integration\")");
+    };
+    const double fall = std::sqrt(2.0 * p.g * gas);
+    if (drag && s.drag.dt_factor != 1.0) {
+      stable("time.dt", "time.dt = " + num(p.dt) + " s", p.dt, fall);
+      stable("drag.dt_factor", drag_step, drag_dt, 2.0 * s.drag.speed);
+    } else {
+      stable("time.dt", "time.dt = " + num(p.dt) + " s", p.dt, std::max(drag ? 2.0 * s.drag.speed : 0.0, fall));
+    }
   }
   // A grain let go from rest falls g w^2 / 2 in a window w: a still distance above a tenth of that would let a
   // grain that starts to fall go to sleep in the air (tests/test_sleep.cpp).
@@ -162,12 +176,10 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
     inconsistent(source, "sleep.distance",
                  "sleep.distance = " + num(p.sleep.distance) + " m would let a falling grain sleep: with sleep.window = " +
                      num(p.sleep.window) + " s it must be at most g window^2 / 20 = " + num(fall) + " m");
-  if (p.sleep.enabled && p.sleep.force_time < p.dt)
-    inconsistent(source, "sleep.force_time",
-                 "sleep.force_time = " + num(p.sleep.force_time) + " is shorter than time.dt = " + num(p.dt) + " s");
-  if (p.sleep.enabled && p.sleep.window < p.dt)
-    inconsistent(source, "sleep.window",
-                 "sleep.window = " + num(p.sleep.window) + " is shorter than time.dt = " + num(p.dt) + " s");
+  if (p.sleep.enabled) {
+    at_least_a_step("sleep.force_time", p.sleep.force_time, drag_dt, drag_step);
+    at_least_a_step("sleep.window", p.sleep.window, drag_dt, drag_step);
+  }
   // Rows of the time series inside the averaging window: the error bar's block averaging needs 16 at least.
   const double window = (s.drag.distance - s.drag.skip_end - s.drag.skip_start) / s.drag.speed;
   if (drag && window / s.drag.sample_interval < 16)

@@ -30,6 +30,7 @@ struct DragSpec {
   double sample_interval;  // s: one time-series row per interval (means over its steps)
   double skip_start;       // m of travel excluded from the averages at the start
   double skip_end;         // m of travel excluded at the end
+  double dt_factor;        // the drag's time step over the settling's (system.dt)
   bool operator==(const DragSpec&) const = default;
 };
 
@@ -60,8 +61,12 @@ struct ReplicaSpec {
   double intruder_height() const { return expected_surface_height(bed) - depth; }
   // Fr = V^2 / (g d_I).
   double froude() const { return drag.speed * drag.speed / (system.g * intruder_diameter); }
+  // The time step of the drag phase; the settling steps by system.dt.
+  double drag_dt() const { return system.dt * drag.dt_factor; }
   std::uint64_t drag_steps() const;
-  std::uint64_t steps_per(double interval) const;
+  // Steps of the settling (system.dt) or of the drag (drag_dt()) in an interval, at least one.
+  std::uint64_t settle_steps_per(double interval) const;
+  std::uint64_t drag_steps_per(double interval) const;
   // The drag times of the snapshots: the listed ones and the multiples of the interval up to the drag's end,
   // sorted, times closer than half a step (which would fall on one step) taken once.
   std::vector<double> frame_times() const;

@@ -27,8 +27,8 @@ Coefficients coefficients(const ReplicaSpec& spec, double r_eff, double m_eff, d
   // the Coulomb bound) that does not depend on delta: equal at delta_ref.
   double gamma = 0;
   switch (law.friction) {
-    case FrictionModel::SlipCap: gamma = law.cap_fraction / (w * spec.system.dt); break;
-    case FrictionModel::Sign: gamma = 2.0 / (w * spec.system.dt); break;  // one step reverses the slip
+    case FrictionModel::SlipCap: gamma = law.cap_fraction / (w * spec.drag_dt()); break;
+    case FrictionModel::Sign: gamma = 2.0 / (w * spec.drag_dt()); break;  // one step reverses the slip
     case FrictionModel::Viscous: gamma = law.kappa * std::pow(delta_ref, 1.5) / law.slip_speed; break;
   }
   return {kn, eta_n, gamma / (law.sigma * std::sqrt(delta_ref))};
@@ -91,7 +91,7 @@ std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene) 
       "# LAMMPS input deck written by graindrag export-lammps from {}\n"
       "# The same scene as graindrag's; docs/lammps.md has the mapping and what differs. SI units.\n"
       "# Contact law: F_N = kappa delta^3/2 - sigma v_n delta^1/2, kappa = {} N/m^3/2, sigma = {} N s/m^3/2,\n"
-      "# Coulomb friction mu_pp = {}, mu_pw = {}, mu_pi = {}; friction.model = {}; time.dt = {} s.\n\n"
+      "# Coulomb friction mu_pp = {}, mu_pw = {}, mu_pi = {}; friction.model = {}; time step of the drag {} s.\n\n"
       "units           si\n"
       "dimension       2\n"
       "boundary        f fm p\n"
@@ -100,7 +100,7 @@ std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene) 
       "read_data       {}\n\n",
       scene.source, law.kappa, law.sigma, law.mu_pp, law.mu_pw, law.mu_pi,
       law.friction == FrictionModel::SlipCap ? "slip-cap" : law.friction == FrictionModel::Sign ? "sign" : "viscous",
-      spec.system.dt, scene.data_file);
+      spec.drag_dt(), scene.data_file);
   out += fmt::format(
       "# Per type pair: k_n = kappa / sqrt(R_eff), eta_n = sigma / (m_eff sqrt(R_eff)) make LAMMPS's Hertz and\n"
       "# viscoelastic terms ours exactly; x_gamma_t matches our friction regularisation at delta_ref = {} m.\n"
@@ -120,7 +120,7 @@ std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene) 
       "timestep        {}\n"
       "fix             integrate all nve/sphere{}\n"
       "fix             gravity all gravity {} vector 0 -1 0\n\n",
-      spec.system.skin, spec.system.dt, spec.bed.inertia == Inertia::Disk ? " disc" : "", spec.system.g);
+      spec.system.skin, spec.drag_dt(), spec.bed.inertia == Inertia::Disk ? " disc" : "", spec.system.g);
   // The intruder: a region of its outline moving at V (LAMMPS gives a curved region surface the curvature radius 2R,
   // which R_eff takes). Its x at the deck's time t is intruder_x + V t.
   out += fmt::format("variable        travel equal {}*time\n", V);
@@ -143,7 +143,7 @@ std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene) 
     drag += fmt::format("+c_onintruder{}[1]", i + 1);
     lift += fmt::format("-c_onintruder{}[2]", i + 1);
   }
-  const std::uint64_t every = spec.steps_per(spec.drag.sample_interval);
+  const std::uint64_t every = spec.drag_steps_per(spec.drag.sample_interval);
   out += fmt::format(
       "fix             2d all enforce2d\n\n"
       "# Drag R = -F_x and lift L = F_y on the intruder (the grains feel the opposite), means over each\n"
@@ -155,7 +155,7 @@ std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene) 
       "thermo          {}\n\n"
       "# The rest of the drag: {} m at {} m/s.\n"
       "run             {}\n",
-      drag, lift, every, every, every, static_cast<double>(scene.steps) * spec.system.dt * V, V, scene.steps);
+      drag, lift, every, every, every, static_cast<double>(scene.steps) * spec.drag_dt() * V, V, scene.steps);
   return out;
 }
 

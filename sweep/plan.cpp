@@ -105,7 +105,7 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
     const auto [bed, new_bed] = beds.try_emplace(joined_values(c, bed_keys), t.beds.size());
     if (new_bed) {
       const double settle_time = std::min(4 * s.settle.min_time, s.settle.max_time);
-      t.beds.push_back({"", i, {}, s.bed.grains, s.steps_per(settle_time)});
+      t.beds.push_back({"", i, {}, s.bed.grains, s.settle_steps_per(settle_time)});
     }
     r.bed = bed->second;
     t.beds[r.bed].replicas.push_back(i);

@@ -237,6 +237,41 @@ TEST(Replica, FramesEveryIntervalBesidesTheTimesSurviveCheckpoints) {
   }
 }
 
+// drag.dt_factor: the drag steps by its own time step from a bed settled at time.dt (the bed is accepted: the factor
+// does not decide the bed), for the number of steps its travel needs, with the intruder where V t puts it at every
+// frame, and a drag resumed at every checkpoint finishes as the one that never stopped.
+TEST(Replica, DragStepsByItsOwnTimeStep) {
+  const Inline& in = inline_run();
+  const cfg::Config config = small_config({"drag.dt_factor=2.5", "snapshots.interval=0.02"});
+  const ReplicaSpec spec = to_spec(config, "small.toml");
+  const double dt = 2.5 * in.spec.system.dt;
+  ASSERT_EQ(spec.system.dt, in.spec.system.dt);
+  store::write_bed(in.dir / "dt-bed.h5", *in.bed, in.config);
+  Replica straight = Replica::from_bed(spec, store::read_bed(in.dir / "dt-bed.h5", config));
+  run_to_end(straight);
+  store::write_replica(in.dir / "dt-straight.h5", straight, config);
+  const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "dt-ckpt.h5", [](const auto&) {});
+  store::write_replica(in.dir / "dt-resumed.h5", r, config);
+  std::string diff;
+  EXPECT_TRUE(io::same_except_provenance(in.dir / "dt-straight.h5", in.dir / "dt-resumed.h5",
+                                         store::kTimingAttributes, &diff))
+      << diff;
+
+  const std::uint64_t steps = std::llround(spec.drag.distance / (spec.drag.speed * dt));
+  EXPECT_EQ(summary_of(straight).at("steps"), static_cast<double>(steps));
+  const h5::File f = h5::File::open((in.dir / "dt-straight.h5").string());
+  h5::Dims d;
+  const std::vector<double> intruder = f.root().open_group("particles/intruder/position").read<double>("value", &d);
+  const std::vector<std::int64_t> frame_steps =
+      f.root().open_group("particles/intruder/position").read<std::int64_t>("step");
+  const std::vector<double> times = f.root().open_group("particles/intruder/position").read<double>("time");
+  ASSERT_EQ(d[0], 5u);  // 0, 0.02, ..., 0.08, the listed 0 and 0.04 taken once
+  for (std::size_t k = 0; k < d[0]; ++k) {
+    EXPECT_NEAR(times[k], static_cast<double>(frame_steps[k]) * dt, 1e-12) << k;
+    EXPECT_NEAR(intruder[2 * k], spec.start_x + spec.drag.speed * times[k], 1e-9) << k;
+  }
+}
+
 // The sleep state (who sleeps, their anchors and rest forces) is part of a checkpoint: a drag with sleeping grains
 // resumed at every checkpoint finishes as the one that never stopped.
 TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {
