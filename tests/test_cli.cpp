@@ -48,10 +48,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"dt_beyond_the_stable_limit", small_with("run", {"time.dt=2e-4", "drag.speed=3.09"}),
                           "time.dt = 0.0002 s is beyond the stable limit"},
                       // A drag's own step: checked at 2 V alone (6.18 m/s: a contact lasts 15.7 steps of time.dt).
-                      Bad{"drag_step_beyond_the_stable_limit", "run " + small + " --set drag.dt_factor=8 --set drag.speed=3.09",
+                      Bad{"drag_step_beyond_the_stable_limit", small_with("run", {"drag.dt_factor=8", "drag.speed=3.09"}),
                           "time.dt * drag.dt_factor = 0.00013992 s is beyond the stable limit"},
                       Bad{"snapshot_interval_shorter_than_the_drag_step",
-                          "run " + small + " --set drag.dt_factor=4 --set snapshots.interval=5e-5",
+                          small_with("run", {"drag.dt_factor=4", "snapshots.interval=5e-5"}),
                           "snapshots.interval = 5e-05 is shorter than the drag's step"},
                       Bad{"sleep_distance_a_falling_grain_would_sleep_at",
                           small_with("run", {"sleep.enabled=true", "sleep.distance=1e-3"}), "sleep.distance"},

@@ -251,11 +251,7 @@ TEST(Replica, DragStepsByItsOwnTimeStep) {
   run_to_end(straight);
   store::write_replica(in.dir / "dt-straight.h5", straight, config);
   const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "dt-ckpt.h5", [](const auto&) {});
-  store::write_replica(in.dir / "dt-resumed.h5", r, config);
-  std::string diff;
-  EXPECT_TRUE(io::same_except_provenance(in.dir / "dt-straight.h5", in.dir / "dt-resumed.h5",
-                                         store::kTimingAttributes, &diff))
-      << diff;
+  EXPECT_TRUE(same_result(in.dir / "dt-straight.h5", in.dir / "dt-resumed.h5", r, config));
 
   const std::uint64_t steps = std::llround(spec.drag.distance / (spec.drag.speed * dt));
   EXPECT_EQ(summary_of(straight).at("steps"), static_cast<double>(steps));
