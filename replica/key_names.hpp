@@ -1,7 +1,7 @@
 #pragma once
 // The keys that code outside the configuration boundary names: a sweep's table has them as columns in every
-// sweep (sweep/plan.cpp). Each is declared once, with its default, units and range, in replica/keys.cpp;
-// tests/test_keys.cpp checks that each name here is that key and fills the member it stands for.
+// sweep (sweep/plan.cpp). replica/keys.cpp declares each, by these names, once with its default, units and range;
+// tests/test_keys.cpp checks that each fills the member it stands for.
 #include <string_view>
 
 namespace gd::key {

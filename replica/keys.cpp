@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "key_names.hpp"
+
 namespace gd {
 
 namespace {
@@ -74,7 +76,7 @@ std::vector<std::pair<std::string, Shape>> shape_names() {
 Keys declare() {
   using cfg::Range;
   Keys k;
-  k.integer("seed", 1, "seed of the random bed: the same seed gives the same bits", Range::at_least(0), MEMBER(seed));
+  k.integer(std::string(key::seed), 1, "seed of the random bed: the same seed gives the same bits", Range::at_least(0), MEMBER(seed));
 
   k.integer("bed.grains", 31276, "number of disks", Range::at_least(1), MEMBER(bed.grains));
   k.real("bed.width", 1.00, "m", "container width L_X (floor at y = 0, side walls at x = 0 and x = L_X)",
@@ -115,10 +117,10 @@ Keys declare() {
 
   k.real("gravity.g", 9.81, "m/s^2", "acceleration of gravity", Range::at_least(0), MEMBER(system.g));
 
-  k.choice("intruder.shape", Shape::Circle, shape_names(),
+  k.choice(std::string(key::shape), Shape::Circle, shape_names(),
            "half-circle: arc up, flat side down; inverted: arc down, flat side up", MEMBER(shape));
   k.real("intruder.diameter", 0.0254, "m", "d_I", Range::above(0), MEMBER(intruder_diameter));
-  k.real("intruder.depth", 0.075, "m", "D: depth of the centre (midpoint of the flat side) below the expected surface",
+  k.real(std::string(key::depth), 0.075, "m", "D: depth of the centre (midpoint of the flat side) below the expected surface",
          Range::above(0), MEMBER(depth));
   k.real("intruder.start_x", 0.0381, "m", "starting position of the centre (1.5 d_I)", Range::above(0),
          MEMBER(start_x));
@@ -141,7 +143,7 @@ Keys declare() {
          MEMBER(settle.median_speed));
   k.real("settle.max_speed", 1e-2, "m/s", "rest: every grain slower than", Range::above(0), MEMBER(settle.max_speed));
 
-  k.real("drag.speed", 1.03, "m/s", "V", Range::above(0), MEMBER(drag.speed));
+  k.real(std::string(key::speed), 1.03, "m/s", "V", Range::above(0), MEMBER(drag.speed));
   k.real("drag.distance", 0.81, "m", "travel of the intruder (270 d1)", Range::above(0), MEMBER(drag.distance));
   k.real("drag.sample_interval", 1e-3, "s", "one time-series row per interval (means over its steps)",
          Range::above(0), MEMBER(drag.sample_interval));
