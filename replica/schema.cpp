@@ -148,8 +148,7 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   // Leapfrog with these Hertz contacts blows up below ~2.3 steps per contact (results/stability.csv, .png):
   // refuse fewer than 3 at the fastest impact, the lightest pair (reduced mass m/2) at twice the drag speed (a
   // grain thrown off the intruder) or at the speed of a grain falling the height of the initial gas.
-  // The settling's fastest impact is the fall of the gas; the drag's that fall too when it steps by time.dt (the
-  // drag of the paper), else 2 V alone (drag.dt_factor is the drag's own step, for slow drags: docs/accuracy.md).
+  // The settling's fastest impact is the fall of the gas, the drag's 2 V; each is checked with its phase's step.
   {
     const double m = 0.5 * std::min(b.m_small, b.m_large);
     const double gas = expected_surface_height(b) * b.packing_fraction / b.generation_fraction;
@@ -161,13 +160,8 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
                          num(v) + " m/s) lasts " + num(contact) +
                          " s, and leapfrog needs at least 3 steps per contact (docs/model.md, \"Time integration\")");
     };
-    const double fall = std::sqrt(2.0 * p.g * gas);
-    if (drag && s.drag.dt_factor != 1.0) {
-      stable("time.dt", "time.dt = " + num(p.dt) + " s", p.dt, fall);
-      stable("drag.dt_factor", drag_step, drag_dt, 2.0 * s.drag.speed);
-    } else {
-      stable("time.dt", "time.dt = " + num(p.dt) + " s", p.dt, std::max(drag ? 2.0 * s.drag.speed : 0.0, fall));
-    }
+    stable("time.dt", "time.dt = " + num(p.dt) + " s", p.dt, std::sqrt(2.0 * p.g * gas));
+    if (drag) stable(s.drag.dt_factor == 1.0 ? "time.dt" : "drag.dt_factor", drag_step, drag_dt, 2.0 * s.drag.speed);
   }
   // A grain let go from rest falls g w^2 / 2 in a window w: a still distance above a tenth of that would let a
   // grain that starts to fall go to sleep in the air (tests/test_sleep.cpp).
