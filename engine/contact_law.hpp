@@ -37,6 +37,7 @@ struct ContactLaw {
   bool clamp_normal;   // no attraction while separating
   FrictionModel friction;
   double cap_fraction;  // SlipCap: eta (docs/model.md: the measured choice)
+  double cap_time;      // SlipCap: if > 0, a step removes at most dt / cap_time of the slip (not cap_fraction), s
   double slip_speed;    // Viscous: v0, m/s
   bool operator==(const ContactLaw&) const = default;
 };
@@ -67,7 +68,8 @@ LawTerms<R> make_terms(const ContactLaw& law, double dt, Broadcast set) {
           set(law.kappa),
           set(law.sigma),
           set(law.clamp_normal ? 0.0 : -HUGE_VAL),
-          set(law.cap_fraction / dt),
+          // With cap_time the regularisation's slip speed, mu |F_N| w cap_time, does not scale with the step.
+          set(law.cap_time > 0 ? 1.0 / law.cap_time : law.cap_fraction / dt),
           set(1.0 / law.slip_speed)};
 }
 

@@ -154,6 +154,11 @@ Keys declare() {
   k.real("drag.dt_factor", 1.0, "", "time step of the drag as a multiple of time.dt (the settling's); docs/accuracy.md",
          {0.0, 16.0, false, true}, MEMBER(drag.dt_factor));
   k.schema.later();  // the results of the campaign so far do not name it
+  k.real("drag.cap_time", 0.0, "s",
+         "slip-cap of the drag: if > 0, a step removes at most its dt / cap_time of a contact's slip instead of "
+         "friction.cap_fraction, so the regularisation does not change with the step; 0 = off (docs/model.md)",
+         Range::at_least(0), MEMBER(drag.cap_time));
+  k.schema.later();  // the results of the campaign so far do not name it
 
   k.integer("profiles.bins", 72, "angular bins of phi over [-pi, pi)", Range::at_least(1), MEMBER(measure.phi_bins));
   k.real("fields.window", 0.30, "m", "side of the square window centred on the intruder", Range::above(0),

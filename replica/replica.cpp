@@ -36,11 +36,15 @@ SpeedStats speed_stats(const Particles& p) {
   return {p.kinetic_energy() / static_cast<double>(p.size()), median, max};
 }
 
-// Grains sleep during the drag only (the settling bed is integrated whole), and the drag has its own step.
+// Grains sleep during the drag only (the settling bed is integrated whole), and the drag has its own step and
+// may have its own slip cap.
 SystemParams params_of(const ReplicaSpec& spec, Phase phase) {
   SystemParams p = spec.system;
   p.sleep.enabled = p.sleep.enabled && phase == Phase::Drag;
-  if (phase == Phase::Drag) p.dt = spec.drag_dt();
+  if (phase == Phase::Drag) {
+    p.dt = spec.drag_dt();
+    p.law.cap_time = spec.drag.cap_time;
+  }
   return p;
 }
 

@@ -140,6 +140,8 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   if (s.measure.snapshot_interval > 0)
     at_least_a_step("snapshots.interval", s.measure.snapshot_interval, drag_dt,
                     drag_step + " (0 for no snapshots at an interval)");
+  // A step may remove at most the whole slip (dt / cap_time <= 1, as friction.cap_fraction <= 1).
+  if (drag && s.drag.cap_time > 0) at_least_a_step("drag.cap_time", s.drag.cap_time, drag_dt, drag_step);
   const double reach = 0.5 * std::max(b.d_small, b.d_large) + p.skin;
   if (p.sleep.enabled && p.sleep.intruder_margin < reach)
     inconsistent(source, "sleep.intruder_margin",

@@ -31,6 +31,7 @@ struct DragSpec {
   double skip_start;       // m of travel excluded from the averages at the start
   double skip_end;         // m of travel excluded at the end
   double dt_factor;        // the drag's time step over the settling's (system.dt)
+  double cap_time;         // s, the drag's slip cap as a time (ContactLaw::cap_time); 0: friction.cap_fraction
   bool operator==(const DragSpec&) const = default;
 };
 

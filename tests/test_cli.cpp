@@ -53,6 +53,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"snapshot_interval_shorter_than_the_drag_step",
                           small_with("run", {"drag.dt_factor=4", "snapshots.interval=5e-5"}),
                           "snapshots.interval = 5e-05 is shorter than the drag's step"},
+                      Bad{"slip_cap_time_shorter_than_the_step", small_with("run", {"drag.cap_time=1e-5"}),
+                          "drag.cap_time = 1e-05 is shorter than time.dt"},
                       Bad{"sleep_distance_a_falling_grain_would_sleep_at",
                           small_with("run", {"sleep.enabled=true", "sleep.distance=1e-3"}), "sleep.distance"},
                       Bad{"sleep_margin_inside_the_intruder_search",

@@ -116,3 +116,45 @@ TEST(Sliding, LiteralSignLawChattersWhenRollingRegularisedLawsDoNot) {
 
 }  // namespace
 }  // namespace gd::test
+
+namespace gd::test {
+namespace {
+
+// Below the Coulomb bound the slip cap is a viscous friction: a step removes the fraction eta of a contact's
+// slip, so a small slip decays as dv_t/dt = -v_t / tau with tau = dt / eta. With friction.cap_fraction tau is
+// tied to the step; with friction.cap_time tau is that time whatever the step (eta = dt / cap_time), and the
+// decay converges to the ODE's exp(-t / tau) as dt -> 0 (the discrete rate -ln(1 - eta) / dt = (1 + eta/2 ...)/tau).
+double small_slip_decay_time(double dt, double cap_time, double run_time) {
+  SystemParams params = quiet_params(dt);
+  params.g = 9.81;
+  params.law.friction = FrictionModel::SlipCap;
+  params.law.cap_time = cap_time;
+  Particles p;
+  const double a = 0.5 * d1;
+  add_grain(p, 0.1, a - std::pow(m1 * params.g / params.law.kappa, 2.0 / 3.0), d1, m1);
+  // A slip of 0.1 mm/s, below mu F_N w tau (0.3 mm/s for tau = 8.7e-5 s, 0.15 for 4.4e-5 s): no sliding.
+  const double slip0 = 1e-4;
+  p.omega[0] = slip0 / a;
+  System sys(std::move(p), std::nullopt, params);
+  const long steps = std::lround(run_time / dt);
+  for (long s = 0; s < steps; ++s) sys.step();
+  const double slip = sys.grains().vx[0] + sys.grains().omega[0] * a;
+  return -sys.time() / std::log(slip / slip0);
+}
+
+TEST(Sliding, CapTimeSetsTheDecayOfASmallSlipWhateverTheStep) {
+  const double dt = 1.749e-5, eta = 0.2, tau = dt / eta, t = 3 * tau;
+  // friction.cap_fraction: the decay time is the step's dt / eta, so it halves with the step.
+  const double fixed_fraction = small_slip_decay_time(dt, 0.0, t), half_step = small_slip_decay_time(dt / 2, 0.0, t);
+  EXPECT_NEAR(half_step / fixed_fraction, 0.5, 0.02);
+  // friction.cap_time = tau: the same decay time at every step, converging to tau as eta = dt / tau falls.
+  for (double e : {0.2, 0.1, 0.05}) {
+    const double measured = small_slip_decay_time(e * tau, tau, t);
+    EXPECT_NEAR(measured / tau, -e / std::log1p(-e), 0.2 * e) << "eta = dt / cap_time = " << e;
+  }
+  // At eta = 0.2 the two keys are the same law.
+  EXPECT_NEAR(small_slip_decay_time(dt, tau, t) / fixed_fraction, 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace gd::test

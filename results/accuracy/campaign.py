@@ -61,6 +61,12 @@ for label, wake, tau, impact in [("sleep-a200-instant", 200, 1.749e-5, 1e12), ("
 for factor in (0.5, 1.5, 2, 3, 4):
     SETTINGS[f"dt-x{factor:g}"] = ("time step", f"{factor:g} dt", [f"drag.dt_factor={factor:g}"])
 
+# The same at a fixed regularisation: drag.cap_time = the paper's dt / 0.2, so the slip cap removes 0.2 of a slip
+# per paper step whatever the step; the difference to the reference is then the integration's alone.
+for factor in (0.5, 0.25):
+    SETTINGS[f"ct-x{factor:g}"] = ("time step, fixed slip cap", f"{factor:g} dt at cap_time = dt/0.2",
+                                   [f"drag.dt_factor={factor:g}", "drag.cap_time=8.745e-05"])
+
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
           "settle_wall_seconds", "commit"]
