@@ -19,6 +19,17 @@ struct Field {
   Kind kind = Kind::real;
 };
 
+// The groups of a replica's result file (docs/results.md); /profiles and /fields also name the groups of a
+// sweep's cells in results.h5.
+namespace group {
+inline constexpr std::string_view summary = "summary";
+inline constexpr std::string_view settle = "settle";
+inline constexpr std::string_view timeseries = "timeseries";
+inline constexpr std::string_view observables = "observables";
+inline constexpr std::string_view profiles = "profiles";
+inline constexpr std::string_view fields = "fields";
+}  // namespace group
+
 // The time series' columns, in the order of TimeSeries::Column: /timeseries/<name>, and /summary's <name>_mean,
 // <name>_sem over the averaging window.
 inline constexpr std::array<Field, 13> kSeries{{{"time", "s"},

@@ -7,6 +7,7 @@
 #include "h5.hpp"
 #include "particles_io.hpp"
 #include "provenance.hpp"
+#include "result_schema.hpp"
 #include "schema.hpp"
 #include "settle_io.hpp"
 
@@ -19,7 +20,7 @@ void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Con
     io::write_provenance(root, io::current_provenance(), config.to_toml(), spec_of(config).seed);
     write_particles(root.group("bed/grains"), bed.grains);
     write_intruder(root.group("bed/intruder"), bed.intruder);
-    write_settle(root.group("settle"), bed.settle);
+    write_settle(root.group(result::group::settle), bed.settle);
     f.close();
   });
 }
@@ -39,7 +40,7 @@ Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
     Bed b;
     b.grains = read_particles(root.open_group("bed/grains"));
     b.intruder = read_intruder(root.open_group("bed/intruder"));
-    b.settle = read_settle(root.open_group("settle"));
+    b.settle = read_settle(root.open_group(result::group::settle));
     const ReplicaSpec run = spec_of(run_config);
     check_contents(path, b.grains, b.intruder, &b.settle, run.bed.width, run.system.max_overlap);
     return b;

@@ -53,7 +53,7 @@ constexpr std::array<Bound<Frame, std::vector<double>>, 6> kFrameArrays{{{{"x", 
                                                                          {{"vx", "m s-1"}, &Frame::vx},
                                                                          {{"vy", "m s-1"}, &Frame::vy},
                                                                          {{"radius", "m"}, &Frame::radius},
-                                                                         {{"omega", "s-1"}, &Frame::omega}}};
+                                                                         {{"omega", "rad s-1"}, &Frame::omega}}};
 
 // /checkpoint/sleep (a drag with sleeping grains): the sleep state, one value per grain.
 constexpr std::array<Bound<SleepState, AlignedVector<double>>, 7> kSleepArrays{{

@@ -1,5 +1,7 @@
 #include "replica_file.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -37,7 +39,7 @@ void write_summary(const h5::Group& g, const Replica& r) {
 // and time are the same datasets, linked, with the step at each row's end).
 void write_timeseries(const h5::Group& root, const Replica& r) {
   const TimeSeries& s = r.series();
-  const h5::Group g = root.group("timeseries");
+  const h5::Group g = root.group(result::group::timeseries);
   for (int c = 0; c < TimeSeries::kColumns; ++c)
     g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
   const std::string time(TimeSeries::name(TimeSeries::Time));
@@ -46,14 +48,15 @@ void write_timeseries(const h5::Group& root, const Replica& r) {
     if (c != TimeSeries::Time) g.attach_scale(TimeSeries::name(c), time, 0);
 
   const std::vector<std::int64_t> steps = r.series_steps();
-  const h5::Group observables = root.group("observables");
+  const h5::Group observables = root.group(result::group::observables);
   std::string first_step;
   for (int c = 0; c < TimeSeries::kColumns; ++c) {
     if (c == TimeSeries::Time) continue;
     const std::string name(TimeSeries::name(c));
     const h5::Group o = observables.group(name);
-    o.link("/timeseries/" + name, "value");
-    o.link("/timeseries/" + time, "time");
+    const std::string series = fmt::format("/{}/", result::group::timeseries);
+    o.link(series + name, "value");
+    o.link(series + time, "time");
     if (first_step.empty()) {
       o.write("step", std::span<const std::int64_t>(steps), {steps.size()}, "");
       first_step = o.path() + "/step";
@@ -164,11 +167,11 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
     const h5::Group root = f.root();
     io::write_provenance(root, io::current_provenance(), config.to_toml(), r.spec().seed);
     io::write_h5md_metadata(root);
-    write_summary(root.group("summary"), r);
-    write_settle(root.group("settle"), r.settle_report());
+    write_summary(root.group(result::group::summary), r);
+    write_settle(root.group(result::group::settle), r.settle_report());
     write_timeseries(root, r);
-    write_profiles(root.group("profiles"), r.profiles());
-    write_fields(root.group("fields"), r.fields());
+    write_profiles(root.group(result::group::profiles), r.profiles());
+    write_fields(root.group(result::group::fields), r.fields());
     io::write_h5md_snapshots(root, snaps, grains_of(r), r.spec().bed.width, top_of(r.frames()));
     if (!snaps.empty()) io::write_xdmf_views(root, snaps.size(), snaps.front().x.size());
     f.close();
@@ -188,8 +191,8 @@ bool is_complete_result(const std::filesystem::path& path) {
   try {
     const h5::File f = h5::File::open(path.string());
     const h5::Group root = f.root();
-    return root.exists("config") && root.exists("provenance") && root.exists("summary") &&
-           root.open_group("summary").has_attr(result::kTableQuantities[0].source.name);
+    return root.exists("config") && root.exists("provenance") && root.exists(result::group::summary) &&
+           root.open_group(result::group::summary).has_attr(result::kTableQuantities[0].source.name);
   } catch (const h5::Error&) {
     return false;
   }

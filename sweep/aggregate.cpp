@@ -53,13 +53,13 @@ Result read_result(const fs::path& file, const PlannedReplica& planned) {
   if (!computed_with(replica_schema(), root.read_string("config"), planned))
     throw std::runtime_error(file.string() + " was computed with another config than the manifest's " + planned.id);
   Result r;
-  const h5::Group summary = root.open_group("summary");
+  const h5::Group summary = root.open_group(result::group::summary);
   for (std::size_t q = 0; q < kQuantities.size(); ++q) r.values[q] = summary.attr_f64(kQuantities[q].source.name);
-  const h5::Group profiles = root.open_group("profiles");
+  const h5::Group profiles = root.open_group(result::group::profiles);
   for (std::size_t p = 0; p < kProfiles.size(); ++p) r.profiles[p] = profiles.read<double>(kProfiles[p].name);
-  r.has_fields = root.exists("fields");
+  r.has_fields = root.exists(result::group::fields);
   if (r.has_fields) {
-    const h5::Group fields = root.open_group("fields");
+    const h5::Group fields = root.open_group(result::group::fields);
     r.x = fields.read<double>(rf::x.name);
     r.y = fields.read<double>(rf::y.name);
     // Counts are integers since the H5MD notation came in, doubles before.
@@ -217,7 +217,7 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
   cell.set_units(units);
   if (runs.empty()) return;
 
-  const h5::Group profiles = cell.group("profiles");
+  const h5::Group profiles = cell.group(result::group::profiles);
   for (std::size_t p = 0; p < kProfiles.size(); ++p) {
     const std::vector<double> m = mean_over(
         runs, [&](const Result& r) -> const auto& { return r.profiles[p]; });
@@ -229,7 +229,7 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
   cell.set_attr("field_runs", static_cast<std::uint64_t>(runs.size()));
   if (runs.empty()) return;
   const Result& one = runs.front();
-  const h5::Group fields = cell.group("fields");
+  const h5::Group fields = cell.group(result::group::fields);
   store::write_field(fields, rf::x, one.x, {one.x.size()});
   store::write_field(fields, rf::y, one.y, {one.y.size()});
   // A mean over seeds: the count is no longer an integer here.

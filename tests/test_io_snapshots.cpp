@@ -85,7 +85,7 @@ check(int(box.attrs['dimension']) == 2, 'box dimension')
 check([text(b) for b in box.attrs['boundary']] == ['none', 'none'], 'box boundary')
 check(list(box['edges'][()]) == [W, H] and text(box['edges'].attrs['unit']) == 'm', 'box edges')
 for name, shape, unit in [('all/position', (F, N, 2), 'm'), ('all/velocity', (F, N, 2), 'm s-1'),
-                          ('all/radius', (F, N), 'm'), ('all/omega', (F, N), 's-1'), ('intruder/position', (F, 1, 2), 'm')]:
+                          ('all/radius', (F, N), 'm'), ('all/omega', (F, N), 'rad s-1'), ('intruder/position', (F, 1, 2), 'm')]:
     g = h5['particles/' + name]
     check(g['value'].shape == shape and g['value'].dtype == np.float64, name + '/value shape and type')
     check(text(g['value'].attrs['unit']) == unit, name + '/value unit')

@@ -87,7 +87,7 @@ class Snapshot:
     vx: np.ndarray
     vy: np.ndarray
     radius: np.ndarray
-    omega: np.ndarray | None = None   # s-1, counter-clockwise positive
+    omega: np.ndarray | None = None   # rad s-1, counter-clockwise positive
     intruder_x: float | None = None   # m
     intruder_y: float | None = None   # m
 
