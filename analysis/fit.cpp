@@ -1,4 +1,4 @@
-#include "fit.hpp"
+#include "analysis/fit.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>

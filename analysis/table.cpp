@@ -1,4 +1,4 @@
-#include "table.hpp"
+#include "analysis/table.hpp"
 
 #include <cmath>
 #include <fstream>

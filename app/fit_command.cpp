@@ -1,4 +1,4 @@
-#include "fit_command.hpp"
+#include "app/fit_command.hpp"
 
 #include <fmt/format.h>
 
@@ -6,9 +6,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "exit_codes.hpp"
-#include "fit.hpp"
-#include "table.hpp"
+#include "analysis/fit.hpp"
+#include "analysis/table.hpp"
+#include "app/exit_codes.hpp"
 
 namespace gd::app {
 

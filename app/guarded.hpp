@@ -5,10 +5,10 @@
 #include <exception>
 #include <stdexcept>
 
-#include "mismatch.hpp"
+#include "app/exit_codes.hpp"
 #include "config/error.hpp"
-#include "exit_codes.hpp"
-#include "replica.hpp"
+#include "replica/replica.hpp"
+#include "store/mismatch.hpp"
 
 namespace gd::app {
 

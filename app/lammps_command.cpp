@@ -1,20 +1,20 @@
-#include "lammps_command.hpp"
+#include "app/lammps_command.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <fmt/format.h>
 
-#include "atomic.hpp"
-#include "bed_file.hpp"
+#include "app/exit_codes.hpp"
+#include "app/guarded.hpp"
 #include "config/error.hpp"
 #include "config/load.hpp"
-#include "exit_codes.hpp"
-#include "frame_file.hpp"
-#include "guarded.hpp"
-#include "h5.hpp"
-#include "lammps_data.hpp"
-#include "lammps_deck.hpp"
-#include "schema.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "replica/schema.hpp"
+#include "store/bed_file.hpp"
+#include "store/frame_file.hpp"
+#include "store/lammps_data.hpp"
+#include "store/lammps_deck.hpp"
 
 namespace gd::app {
 

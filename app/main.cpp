@@ -3,16 +3,16 @@
 #include <cstdio>
 #include <string>
 
+#include "app/exit_codes.hpp"
+#include "app/fit_command.hpp"
+#include "app/lammps_command.hpp"
+#include "app/plot_command.hpp"
+#include "app/presets_command.hpp"
+#include "app/replica_commands.hpp"
+#include "app/sweep_commands.hpp"
 #include "config/schema_doc.hpp"
-#include "exit_codes.hpp"
-#include "provenance.hpp"
-#include "fit_command.hpp"
-#include "lammps_command.hpp"
-#include "plot_command.hpp"
-#include "presets_command.hpp"
-#include "replica_commands.hpp"
-#include "schema.hpp"
-#include "sweep_commands.hpp"
+#include "io/provenance.hpp"
+#include "replica/schema.hpp"
 
 int main(int argc, char** argv) {
   using namespace gd::app;

@@ -1,4 +1,4 @@
-#include "plot_command.hpp"
+#include "app/plot_command.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <vector>
 
-#include "exit_codes.hpp"
+#include "app/exit_codes.hpp"
 
 namespace gd::app {
 

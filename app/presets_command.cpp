@@ -1,4 +1,4 @@
-#include "presets_command.hpp"
+#include "app/presets_command.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "exit_codes.hpp"
+#include "app/exit_codes.hpp"
 
 namespace gd::app {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "replica.hpp"
+#include "replica/replica.hpp"
 
 namespace gd::app {
 

@@ -1,4 +1,4 @@
-#include "replica_commands.hpp"
+#include "app/replica_commands.hpp"
 
 #include <climits>
 #include <cstdio>
@@ -7,19 +7,19 @@
 #include <vector>
 #include <fmt/format.h>
 
-#include "atomic.hpp"
-#include "bed_file.hpp"
-#include "checkpoint_file.hpp"
+#include "app/exit_codes.hpp"
+#include "app/guarded.hpp"
+#include "app/progress.hpp"
 #include "config/error.hpp"
 #include "config/load.hpp"
-#include "exit_codes.hpp"
-#include "guarded.hpp"
-#include "lammps_bed.hpp"
-#include "lammps_data.hpp"
-#include "progress.hpp"
-#include "replica_file.hpp"
-#include "schema.hpp"
-#include "tbb_executor.hpp"
+#include "io/atomic.hpp"
+#include "parallel/tbb_executor.hpp"
+#include "replica/schema.hpp"
+#include "store/bed_file.hpp"
+#include "store/checkpoint_file.hpp"
+#include "store/lammps_bed.hpp"
+#include "store/lammps_data.hpp"
+#include "store/replica_file.hpp"
 
 namespace gd::app {
 

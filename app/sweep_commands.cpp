@@ -1,19 +1,19 @@
-#include "sweep_commands.hpp"
+#include "app/sweep_commands.hpp"
 
 #include <fmt/format.h>
 #include <tbb/info.h>
 
 #include <cstdio>
 
+#include "app/exit_codes.hpp"
+#include "app/guarded.hpp"
 #include "config/error.hpp"
-#include "exit_codes.hpp"
-#include "guarded.hpp"
-#include "schema.hpp"
+#include "replica/schema.hpp"
+#include "sweep/adopt.hpp"
 #include "sweep/aggregate.hpp"
 #include "sweep/census.hpp"
 #include "sweep/manifest.hpp"
 #include "sweep/scheduler.hpp"
-#include "sweep/adopt.hpp"
 #include "sweep/status.hpp"
 
 namespace gd::sweep {

@@ -3,9 +3,9 @@
 // its lane layout, the sort, and the integrator passes.
 #include <benchmark/benchmark.h>
 
-#include "forces_simd.hpp"
-#include "integrator.hpp"
-#include "scene.hpp"
+#include "bench/scene.hpp"
+#include "engine/forces_simd.hpp"
+#include "engine/integrator.hpp"
 
 namespace gd::bench {
 namespace {

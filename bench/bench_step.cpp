@@ -10,8 +10,8 @@
 #include <thread>
 #include <tuple>
 
-#include "scene.hpp"
-#include "tbb_executor.hpp"
+#include "bench/scene.hpp"
+#include "parallel/tbb_executor.hpp"
 
 namespace gd::bench {
 namespace {

@@ -1,4 +1,4 @@
-#include "scene.hpp"
+#include "bench/scene.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bed.hpp"
-#include "schema.hpp"
+#include "engine/bed.hpp"
+#include "replica/schema.hpp"
 
 namespace gd::bench {
 

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <string>
 
-#include "system.hpp"
+#include "engine/system.hpp"
 
 namespace gd::bench {
 

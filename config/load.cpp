@@ -1,10 +1,10 @@
-#include "load.hpp"
+#include "config/load.hpp"
 
 #include <fstream>
 #include <sstream>
 
-#include "error.hpp"
-#include "toml_input.hpp"
+#include "config/error.hpp"
+#include "config/toml_input.hpp"
 
 namespace gd::cfg {
 namespace {

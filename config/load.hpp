@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "config.hpp"
-#include "schema.hpp"
+#include "config/config.hpp"
+#include "config/schema.hpp"
 
 namespace gd::cfg {
 

@@ -1,11 +1,11 @@
-#include "schema.hpp"
+#include "config/schema.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 
-#include "error.hpp"
+#include "config/error.hpp"
 
 namespace gd::cfg {
 namespace {

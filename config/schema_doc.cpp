@@ -1,4 +1,4 @@
-#include "schema_doc.hpp"
+#include "config/schema_doc.hpp"
 
 #include <cstdio>
 #include <optional>

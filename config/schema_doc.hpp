@@ -2,7 +2,7 @@
 // The schema as documentation: a Markdown table, one row per key in schema order (for docs/config.md), or JSON.
 #include <string>
 
-#include "schema.hpp"
+#include "config/schema.hpp"
 
 namespace gd::cfg {
 

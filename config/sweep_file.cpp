@@ -1,11 +1,11 @@
-#include "sweep_file.hpp"
+#include "config/sweep_file.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "error.hpp"
-#include "load.hpp"
-#include "toml_input.hpp"
+#include "config/error.hpp"
+#include "config/load.hpp"
+#include "config/toml_input.hpp"
 
 namespace gd::cfg {
 namespace {

@@ -29,8 +29,8 @@
 #include <utility>
 #include <vector>
 
-#include "config.hpp"
-#include "schema.hpp"
+#include "config/config.hpp"
+#include "config/schema.hpp"
 
 namespace gd::cfg {
 

@@ -1,11 +1,11 @@
-#include "toml_input.hpp"
+#include "config/toml_input.hpp"
 
 #include <algorithm>
 #include <optional>
 #include <set>
 #include <sstream>
 
-#include "error.hpp"
+#include "config/error.hpp"
 
 namespace gd::cfg::detail {
 namespace {

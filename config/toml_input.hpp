@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "schema.hpp"
-#include "value.hpp"
+#include "config/schema.hpp"
+#include "config/value.hpp"
 
 namespace gd::cfg::detail {
 

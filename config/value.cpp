@@ -1,4 +1,4 @@
-#include "value.hpp"
+#include "config/value.hpp"
 
 #include <charconv>
 #include <cstdio>

@@ -13,5 +13,5 @@ add_library(graindrag_engine STATIC
   sleep.cpp
   system.cpp
 )
-target_include_directories(graindrag_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(graindrag_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graindrag_engine PRIVATE hwy::hwy)

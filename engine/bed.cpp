@@ -1,4 +1,4 @@
-#include "bed.hpp"
+#include "engine/bed.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "cell_list.hpp"
-#include "rng.hpp"
+#include "engine/cell_list.hpp"
+#include "engine/rng.hpp"
 
 namespace gd {
 

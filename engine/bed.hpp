@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "particles.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "cell_list.hpp"
+#include "engine/cell_list.hpp"
 
 #include <algorithm>
 #include <cmath>

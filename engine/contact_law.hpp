@@ -16,7 +16,7 @@
 #include <concepts>
 #include <type_traits>
 
-#include "scalar_ops.hpp"
+#include "engine/scalar_ops.hpp"
 
 namespace gd {
 
@@ -109,6 +109,6 @@ struct WallGap {
 namespace gd {
 template <class R>
 concept LawNumber = std::floating_point<R>;
-#include "contact_law.inl"
-#include "kick.inl"
+#include "engine/contact_law.inl"
+#include "engine/kick.inl"
 }  // namespace gd

@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "contact_law.hpp"
-#include "intruder.hpp"
-#include "neighbour_list.hpp"
-#include "particles.hpp"
+#include "engine/contact_law.hpp"
+#include "engine/intruder.hpp"
+#include "engine/neighbour_list.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

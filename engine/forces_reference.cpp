@@ -1,8 +1,8 @@
 #include <cmath>
 #include <optional>
 
-#include "forces.hpp"
-#include "shape.hpp"
+#include "engine/forces.hpp"
+#include "engine/shape.hpp"
 
 namespace gd {
 

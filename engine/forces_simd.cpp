@@ -1,13 +1,13 @@
 // The SIMD force kernel, compiled once per target by Highway (foreach_target re-includes this file).
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "forces_simd.cpp"
+#define HWY_TARGET_INCLUDE "engine/forces_simd.cpp"
 #include <hwy/foreach_target.h>  // must precede highway.h
 
 #include <algorithm>
 
-#include "forces_simd.hpp"
-#include "integrator.hpp"
-#include "simd-inl.h"
+#include "engine/forces_simd.hpp"
+#include "engine/integrator.hpp"
+#include "engine/simd-inl.h"
 
 #ifndef GRAINDRAG_FORCES_SIMD_SHARED_
 #define GRAINDRAG_FORCES_SIMD_SHARED_

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "executor.hpp"
-#include "forces.hpp"
-#include "grain_record.hpp"
-#include "lane_list.hpp"
-#include "sleep.hpp"
+#include "engine/executor.hpp"
+#include "engine/forces.hpp"
+#include "engine/grain_record.hpp"
+#include "engine/lane_list.hpp"
+#include "engine/sleep.hpp"
 
 namespace gd {
 

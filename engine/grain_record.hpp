@@ -4,9 +4,9 @@
 // (Particles stays the canonical storage), written by the drift, which touches these values anyway.
 #include <cstddef>
 
-#include "aligned.hpp"
-#include "executor.hpp"
-#include "particles.hpp"
+#include "engine/aligned.hpp"
+#include "engine/executor.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

@@ -1,6 +1,6 @@
-#include "integrator.hpp"
+#include "engine/integrator.hpp"
 
-#include "contact_law.hpp"
+#include "engine/contact_law.hpp"
 
 namespace gd {
 

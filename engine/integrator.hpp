@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "grain_record.hpp"
-#include "neighbour_list.hpp"
-#include "particles.hpp"
+#include "engine/grain_record.hpp"
+#include "engine/neighbour_list.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

@@ -1,11 +1,11 @@
 // The start of a step (kick_drift_pack, integrator.hpp) in vectors, compiled per SIMD target by Highway.
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "integrator_simd.cpp"
+#define HWY_TARGET_INCLUDE "engine/integrator_simd.cpp"
 #include <hwy/foreach_target.h>  // must precede highway.h
 
-#include "integrator.hpp"
-#include "lane_list.hpp"
-#include "simd-inl.h"
+#include "engine/integrator.hpp"
+#include "engine/lane_list.hpp"
+#include "engine/simd-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace gd {

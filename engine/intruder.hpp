@@ -2,7 +2,7 @@
 // The intruder: a rigid body of prescribed motion (infinite mass, no rotation).
 #include <cstdint>
 
-#include "shape.hpp"
+#include "engine/shape.hpp"
 
 namespace gd {
 

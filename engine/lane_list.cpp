@@ -1,4 +1,4 @@
-#include "lane_list.hpp"
+#include "engine/lane_list.hpp"
 
 #include <algorithm>
 

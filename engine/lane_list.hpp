@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "aligned.hpp"
-#include "executor.hpp"
-#include "neighbour_list.hpp"
+#include "engine/aligned.hpp"
+#include "engine/executor.hpp"
+#include "engine/neighbour_list.hpp"
 
 namespace gd {
 

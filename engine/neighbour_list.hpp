@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "aligned.hpp"
-#include "cell_list.hpp"
-#include "executor.hpp"
-#include "intruder.hpp"
-#include "particles.hpp"
+#include "engine/aligned.hpp"
+#include "engine/cell_list.hpp"
+#include "engine/executor.hpp"
+#include "engine/intruder.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

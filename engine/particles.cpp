@@ -1,4 +1,4 @@
-#include "particles.hpp"
+#include "engine/particles.hpp"
 
 #include <array>
 

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "aligned.hpp"
-#include "executor.hpp"
+#include "engine/aligned.hpp"
+#include "engine/executor.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "shape.hpp"
+#include "engine/shape.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -13,8 +13,8 @@
 
 #include <cstdint>
 
-#include "contact_law.hpp"
-#include "grain_record.hpp"
+#include "engine/contact_law.hpp"
+#include "engine/grain_record.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace gd {
@@ -24,8 +24,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 // The evaluators, instantiated with this target's instruction set, for its vectors.
 template <class R>
 concept LawNumber = !std::floating_point<R>;
-#include "contact_law.inl"
-#include "kick.inl"
+#include "engine/contact_law.inl"
+#include "engine/kick.inl"
 
 namespace simd {
 

@@ -1,9 +1,9 @@
-#include "sleep.hpp"
+#include "engine/sleep.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "lane_list.hpp"
+#include "engine/lane_list.hpp"
 
 namespace gd {
 

@@ -13,11 +13,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "aligned.hpp"
-#include "grain_record.hpp"
-#include "intruder.hpp"
-#include "neighbour_list.hpp"
-#include "particles.hpp"
+#include "engine/aligned.hpp"
+#include "engine/grain_record.hpp"
+#include "engine/intruder.hpp"
+#include "engine/neighbour_list.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "system.hpp"
+#include "engine/system.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,14 +6,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "executor.hpp"
-#include "forces.hpp"
-#include "forces_simd.hpp"
-#include "integrator.hpp"
-#include "intruder.hpp"
-#include "neighbour_list.hpp"
-#include "particles.hpp"
-#include "sleep.hpp"
+#include "engine/executor.hpp"
+#include "engine/forces.hpp"
+#include "engine/forces_simd.hpp"
+#include "engine/integrator.hpp"
+#include "engine/intruder.hpp"
+#include "engine/neighbour_list.hpp"
+#include "engine/particles.hpp"
+#include "engine/sleep.hpp"
 
 namespace gd {
 

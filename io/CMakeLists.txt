@@ -10,7 +10,7 @@ add_library(graindrag_io STATIC
   snapshots.cpp
   xdmf.cpp
 )
-target_include_directories(graindrag_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(graindrag_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graindrag_io PRIVATE HDF5::HDF5 ${HDF5_HL_LIBRARIES} fmt::fmt)  # HL: dimension scales
 
 # The commit is read at every build (io/commit.cmake), so a result names the commit its binary was built

@@ -1,4 +1,4 @@
-#include "atomic.hpp"
+#include "io/atomic.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,11 +1,11 @@
-#include "compare.hpp"
+#include "io/compare.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cstring>
 
-#include "h5_detail.hpp"
+#include "io/h5_detail.hpp"
 
 namespace gd::io {
 

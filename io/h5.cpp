@@ -6,7 +6,7 @@
 #include <functional>
 #include <numeric>
 
-#include "h5_detail.hpp"
+#include "io/h5_detail.hpp"
 
 namespace gd::h5 {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "h5_detail.hpp"
+#include "io/h5_detail.hpp"
 
 namespace gd::h5 {
 

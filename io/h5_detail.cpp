@@ -1,4 +1,4 @@
-#include "h5_detail.hpp"
+#include "io/h5_detail.hpp"
 
 #include <fmt/format.h>
 

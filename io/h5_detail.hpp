@@ -8,7 +8,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd::h5::detail {
 

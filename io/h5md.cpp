@@ -1,4 +1,4 @@
-#include "h5md.hpp"
+#include "io/h5md.hpp"
 
 #include <pwd.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "provenance.hpp"
+#include "io/provenance.hpp"
 
 namespace gd::io {
 

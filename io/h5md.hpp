@@ -4,7 +4,7 @@
 // attributes follow its notation in the SI system.
 #include <string>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd::io {
 

@@ -1,4 +1,4 @@
-#include "provenance.hpp"
+#include "io/provenance.hpp"
 
 #include <sys/utsname.h>
 

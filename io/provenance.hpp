@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd::io {
 

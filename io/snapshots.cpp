@@ -1,4 +1,4 @@
-#include "snapshots.hpp"
+#include "io/snapshots.hpp"
 
 #include <fmt/format.h>
 
@@ -67,7 +67,7 @@ void write_h5md_snapshots(h5::Group root, const std::vector<Snapshot>& frames, c
   write_element(all, "position", position, {nf, n, 2}, "m", steps, times);
   write_element(all, "velocity", velocity, {nf, n, 2}, "m s-1", steps, times);
   write_element(all, "radius", radius, {nf, n}, "m", steps, times);
-  write_element(all, "omega", omega, {nf, n}, "s-1", steps, times);
+  write_element(all, "omega", omega, {nf, n}, "rad s-1", steps, times);
   write_element(intruder, "position", intruder_position, {nf, 1, 2}, "m", steps, times);
   all.write("id", grains.id, {n}, "");
   all.write_enum("species", grains.species, {n}, grains.species_names);

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd::io {
 

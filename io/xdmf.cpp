@@ -1,4 +1,4 @@
-#include "xdmf.hpp"
+#include "io/xdmf.hpp"
 
 #include <fmt/format.h>
 
@@ -18,7 +18,7 @@ constexpr std::array<PointScalar, 6> kScalars{{{"x", "position", "m", 0},
                                                {"radius", "radius", "m", -1},
                                                {"vx", "velocity", "m s-1", 0},
                                                {"vy", "velocity", "m s-1", 1},
-                                               {"omega", "omega", "s-1", -1}}};
+                                               {"omega", "omega", "rad s-1", -1}}};
 
 std::string frame_group(std::size_t f) { return fmt::format("/xdmf/frame{}", f); }
 std::string value_of(std::string_view element) { return fmt::format("/particles/all/{}/value", element); }

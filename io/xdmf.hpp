@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "h5.hpp"
-#include "snapshots.hpp"
+#include "io/h5.hpp"
+#include "io/snapshots.hpp"
 
 namespace gd::io {
 

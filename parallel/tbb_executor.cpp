@@ -1,4 +1,4 @@
-#include "tbb_executor.hpp"
+#include "parallel/tbb_executor.hpp"
 
 #include <immintrin.h>
 #include <tbb/task_arena.h>

@@ -7,7 +7,7 @@
 #include <functional>
 #include <memory>
 
-#include "executor.hpp"
+#include "engine/executor.hpp"
 
 namespace gd {
 

@@ -6,7 +6,7 @@ add_library(graindrag_replica STATIC
   statistics.cpp
   surface.cpp
 )
-target_include_directories(graindrag_replica PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(graindrag_replica PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graindrag_replica PUBLIC graindrag_engine)
 
 # Its configuration boundary: the declared keys and their translation into a ReplicaSpec.

@@ -1,4 +1,4 @@
-#include "keys.hpp"
+#include "replica/keys.hpp"
 
 #include <functional>
 #include <string>
@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "key_names.hpp"
+#include "replica/key_names.hpp"
 
 namespace gd {
 

@@ -3,7 +3,7 @@
 // allowed values, help, and the member of ReplicaSpec it fills.
 #include "config/config.hpp"
 #include "config/schema.hpp"
-#include "spec.hpp"
+#include "replica/spec.hpp"
 
 namespace gd {
 

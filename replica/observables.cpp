@@ -1,9 +1,9 @@
-#include "observables.hpp"
+#include "replica/observables.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "result_schema.hpp"
+#include "replica/result_schema.hpp"
 
 namespace gd {
 

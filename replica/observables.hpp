@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
-#include "forces.hpp"
-#include "intruder.hpp"
-#include "particles.hpp"
+#include "engine/forces.hpp"
+#include "engine/intruder.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

@@ -1,10 +1,10 @@
-#include "replica.hpp"
+#include "replica/replica.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "surface.hpp"
+#include "replica/surface.hpp"
 
 namespace gd {
 

@@ -13,11 +13,11 @@
 #include <string_view>
 #include <vector>
 
-#include "observables.hpp"
-#include "result_schema.hpp"
-#include "statistics.hpp"
-#include "spec.hpp"
-#include "system.hpp"
+#include "engine/system.hpp"
+#include "replica/observables.hpp"
+#include "replica/result_schema.hpp"
+#include "replica/spec.hpp"
+#include "replica/statistics.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "schema.hpp"
+#include "replica/schema.hpp"
 
 #include <unistd.h>
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "config/config.hpp"
-#include "keys.hpp"
+#include "replica/keys.hpp"
 
 namespace gd {
 

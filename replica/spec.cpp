@@ -1,4 +1,4 @@
-#include "spec.hpp"
+#include "replica/spec.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "bed.hpp"
-#include "shape.hpp"
-#include "system.hpp"
+#include "engine/bed.hpp"
+#include "engine/shape.hpp"
+#include "engine/system.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "statistics.hpp"
+#include "replica/statistics.hpp"
 
 #include <cmath>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "surface.hpp"
+#include "replica/surface.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-#include "particles.hpp"
+#include "engine/particles.hpp"
 
 namespace gd {
 

@@ -11,5 +11,5 @@ add_library(graindrag_store STATIC
   replica_file.cpp
   settle_io.cpp
 )
-target_include_directories(graindrag_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(graindrag_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graindrag_store PUBLIC graindrag_replica_config graindrag_io)

@@ -1,15 +1,15 @@
-#include "bed_file.hpp"
+#include "store/bed_file.hpp"
 
-#include "atomic.hpp"
-#include "contents_check.hpp"
 #include "config/load.hpp"
 #include "config/value.hpp"
-#include "h5.hpp"
-#include "particles_io.hpp"
-#include "provenance.hpp"
-#include "result_schema.hpp"
-#include "schema.hpp"
-#include "settle_io.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "io/provenance.hpp"
+#include "replica/result_schema.hpp"
+#include "replica/schema.hpp"
+#include "store/contents_check.hpp"
+#include "store/particles_io.hpp"
+#include "store/settle_io.hpp"
 
 namespace gd::store {
 

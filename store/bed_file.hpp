@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "config/config.hpp"
-#include "mismatch.hpp"
-#include "replica.hpp"
+#include "replica/replica.hpp"
+#include "store/mismatch.hpp"
 
 namespace gd::store {
 

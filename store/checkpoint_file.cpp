@@ -1,18 +1,18 @@
-#include "checkpoint_file.hpp"
+#include "store/checkpoint_file.hpp"
 
 #include <array>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
-#include "atomic.hpp"
-#include "contents_check.hpp"
-#include "field_io.hpp"
-#include "h5.hpp"
-#include "keys.hpp"
-#include "particles_io.hpp"
-#include "provenance.hpp"
-#include "settle_io.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "io/provenance.hpp"
+#include "replica/keys.hpp"
+#include "store/contents_check.hpp"
+#include "store/field_io.hpp"
+#include "store/particles_io.hpp"
+#include "store/settle_io.hpp"
 
 namespace gd::store {
 

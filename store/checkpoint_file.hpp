@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "config/config.hpp"
-#include "mismatch.hpp"
-#include "replica.hpp"
+#include "replica/replica.hpp"
+#include "store/mismatch.hpp"
 
 namespace gd::store {
 

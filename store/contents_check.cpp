@@ -1,11 +1,11 @@
-#include "contents_check.hpp"
+#include "store/contents_check.hpp"
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "mismatch.hpp"
-#include "neighbour_list.hpp"
+#include "engine/neighbour_list.hpp"
+#include "store/mismatch.hpp"
 
 namespace gd::store {
 

@@ -4,9 +4,9 @@
 // writing a result with NaN in it.
 #include <filesystem>
 
-#include "intruder.hpp"
-#include "particles.hpp"
-#include "replica.hpp"
+#include "engine/intruder.hpp"
+#include "engine/particles.hpp"
+#include "replica/replica.hpp"
 
 namespace gd::store {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "h5.hpp"
-#include "result_schema.hpp"
+#include "io/h5.hpp"
+#include "replica/result_schema.hpp"
 
 namespace gd::store {
 

@@ -1,9 +1,9 @@
-#include "frame_file.hpp"
+#include "store/frame_file.hpp"
 
 #include <fmt/format.h>
 
-#include "h5.hpp"
-#include "mismatch.hpp"
+#include "io/h5.hpp"
+#include "store/mismatch.hpp"
 
 namespace gd::store {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "particles.hpp"
-#include "spec.hpp"
+#include "engine/particles.hpp"
+#include "replica/spec.hpp"
 
 namespace gd::store {
 

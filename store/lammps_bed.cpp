@@ -1,7 +1,7 @@
-#include "lammps_bed.hpp"
+#include "store/lammps_bed.hpp"
 
-#include "contents_check.hpp"
-#include "lammps_data.hpp"
+#include "store/contents_check.hpp"
+#include "store/lammps_data.hpp"
 
 namespace gd::store {
 

@@ -3,7 +3,7 @@
 // the file has them, the spec's held intruder, contents checked like those of any bed.
 #include <filesystem>
 
-#include "replica.hpp"
+#include "replica/replica.hpp"
 
 namespace gd::store {
 

@@ -1,4 +1,4 @@
-#include "lammps_data.hpp"
+#include "store/lammps_data.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <fmt/format.h>
 
-#include "mismatch.hpp"
+#include "store/mismatch.hpp"
 
 namespace gd::store {
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "particles.hpp"
+#include "engine/particles.hpp"
 
 namespace gd::store {
 

@@ -1,11 +1,11 @@
-#include "lammps_deck.hpp"
+#include "store/lammps_deck.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
-#include "mismatch.hpp"
-#include "neighbour_list.hpp"
+#include "engine/neighbour_list.hpp"
+#include "store/mismatch.hpp"
 
 namespace gd::store {
 

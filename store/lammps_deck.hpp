@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
-#include "spec.hpp"
+#include "engine/particles.hpp"
+#include "replica/spec.hpp"
 
 namespace gd::store {
 

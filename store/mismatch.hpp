@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd::store {
 

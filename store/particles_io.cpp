@@ -1,11 +1,11 @@
-#include "particles_io.hpp"
+#include "store/particles_io.hpp"
 
 #include <array>
 #include <string>
 #include <string_view>
 
-#include "field_io.hpp"
-#include "shape.hpp"
+#include "engine/shape.hpp"
+#include "store/field_io.hpp"
 
 namespace gd::store {
 

@@ -1,8 +1,8 @@
 #pragma once
 // Grains and intruder in and out of an HDF5 group, exactly: every stored double reads back bit for bit.
-#include "h5.hpp"
-#include "intruder.hpp"
-#include "particles.hpp"
+#include "engine/intruder.hpp"
+#include "engine/particles.hpp"
+#include "io/h5.hpp"
 
 namespace gd::store {
 

@@ -1,18 +1,18 @@
-#include "replica_file.hpp"
+#include "store/replica_file.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "atomic.hpp"
-#include "field_io.hpp"
-#include "h5.hpp"
-#include "h5md.hpp"
-#include "provenance.hpp"
-#include "settle_io.hpp"
-#include "snapshots.hpp"
-#include "xdmf.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "io/h5md.hpp"
+#include "io/provenance.hpp"
+#include "io/snapshots.hpp"
+#include "io/xdmf.hpp"
+#include "store/field_io.hpp"
+#include "store/settle_io.hpp"
 
 namespace gd::store {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "config/config.hpp"
-#include "replica.hpp"
+#include "replica/replica.hpp"
 
 namespace gd::store {
 

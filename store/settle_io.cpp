@@ -1,6 +1,6 @@
-#include "settle_io.hpp"
+#include "store/settle_io.hpp"
 
-#include "field_io.hpp"
+#include "store/field_io.hpp"
 
 namespace gd::store {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The settling report as attributes of a group (/settle in bed and replica files).
-#include "h5.hpp"
-#include "replica.hpp"
+#include "io/h5.hpp"
+#include "replica/replica.hpp"
 
 namespace gd::store {
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "bed.hpp"
-#include "schema.hpp"
-#include "surface.hpp"
-#include "system.hpp"
+#include "engine/bed.hpp"
+#include "engine/system.hpp"
+#include "replica/schema.hpp"
+#include "replica/surface.hpp"
 
 int main(int argc, char** argv) {
   using namespace gd;

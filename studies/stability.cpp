@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <optional>
 
-#include "schema.hpp"
-#include "system.hpp"
+#include "engine/system.hpp"
+#include "replica/schema.hpp"
 
 namespace {
 

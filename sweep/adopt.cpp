@@ -1,8 +1,8 @@
-#include "adopt.hpp"
+#include "sweep/adopt.hpp"
 
-#include "atomic.hpp"
-#include "h5.hpp"
-#include "replica_file.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "store/replica_file.hpp"
 
 namespace gd::sweep {
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "config/schema.hpp"
-#include "layout.hpp"
-#include "plan.hpp"
+#include "sweep/layout.hpp"
+#include "sweep/plan.hpp"
 
 namespace gd::sweep {
 

@@ -1,4 +1,4 @@
-#include "aggregate.hpp"
+#include "sweep/aggregate.hpp"
 
 #include <fmt/format.h>
 
@@ -8,16 +8,16 @@
 #include <map>
 #include <string_view>
 
-#include "atomic.hpp"
 #include "config/load.hpp"
-#include "field_io.hpp"
-#include "h5.hpp"
-#include "provenance.hpp"  // project_version
-#include "replica_file.hpp"
-#include "result_schema.hpp"
-#include "schema.hpp"
-#include "statistics.hpp"  // mean_sem
-#include "text.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "io/provenance.hpp"  // project_version
+#include "replica/result_schema.hpp"
+#include "replica/schema.hpp"
+#include "replica/statistics.hpp"  // mean_sem
+#include "store/field_io.hpp"
+#include "store/replica_file.hpp"
+#include "sweep/text.hpp"
 
 namespace gd::sweep {
 

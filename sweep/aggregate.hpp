@@ -17,8 +17,8 @@
 #include <map>
 #include <string>
 
-#include "layout.hpp"
-#include "plan.hpp"
+#include "sweep/layout.hpp"
+#include "sweep/plan.hpp"
 
 namespace gd::sweep {
 

@@ -1,9 +1,9 @@
-#include "census.hpp"
+#include "sweep/census.hpp"
 
 #include <fstream>
 
-#include "lock.hpp"
-#include "replica_file.hpp"
+#include "store/replica_file.hpp"
+#include "sweep/lock.hpp"
 
 namespace gd::sweep {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "layout.hpp"
-#include "plan.hpp"
+#include "sweep/layout.hpp"
+#include "sweep/plan.hpp"
 
 namespace gd::sweep {
 

@@ -1,4 +1,4 @@
-#include "jobs.hpp"
+#include "sweep/jobs.hpp"
 
 #include <fmt/format.h>
 
@@ -7,13 +7,13 @@
 #include <stdexcept>
 #include <utility>
 
-#include "atomic.hpp"
-#include "bed_file.hpp"
-#include "checkpoint_file.hpp"
-#include "tbb_executor.hpp"
-#include "lock.hpp"
-#include "replica_file.hpp"
-#include "schema.hpp"
+#include "io/atomic.hpp"
+#include "parallel/tbb_executor.hpp"
+#include "replica/schema.hpp"
+#include "store/bed_file.hpp"
+#include "store/checkpoint_file.hpp"
+#include "store/replica_file.hpp"
+#include "sweep/lock.hpp"
 
 namespace gd::sweep {
 

@@ -5,10 +5,10 @@
 #include <cstddef>
 #include <string>
 
-#include "journal.hpp"
-#include "layout.hpp"
-#include "monitor.hpp"
-#include "plan.hpp"
+#include "sweep/journal.hpp"
+#include "sweep/layout.hpp"
+#include "sweep/monitor.hpp"
+#include "sweep/plan.hpp"
 
 namespace gd::sweep {
 

@@ -1,4 +1,4 @@
-#include "journal.hpp"
+#include "sweep/journal.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <system_error>
 
-#include "provenance.hpp"
-#include "text.hpp"
+#include "io/provenance.hpp"
+#include "sweep/text.hpp"
 
 namespace gd::sweep {
 

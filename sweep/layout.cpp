@@ -1,10 +1,10 @@
-#include "layout.hpp"
+#include "sweep/layout.hpp"
 
 #include <algorithm>
 #include <array>
 #include <string_view>
 
-#include "atomic.hpp"
+#include "io/atomic.hpp"
 
 namespace gd::sweep {
 

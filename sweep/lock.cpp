@@ -1,4 +1,4 @@
-#include "lock.hpp"
+#include "sweep/lock.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

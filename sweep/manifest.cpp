@@ -1,16 +1,16 @@
-#include "manifest.hpp"
+#include "sweep/manifest.hpp"
 
 #include <fmt/format.h>
 
 #include <map>
 #include <sstream>
 
-#include "atomic.hpp"
 #include "config/error.hpp"
 #include "config/load.hpp"
 #include "config/value.hpp"
-#include "schema.hpp"
-#include "text.hpp"
+#include "io/atomic.hpp"
+#include "replica/schema.hpp"
+#include "sweep/text.hpp"
 
 namespace gd::sweep {
 

@@ -4,8 +4,8 @@
 // `aggregate` can work from the directory alone.
 #include <filesystem>
 
-#include "layout.hpp"
-#include "plan.hpp"
+#include "sweep/layout.hpp"
+#include "sweep/plan.hpp"
 
 namespace gd::sweep {
 

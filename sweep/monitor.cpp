@@ -1,4 +1,4 @@
-#include "monitor.hpp"
+#include "sweep/monitor.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>

@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "replica.hpp"
+#include "replica/replica.hpp"
 
 namespace gd::sweep {
 

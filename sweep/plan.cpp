@@ -1,4 +1,4 @@
-#include "plan.hpp"
+#include "sweep/plan.hpp"
 
 #include <fmt/format.h>
 
@@ -9,9 +9,9 @@
 #include "config/error.hpp"
 #include "config/load.hpp"
 #include "config/value.hpp"
-#include "key_names.hpp"
-#include "schema.hpp"
-#include "text.hpp"
+#include "replica/key_names.hpp"
+#include "replica/schema.hpp"
+#include "sweep/text.hpp"
 
 namespace gd::sweep {
 

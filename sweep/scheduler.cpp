@@ -1,4 +1,4 @@
-#include "scheduler.hpp"
+#include "sweep/scheduler.hpp"
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>

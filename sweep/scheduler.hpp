@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "jobs.hpp"
+#include "sweep/jobs.hpp"
 
 namespace gd::sweep {
 

@@ -1,14 +1,14 @@
-#include "status.hpp"
+#include "sweep/status.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <map>
 
-#include "census.hpp"
-#include "journal.hpp"
-#include "manifest.hpp"
-#include "monitor.hpp"
+#include "sweep/census.hpp"
+#include "sweep/journal.hpp"
+#include "sweep/manifest.hpp"
+#include "sweep/monitor.hpp"
 
 namespace gd::sweep {
 

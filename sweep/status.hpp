@@ -4,7 +4,7 @@
 // their messages, the throughput so far and an ETA.
 #include <string>
 
-#include "layout.hpp"
+#include "sweep/layout.hpp"
 
 namespace gd::sweep {
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "replica_support.hpp"
+#include "tests/replica_support.hpp"
 
 namespace gd::test {
 

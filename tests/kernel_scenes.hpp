@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "bed.hpp"
-#include "rng.hpp"
-#include "support.hpp"
+#include "engine/bed.hpp"
+#include "engine/rng.hpp"
+#include "tests/support.hpp"
 
 namespace gd::test {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "config/load.hpp"
-#include "replica.hpp"
-#include "schema.hpp"
+#include "replica/replica.hpp"
+#include "replica/schema.hpp"
 
 namespace gd::test {
 

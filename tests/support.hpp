@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "schema.hpp"
-#include "system.hpp"
+#include "engine/system.hpp"
+#include "replica/schema.hpp"
 
 namespace gd::test {
 

@@ -10,7 +10,7 @@
 #include <initializer_list>
 #include <string_view>
 
-#include "cli_support.hpp"
+#include "tests/cli_support.hpp"
 
 namespace gd::test {
 namespace {

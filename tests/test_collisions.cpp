@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "support.hpp"
+#include "tests/support.hpp"
 
 namespace gd::test {
 namespace {

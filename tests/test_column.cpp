@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "bed.hpp"
-#include "support.hpp"
+#include "engine/bed.hpp"
+#include "tests/support.hpp"
 
 namespace gd::test {
 namespace {

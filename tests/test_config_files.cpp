@@ -3,7 +3,7 @@
 #include <cstring>
 
 #include "config/load.hpp"
-#include "test_config_support.hpp"
+#include "tests/test_config_support.hpp"
 
 namespace gd::cfg {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "config/config.hpp"
 #include "config/schema_doc.hpp"
-#include "test_config_support.hpp"
+#include "tests/test_config_support.hpp"
 
 namespace gd::cfg {
 namespace {

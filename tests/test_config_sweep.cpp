@@ -5,7 +5,7 @@
 
 #include "config/load.hpp"
 #include "config/sweep_file.hpp"
-#include "test_config_support.hpp"
+#include "tests/test_config_support.hpp"
 
 namespace gd::cfg {
 namespace {

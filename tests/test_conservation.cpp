@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "rng.hpp"
-#include "support.hpp"
+#include "engine/rng.hpp"
+#include "tests/support.hpp"
 
 namespace gd::test {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "fit.hpp"
-#include "table.hpp"
+#include "analysis/fit.hpp"
+#include "analysis/table.hpp"
 
 namespace gd::test {
 namespace {

@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "atomic.hpp"
-#include "h5.hpp"
-#include "test_io_support.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "tests/test_io_support.hpp"
 
 namespace gd::test {
 namespace {

@@ -10,10 +10,10 @@
 #include <functional>
 #include <regex>
 
-#include "compare.hpp"
-#include "h5.hpp"
-#include "provenance.hpp"
-#include "test_io_support.hpp"
+#include "io/compare.hpp"
+#include "io/h5.hpp"
+#include "io/provenance.hpp"
+#include "tests/test_io_support.hpp"
 
 namespace gd::test {
 namespace {

@@ -11,8 +11,8 @@
 #include <limits>
 #include <thread>
 
-#include "h5.hpp"
-#include "test_io_support.hpp"
+#include "io/h5.hpp"
+#include "tests/test_io_support.hpp"
 
 namespace gd::test {
 namespace {

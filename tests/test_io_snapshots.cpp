@@ -12,12 +12,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic.hpp"
-#include "h5.hpp"
-#include "h5md.hpp"
-#include "snapshots.hpp"
-#include "xdmf.hpp"
-#include "test_io_support.hpp"
+#include "io/atomic.hpp"
+#include "io/h5.hpp"
+#include "io/h5md.hpp"
+#include "io/snapshots.hpp"
+#include "io/xdmf.hpp"
+#include "tests/test_io_support.hpp"
 
 namespace gd::test {
 namespace {

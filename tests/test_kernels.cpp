@@ -6,9 +6,9 @@
 
 #include <cstring>
 
-#include "forces_simd.hpp"
-#include "integrator.hpp"
-#include "kernel_scenes.hpp"
+#include "engine/forces_simd.hpp"
+#include "engine/integrator.hpp"
+#include "tests/kernel_scenes.hpp"
 
 namespace gd::test {
 namespace {

@@ -12,11 +12,11 @@
 #include <numbers>
 #include <sstream>
 
-#include "bed_file.hpp"
-#include "cli_support.hpp"
-#include "h5.hpp"
-#include "lammps_data.hpp"
-#include "lammps_deck.hpp"
+#include "io/h5.hpp"
+#include "store/bed_file.hpp"
+#include "store/lammps_data.hpp"
+#include "store/lammps_deck.hpp"
+#include "tests/cli_support.hpp"
 
 namespace gd::test {
 namespace {

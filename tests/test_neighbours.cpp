@@ -7,8 +7,8 @@
 #include <set>
 #include <utility>
 
-#include "rng.hpp"
-#include "support.hpp"
+#include "engine/rng.hpp"
+#include "tests/support.hpp"
 
 namespace gd::test {
 namespace {

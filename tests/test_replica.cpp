@@ -8,13 +8,13 @@
 #include <map>
 #include <sstream>
 
-#include "bed_file.hpp"
-#include "checkpoint_file.hpp"
-#include "compare.hpp"
-#include "h5.hpp"
-#include "replica_file.hpp"
-#include "replica_support.hpp"
-#include "tbb_executor.hpp"
+#include "io/compare.hpp"
+#include "io/h5.hpp"
+#include "parallel/tbb_executor.hpp"
+#include "store/bed_file.hpp"
+#include "store/checkpoint_file.hpp"
+#include "store/replica_file.hpp"
+#include "tests/replica_support.hpp"
 
 namespace gd::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "support.hpp"
+#include "tests/support.hpp"
 
 namespace gd::test {
 namespace {

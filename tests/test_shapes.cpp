@@ -7,8 +7,8 @@
 #include <numbers>
 #include <vector>
 
-#include "rng.hpp"
-#include "shape.hpp"
+#include "engine/rng.hpp"
+#include "engine/shape.hpp"
 
 namespace gd {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 
-#include "kernel_scenes.hpp"
-#include "tbb_executor.hpp"
+#include "parallel/tbb_executor.hpp"
+#include "tests/kernel_scenes.hpp"
 
 namespace gd::test {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "support.hpp"
+#include "tests/support.hpp"
 
 namespace gd::test {
 namespace {

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "rng.hpp"
-#include "statistics.hpp"
+#include "engine/rng.hpp"
+#include "replica/statistics.hpp"
 
 namespace gd {
 namespace {

@@ -15,7 +15,7 @@
 #include <set>
 #include <thread>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 #include "sweep/support.hpp"
 
 namespace gd::test {

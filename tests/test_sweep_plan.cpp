@@ -9,13 +9,13 @@
 #include <set>
 
 #include "config/error.hpp"
-#include "replica_support.hpp"
 #include "sweep/journal.hpp"
 #include "sweep/lock.hpp"
 #include "sweep/manifest.hpp"
 #include "sweep/plan.hpp"
 #include "sweep/scheduler.hpp"
 #include "sweep/status.hpp"
+#include "tests/replica_support.hpp"
 
 namespace gd::test {
 namespace {

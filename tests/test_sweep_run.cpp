@@ -8,9 +8,9 @@
 #include <set>
 #include <thread>
 
-#include "compare.hpp"
-#include "h5.hpp"
-#include "replica_file.hpp"
+#include "io/compare.hpp"
+#include "io/h5.hpp"
+#include "store/replica_file.hpp"
 #include "sweep/manifest.hpp"
 #include "sweep/support.hpp"
 

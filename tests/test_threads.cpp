@@ -3,8 +3,8 @@
 // and against the reference kernel.
 #include <gtest/gtest.h>
 
-#include "kernel_scenes.hpp"
-#include "tbb_executor.hpp"
+#include "parallel/tbb_executor.hpp"
+#include "tests/kernel_scenes.hpp"
 
 namespace gd::test {
 namespace {
