@@ -8,8 +8,8 @@
 
 #include "config/load.hpp"
 #include "config/toml_input.hpp"
-#include "key_names.hpp"
-#include "replica_support.hpp"
+#include "replica/key_names.hpp"
+#include "tests/replica_support.hpp"
 
 namespace gd::test {
 namespace {
@@ -108,6 +108,33 @@ TEST(Keys, DefaultTomlStatesEveryKeyInTheSchemasOrderAtItsDefault) {
     EXPECT_TRUE(value == spec->def) << e.source << ": " << e.key << " = " << cfg::to_toml(value)
                                     << ", but its default is " << cfg::to_toml(spec->def);
   }
+}
+
+}  // namespace
+}  // namespace gd::test
+
+namespace gd::test {
+namespace {
+
+// config/fidelity.toml is the paper's model (values from the paper, docs/model.md): its step, its drag, its contact
+// law, every grain awake; and, while no shortcut is accepted (docs/accuracy.md), the defaults are that model.
+TEST(Keys, FidelityTomlIsThePapersModelAndTheDefaultsAreIt) {
+  const ReplicaSpec fidelity = spec_of(cfg::load(replica_schema(), source_path("config/fidelity.toml")));
+  EXPECT_EQ(fidelity.system.dt, 1.749e-5);  // 1e-3 sqrt(d1 / g), d1 = 3 mm
+  EXPECT_EQ(fidelity.drag.distance, 0.81);  // 270 d1
+  EXPECT_EQ(fidelity.drag_dt(), fidelity.system.dt);
+  EXPECT_EQ(fidelity.drag.cap_time, 0.0);
+  EXPECT_FALSE(fidelity.system.sleep.enabled);
+  EXPECT_EQ(fidelity.system.law.kappa, 1.04e5);
+  EXPECT_EQ(fidelity.system.law.sigma, 7.28e-2);
+  EXPECT_EQ(fidelity.system.law.mu_pp, 0.10);
+  EXPECT_EQ(fidelity.system.law.mu_pi, 0.27);
+  EXPECT_EQ(fidelity.bed.grains, 31276u);
+  EXPECT_EQ(fidelity.bed.width, 1.0);
+  EXPECT_EQ(fidelity.bed.d_small, 3.0e-3);
+  EXPECT_EQ(fidelity.bed.d_large, 3.4e-3);
+  EXPECT_EQ(fidelity.intruder_diameter, 0.0254);
+  EXPECT_TRUE(fidelity == default_spec()) << "a shortcut became a default: give the presets fidelity variants";
 }
 
 }  // namespace
