@@ -6,7 +6,9 @@
 # tables, the figures and REPRODUCTION.md rebuilt (rebuild.sh). Commit results/ after each slice; run again to
 # go on. NAME: figures (the paper's figures, default) or drag-size (drag against d_I, beyond the paper).
 #   sh results/paper/run.sh [HOURS] [THREADS] [NAME]   (from nothing: the same command, slice after slice)
-# GRAINDRAG names the binary (default build/graindrag): a frozen copy lets the tree be rebuilt meanwhile.
+# GRAINDRAG names the sweep's binary (default build/graindrag): a frozen copy lets the tree be rebuilt meanwhile
+# (the sweep keeps the base config it started with). The snapshots and tables after it read the tree's configs,
+# so they use the tree's build/graindrag.
 set -eu
 cd "$(dirname "$0")/../.."
 hours=${1:-2}
@@ -16,5 +18,5 @@ name=${3:-figures}
 mkdir -p "results/paper/$name/digests"
 timeout --signal=KILL "${hours}h" "${GRAINDRAG:-build/graindrag}" sweep "config/sweep-paper-$name.toml" --dir "runs/$name" \
   --threads "$threads" --results-from "results/paper/$name/digests" || true
-[ "$name" = figures ] && /usr/bin/python3 results/paper/snapshots.py
-/usr/bin/python3 results/paper/collect.py "$name"
+[ "$name" = figures ] && GRAINDRAG=build/graindrag /usr/bin/python3 results/paper/snapshots.py
+GRAINDRAG=build/graindrag /usr/bin/python3 results/paper/collect.py "$name"
