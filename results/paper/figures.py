@@ -121,7 +121,10 @@ class Figures:
         ax.set_ylabel(ylabel)
         ax.set_title(f"{title}\n({self.seeds(runs)}; error bars: s.e. over seeds)", fontsize=9)
         ax.grid(alpha=0.3)
-        if ax.get_legend_handles_labels()[0]:
+        handles = ax.get_legend_handles_labels()[0]
+        if len(handles) > 3:  # four series or more leave no corner free: the legend goes below the axes
+            ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+        elif handles:
             ax.legend(fontsize=7)
         return bool(runs)
 
