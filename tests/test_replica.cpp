@@ -1,6 +1,7 @@
 // One replica end to end on a small bed: the physics has the right sign, the result file is complete and
 // consistent, and the same inputs give the same bits whether settled inline, from a bed file, twice, or
 // resumed from a checkpoint.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -266,6 +267,27 @@ TEST(Replica, DragStepsByItsOwnTimeStep) {
     EXPECT_NEAR(times[k], static_cast<double>(frame_steps[k]) * dt, 1e-12) << k;
     EXPECT_NEAR(intruder[2 * k], spec.start_x + spec.drag.speed * times[k], 1e-9) << k;
   }
+}
+
+// drag.cap_time: the drag's slip cap as a time, 1 / cap_time in place of friction.cap_fraction / dt. Given the
+// cap_time whose reciprocal is exactly cap_fraction / dt it is the same law, so the drag gives the bits of the run
+// without it (and the bed is accepted: the key does not decide it); twice that time is another drag.
+TEST(Replica, DragCapTimeIsTheDragsOwnSlipCap) {
+  const Inline& in = inline_run();
+  const double per_dt = in.spec.system.law.cap_fraction / in.spec.system.dt;
+  double tau = 1.0 / per_dt;
+  for (int k = 0; k < 8 && 1.0 / tau != per_dt; ++k) tau = std::nextafter(tau, 1.0 / per_dt < tau ? 0.0 : 1.0);
+  ASSERT_EQ(1.0 / tau, per_dt);
+  auto drag_with = [&](double cap_time) {
+    const cfg::Config config = small_config({fmt::format("drag.cap_time={:.17g}", cap_time)});
+    Replica r = Replica::from_bed(to_spec(config, "small.toml"), *in.bed);
+    run_to_end(r);
+    return summary_of(r);
+  };
+  const auto same = drag_with(tau);
+  for (const char* name : {"drag_mean", "lift_mean", "lift_top_mean", "contacts_mean", "steps"})
+    EXPECT_EQ(same.at(name), in.summary.at(name)) << name;
+  EXPECT_NE(drag_with(2 * tau).at("drag_mean"), in.summary.at("drag_mean"));
 }
 
 // The sleep state (who sleeps, their anchors and rest forces) is part of a checkpoint: a drag with sleeping grains
