@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   bool keys_json = false;
   keys->add_flag("--json", keys_json, "as JSON (for editors) instead of a Markdown table");
 
-  const gd::sweep::Commands sweeps(app);  // sweep, status, aggregate
+  const gd::app::SweepCommands sweeps(app);  // sweep, status, aggregate
 
   CLI::App* presets = app.add_subcommand("presets", "list the shipped configs (config/*.toml): replica or sweep, and what");
 

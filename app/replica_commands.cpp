@@ -109,7 +109,7 @@ void print_summary(const Replica& r) {
 // Runs a replica to its end (or, with stop_at_settled, to the end of settling), writing checkpoints.
 template <class OnSettled>
 void drive(Replica& r, const ReplicaArgs& a, const cfg::Config& c, OnSettled on_settled) {
-  TbbExecutor threads(static_cast<std::size_t>(a.threads));
+  parallel::TbbExecutor threads(static_cast<std::size_t>(a.threads));
   r.set_executor(&threads);
   ProgressPrinter progress(a.config.filename().string());
   for (bool running = true; running;) {

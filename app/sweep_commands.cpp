@@ -16,12 +16,12 @@
 #include "sweep/scheduler.hpp"
 #include "sweep/status.hpp"
 
-namespace gd::sweep {
+namespace gd::app {
 
 namespace fs = std::filesystem;
-using namespace gd::app;
+using namespace gd::sweep;  // the sweep manager these commands drive
 
-Commands::Commands(CLI::App& app) {
+SweepCommands::SweepCommands(CLI::App& app) {
   sweep_ = app.add_subcommand("sweep", "run (or resume) every replica of a sweep file, then aggregate the results");
   sweep_->add_option("config", sweep_args_.config, "sweep file (TOML: base, [axes], [set])")
       ->required()
@@ -45,7 +45,7 @@ Commands::Commands(CLI::App& app) {
   aggregate_->add_option("dir", dir_, "sweep directory")->required()->check(CLI::ExistingDirectory);
 }
 
-std::optional<int> Commands::run() const {
+std::optional<int> SweepCommands::run() const {
   if (sweep_->parsed()) return sweep_command(sweep_args_);
   if (status_->parsed()) return status_command(dir_);
   if (aggregate_->parsed()) return aggregate_command(dir_);
@@ -127,7 +127,7 @@ void print_table(const Layout& layout, const TableReport& r) {
 
 }  // namespace
 
-int sweep_command(const Commands::SweepArgs& a) {
+int sweep_command(const SweepCommands::SweepArgs& a) {
   return guarded([&] {
     const cfg::Sweep sweep = cfg::load_sweep(replica_schema(), a.config);
     const Plan plan = make_plan(sweep, a.config.filename().string());
@@ -219,4 +219,4 @@ int aggregate_command(const fs::path& dir) {
   });
 }
 
-}  // namespace gd::sweep
+}  // namespace gd::app

@@ -5,13 +5,13 @@
 #include <optional>
 #include <string>
 
-namespace gd::sweep {
+namespace gd::app {
 
-class Commands {
+class SweepCommands {
  public:
-  explicit Commands(CLI::App& app);  // adds the three subcommands
-  Commands(const Commands&) = delete;
-  Commands& operator=(const Commands&) = delete;
+  explicit SweepCommands(CLI::App& app);  // adds the three subcommands
+  SweepCommands(const SweepCommands&) = delete;
+  SweepCommands& operator=(const SweepCommands&) = delete;
   // The exit status of the one of them that was parsed, or nullopt when another subcommand was.
   std::optional<int> run() const;
 
@@ -29,8 +29,8 @@ class Commands {
   CLI::App *sweep_, *status_, *aggregate_;
 };
 
-int sweep_command(const Commands::SweepArgs& args);
+int sweep_command(const SweepCommands::SweepArgs& args);
 int status_command(const std::filesystem::path& dir);
 int aggregate_command(const std::filesystem::path& dir);
 
-}  // namespace gd::sweep
+}  // namespace gd::app

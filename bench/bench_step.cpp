@@ -59,7 +59,7 @@ void BM_DragStep(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Kernel kernel = state.range(1) ? Kernel::Simd : Kernel::Reference;
   Drag& d = drag(n, kernel, state.range(3) != 0, 1e-6 * static_cast<double>(state.range(4)));
-  TbbExecutor exec(static_cast<std::size_t>(state.range(2)));
+  parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(2)));
   d.now.set_executor(&exec);
   std::size_t builds = 0, builds0 = d.now.list_builds();
   for (auto _ : state) {
@@ -120,7 +120,7 @@ double side_by_side(std::vector<System>& systems) {
 // One replica on 2 threads against the same replica on 1; args: grains.
 void BM_TwoThreadsOverOne(benchmark::State& state) {
   const System& warm = drag(static_cast<std::size_t>(state.range(0)), Kernel::Simd, true).warm;
-  TbbExecutor exec(2);
+  parallel::TbbExecutor exec(2);
   System one = warm, two = warm;
   two.set_executor(&exec);
   double t1 = 0.0, t2 = 0.0;

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <mutex>
 
-namespace gd {
+namespace gd::parallel {
 
 // A step is two passes of a few hundred microseconds. Two things decide how well a replica runs on two
 // threads, both measured on the 31276-grain drag (docs/performance.md, "Threads"):
@@ -120,4 +120,4 @@ void TbbExecutor::run(std::size_t tasks, const std::function<void(std::size_t)>&
   pool_->run(tasks, task);
 }
 
-}  // namespace gd
+}  // namespace gd::parallel

@@ -9,7 +9,7 @@
 
 #include "engine/executor.hpp"
 
-namespace gd {
+namespace gd::parallel {
 
 class TbbExecutor final : public Executor {
  public:
@@ -27,4 +27,4 @@ class TbbExecutor final : public Executor {
   std::unique_ptr<Pool> pool_;
 };
 
-}  // namespace gd
+}  // namespace gd::parallel

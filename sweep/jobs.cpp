@@ -136,7 +136,7 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
     Replica r =
         resumed ? Replica::resume(spec, store::read_checkpoint(checkpoint, config))
                 : Replica::from_bed(spec, store::read_bed(ctx.layout.bed(ctx.plan.table.beds[planned.bed].id), config));
-    TbbExecutor exec(threads);
+    parallel::TbbExecutor exec(threads);
     r.set_executor(&exec);
     job = ctx.monitor.begin(threads > 1 ? fmt::format("{}x{}", id, threads) : id, Phase::Drag, planned.grains,
                             r.system().steps(), planned.drag_steps);

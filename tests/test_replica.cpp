@@ -339,7 +339,7 @@ namespace {
 
 TEST(Replica, TwoThreadsGiveTheSameBits) {
   const Inline& in = inline_run();
-  TbbExecutor exec(2);
+  parallel::TbbExecutor exec(2);
   Replica r = Replica::fresh(in.spec);
   r.set_executor(&exec);
   run_to_end(r);

@@ -103,7 +103,7 @@ TEST(Sleep, SameBitsOnTheReferenceEveryTargetAndEveryThreadCount) {
     force_simd_target(target);
     for (const std::size_t threads : {1, 2, 3}) {
       SCOPED_TRACE(simd_target_name(target) + " on " + std::to_string(threads) + " threads");
-      TbbExecutor exec(threads);
+      parallel::TbbExecutor exec(threads);
       SystemParams sp = rp;
       sp.kernel = Kernel::Simd;
       System sys(bed.grains, moving, sp);

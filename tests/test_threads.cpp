@@ -29,7 +29,7 @@ TEST(Threads, ResultsDoNotDependOnTheThreadCount) {
     ASSERT_GT(ref.list_builds(), 5u);
     for (const std::size_t threads : {1, 2, 3}) {
       SCOPED_TRACE(threads);
-      TbbExecutor exec(threads);
+      parallel::TbbExecutor exec(threads);
       EXPECT_EQ(exec.concurrency(), threads);
       const System sys = run(start, in, Kernel::Simd, &exec, 1500);
       EXPECT_EQ(sys.list_builds(), ref.list_builds());
@@ -42,7 +42,7 @@ TEST(Threads, ResultsDoNotDependOnTheThreadCount) {
 // The executor runs every task exactly once, however many threads it has.
 TEST(Threads, ExecutorRunsEveryTaskOnce) {
   for (const std::size_t threads : {1, 2, 4}) {
-    TbbExecutor exec(threads);
+    parallel::TbbExecutor exec(threads);
     std::vector<int> hits(1000, 0);
     exec.run(hits.size(), [&](std::size_t t) { ++hits[t]; });
     for (int h : hits) ASSERT_EQ(h, 1);
