@@ -25,7 +25,7 @@ int guarded(F&& body) {
   } catch (const BlowUp& e) {
     std::fprintf(stderr, "\ngraindrag: %s\n", e.what());
     return kBlowUp;
-  } catch (const SettleTimeout& e) {
+  } catch (const replica::SettleTimeout& e) {
     std::fprintf(stderr, "\ngraindrag: %s\n", e.what());
     return kNoRest;
   } catch (const std::logic_error& e) {

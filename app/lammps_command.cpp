@@ -18,6 +18,8 @@
 
 namespace gd::app {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   if (fit->parsed()) return fit_command(fa);
   if (lammps->parsed()) return export_lammps_command(la);
   if (keys->parsed()) {
-    const auto& schema = gd::replica_schema();
+    const auto& schema = gd::replica::replica_schema();
     std::fputs((keys_json ? gd::cfg::schema_json(schema) : gd::cfg::schema_markdown(schema)).c_str(), stdout);
     return kOk;
   }

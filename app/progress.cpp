@@ -11,6 +11,8 @@
 
 namespace gd::app {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 ProgressPrinter::ProgressPrinter(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO)) {}
 
 void ProgressPrinter::operator()(const Progress& p) {

@@ -11,7 +11,7 @@ namespace gd::app {
 class ProgressPrinter {
  public:
   explicit ProgressPrinter(std::string label);
-  void operator()(const Progress& p);
+  void operator()(const replica::Progress& p);
   void finish();  // ends the in-place line
 
  private:

@@ -23,6 +23,8 @@
 
 namespace gd::app {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 
 struct Loaded {

@@ -18,6 +18,8 @@
 
 namespace gd::app {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace fs = std::filesystem;
 using namespace gd::sweep;  // the sweep manager these commands drive
 

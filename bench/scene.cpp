@@ -15,6 +15,8 @@
 
 namespace gd::bench {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 
 BedSpec spec_for(std::size_t n) {

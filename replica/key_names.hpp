@@ -4,11 +4,11 @@
 // tests/test_keys.cpp checks that each fills the member it stands for.
 #include <string_view>
 
-namespace gd::key {
+namespace gd::replica::key {
 
 inline constexpr std::string_view seed = "seed";             // ReplicaSpec::seed
 inline constexpr std::string_view shape = "intruder.shape";  // ReplicaSpec::shape
 inline constexpr std::string_view speed = "drag.speed";      // ReplicaSpec::drag.speed
 inline constexpr std::string_view depth = "intruder.depth";  // ReplicaSpec::depth
 
-}  // namespace gd::key
+}  // namespace gd::replica::key

@@ -8,7 +8,7 @@
 
 #include "replica/key_names.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 namespace {
 
@@ -215,4 +215,4 @@ ReplicaSpec spec_of(const cfg::Config& config) {
   return s;
 }
 
-}  // namespace gd
+}  // namespace gd::replica

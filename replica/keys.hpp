@@ -5,11 +5,11 @@
 #include "config/schema.hpp"
 #include "replica/spec.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 const cfg::Schema& replica_schema();
 
 // The spec of a config: each key's value in its member, nothing checked across keys (to_spec does that).
 ReplicaSpec spec_of(const cfg::Config& config);
 
-}  // namespace gd
+}  // namespace gd::replica

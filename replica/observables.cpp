@@ -5,7 +5,7 @@
 
 #include "replica/result_schema.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 static_assert(result::kSeries.size() == TimeSeries::kColumns);
 static_assert(result::kSeries[TimeSeries::Drag].name == "drag" && result::kSeries[TimeSeries::AwakeFraction].name ==
@@ -113,4 +113,4 @@ Frame capture(const Particles& p, const Intruder& in, double time, std::int64_t 
   return f;
 }
 
-}  // namespace gd
+}  // namespace gd::replica

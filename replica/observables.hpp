@@ -11,7 +11,7 @@
 #include "engine/intruder.hpp"
 #include "engine/particles.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 // One row per sampling interval; each value is the mean over the interval's steps.
 struct TimeSeries {
@@ -67,4 +67,4 @@ struct Frame {
 };
 Frame capture(const Particles& p, const Intruder& in, double time, std::int64_t step);
 
-}  // namespace gd
+}  // namespace gd::replica

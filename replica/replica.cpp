@@ -6,7 +6,7 @@
 
 #include "replica/surface.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 namespace {
 
@@ -321,4 +321,4 @@ std::vector<SummaryEntry> Replica::summary() const {
   return out;
 }
 
-}  // namespace gd
+}  // namespace gd::replica

@@ -19,7 +19,7 @@
 #include "replica/spec.hpp"
 #include "replica/statistics.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 enum class Phase : std::uint8_t { Settle, Drag, Done };
 
@@ -140,4 +140,4 @@ class Replica {
   Executor* exec_ = nullptr;
 };
 
-}  // namespace gd
+}  // namespace gd::replica

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace gd::result {
+namespace gd::replica::result {
 
 enum class Kind : std::uint8_t {
   real,   // float64
@@ -140,4 +140,4 @@ constexpr bool table_follows_series() {
 }
 static_assert(table_follows_series());
 
-}  // namespace gd::result
+}  // namespace gd::replica::result

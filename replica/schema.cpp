@@ -9,7 +9,7 @@
 
 #include "config/error.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 namespace {
 
@@ -204,4 +204,4 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   return s;
 }
 
-}  // namespace gd
+}  // namespace gd::replica

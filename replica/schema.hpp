@@ -8,7 +8,7 @@
 #include "config/config.hpp"
 #include "replica/keys.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 // Throws cfg::Error naming source, the key and what is allowed when values are inconsistent
 // (an intruder above the surface or below the floor, a drag into the far wall, ...).
@@ -25,4 +25,4 @@ bool decides_bed(std::string_view key);
 // The first bed-deciding key on which two configs differ, or "" when they agree.
 std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b);
 
-}  // namespace gd
+}  // namespace gd::replica

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace gd {
+namespace gd::replica {
 
 namespace {
 std::uint64_t steps_in(double interval, double dt) {
@@ -32,4 +32,4 @@ std::vector<double> ReplicaSpec::frame_times() const {
   return out;
 }
 
-}  // namespace gd
+}  // namespace gd::replica

@@ -8,7 +8,7 @@
 #include "engine/shape.hpp"
 #include "engine/system.hpp"
 
-namespace gd {
+namespace gd::replica {
 
 // Every value comes from the config: each key's default and the member it fills are declared together in
 // replica/keys.cpp, and no member has a default of its own.
@@ -74,4 +74,4 @@ struct ReplicaSpec {
   bool operator==(const ReplicaSpec&) const = default;
 };
 
-}  // namespace gd
+}  // namespace gd::replica

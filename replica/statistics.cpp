@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-namespace gd {
+namespace gd::replica {
 
 namespace {
 double mean_of(std::span<const double> v) {
@@ -59,4 +59,4 @@ MeanSem block_average(std::span<const double> samples) {
   return out;
 }
 
-}  // namespace gd
+}  // namespace gd::replica

@@ -3,7 +3,7 @@
 // (Flyvbjerg & Petersen 1989).
 #include <span>
 
-namespace gd {
+namespace gd::replica {
 
 struct MeanSem {
   double mean = 0.0;
@@ -23,4 +23,4 @@ MeanSem mean_sem(std::span<const double> samples);
 // estimate among levels with at least 8 blocks (docs/model.md, "Error bars").
 MeanSem block_average(std::span<const double> samples);
 
-}  // namespace gd
+}  // namespace gd::replica

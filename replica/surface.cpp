@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-namespace gd {
+namespace gd::replica {
 
 double free_surface_height(const Particles& p, double width, double column_width) {
   const double margin = std::min(0.05, 0.25 * width);
@@ -23,4 +23,4 @@ double free_surface_height(const Particles& p, double width, double column_width
   return top[top.size() / 2];
 }
 
-}  // namespace gd
+}  // namespace gd::replica

@@ -13,6 +13,8 @@
 
 namespace gd::store {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Config& config) {
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
     h5::File f = h5::File::create(tmp.string());

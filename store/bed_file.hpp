@@ -9,9 +9,9 @@
 
 namespace gd::store {
 
-void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Config& config);
+void write_bed(const std::filesystem::path& path, const replica::Bed& bed, const cfg::Config& config);
 // Reads the bed and refuses it (Mismatch) unless it is a bed settled with the same values of every
 // bed-deciding key (the message then names the key and both values).
-Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config);
+replica::Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config);
 
 }  // namespace gd::store

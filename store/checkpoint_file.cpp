@@ -16,6 +16,8 @@
 
 namespace gd::store {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 
 // What a checkpoint holds besides the grains, the intruder and the settling report (particles_io.cpp,

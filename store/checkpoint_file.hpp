@@ -11,14 +11,14 @@
 
 namespace gd::store {
 
-void write_checkpoint(const std::filesystem::path& path, const ReplicaState& state, const cfg::Config& config);
+void write_checkpoint(const std::filesystem::path& path, const replica::ReplicaState& state, const cfg::Config& config);
 // Refuses (Mismatch) a file that is not a checkpoint, or one written by a run with a different resolved config.
-ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config);
+replica::ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config);
 
 // Runs r to its next Stop::Settled or Stop::Done, writing its state to `checkpoint` (when given) at every
 // checkpoint boundary on the way, and calling `written` after each write.
-Replica::Stop advance_checkpointed(Replica& r, const std::optional<std::filesystem::path>& checkpoint,
-                                   const cfg::Config& config, const ProgressFn& progress = {},
+replica::Replica::Stop advance_checkpointed(replica::Replica& r, const std::optional<std::filesystem::path>& checkpoint,
+                                   const cfg::Config& config, const replica::ProgressFn& progress = {},
                                    const std::function<void()>& written = {});
 
 }  // namespace gd::store

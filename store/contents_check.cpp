@@ -9,6 +9,8 @@
 
 namespace gd::store {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 [[noreturn]] void bad(const std::filesystem::path& path, const std::string& what) {
   throw Mismatch(path.string() + ": " + what + ": the file is damaged or was not written by graindrag");

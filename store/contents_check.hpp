@@ -14,6 +14,6 @@ namespace gd::store {
 // container (0 <= x <= width, y >= 0); no two grains overlapping by more than max_overlap of their radii's sum;
 // a finite intruder of positive radius; and, once settled (`settle` given), a finite, positive surface height.
 void check_contents(const std::filesystem::path& path, const Particles& p, const Intruder& in,
-                    const SettleReport* settle, double width, double max_overlap);
+                    const replica::SettleReport* settle, double width, double max_overlap);
 
 }  // namespace gd::store

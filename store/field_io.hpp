@@ -10,13 +10,13 @@
 
 namespace gd::store {
 
-inline void write_field(const h5::Group& g, const result::Field& f, std::span<const double> values,
+inline void write_field(const h5::Group& g, const replica::result::Field& f, std::span<const double> values,
                         const h5::Dims& dims) {
   g.write(f.name, values, dims, f.unit);
 }
 
 // A count computed in doubles (sums of ones, products of counts below 2^53), stored as the integer it is.
-inline void write_count(const h5::Group& g, const result::Field& f, std::span<const double> values,
+inline void write_count(const h5::Group& g, const replica::result::Field& f, std::span<const double> values,
                         const h5::Dims& dims) {
   std::vector<std::uint64_t> n(values.begin(), values.end());
   g.write(f.name, std::span<const std::uint64_t>(n), dims, f.unit);
@@ -26,13 +26,13 @@ inline void write_count(const h5::Group& g, const result::Field& f, std::span<co
 // share, so that each name and unit is written once.
 template <class S, class T>
 struct Bound {
-  result::Field field;
+  replica::result::Field field;
   T S::*member;
 };
 
-inline const result::Field& field_of(const result::Field& f) { return f; }
+inline const replica::result::Field& field_of(const replica::result::Field& f) { return f; }
 template <class S, class T>
-const result::Field& field_of(const Bound<S, T>& b) {
+const replica::result::Field& field_of(const Bound<S, T>& b) {
   return b.field;
 }
 
@@ -41,26 +41,26 @@ template <class Fields>
 void set_units(const h5::Group& g, const Fields& fields) {
   std::vector<h5::Group::NamedUnit> units;
   for (const auto& entry : fields) {
-    const result::Field& f = field_of(entry);
+    const replica::result::Field& f = field_of(entry);
     units.push_back({std::string(f.name), std::string(f.unit)});
   }
   g.set_units(units);
 }
-inline void set_units(const h5::Group& g, std::initializer_list<result::Field> fields) {
-  set_units<std::initializer_list<result::Field>>(g, fields);
+inline void set_units(const h5::Group& g, std::initializer_list<replica::result::Field> fields) {
+  set_units<std::initializer_list<replica::result::Field>>(g, fields);
 }
 
 // /profiles' bins on the scale phi (bin centres); /fields' [y][x] maps on the scales y (dimension 0) and x (1).
 inline void attach_profile_scale(const h5::Group& g) {
-  namespace p = result::profiles;
+  namespace p = replica::result::profiles;
   g.make_scale(p::phi.name, "phi (bin centres)");
-  for (const result::Field& f : {p::lift, p::drag, p::contacts}) g.attach_scale(f.name, p::phi.name, 0);
+  for (const replica::result::Field& f : {p::lift, p::drag, p::contacts}) g.attach_scale(f.name, p::phi.name, 0);
 }
 inline void attach_field_scales(const h5::Group& g) {
-  namespace f = result::fields;
+  namespace f = replica::result::fields;
   g.make_scale(f::y.name, "y - y_I (cell centres)");
   g.make_scale(f::x.name, "x - x_I (cell centres)");
-  for (const result::Field& map : {f::number_density, f::packing_fraction, f::vx, f::vy, f::count}) {
+  for (const replica::result::Field& map : {f::number_density, f::packing_fraction, f::vx, f::vy, f::count}) {
     g.attach_scale(map.name, f::y.name, 0);
     g.attach_scale(map.name, f::x.name, 1);
   }

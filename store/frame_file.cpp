@@ -7,6 +7,8 @@
 
 namespace gd::store {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 constexpr const char* kKind = "a result written by graindrag run with snapshots";
 }

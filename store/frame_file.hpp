@@ -22,6 +22,6 @@ std::size_t frame_count(const std::filesystem::path& result);
 // the spin (/particles/all/omega) and the intruder gives its grains no spin and the intruder where the spec puts
 // it. Masses and moments of inertia come from the spec: a grain of diameter bed.d_small has bed.m_small, one of
 // bed.d_large has bed.m_large; any other radius is refused (Mismatch).
-FrameGrains read_frame(const std::filesystem::path& result, std::size_t index, const ReplicaSpec& spec);
+FrameGrains read_frame(const std::filesystem::path& result, std::size_t index, const replica::ReplicaSpec& spec);
 
 }  // namespace gd::store

@@ -9,6 +9,6 @@ namespace gd::store {
 
 // Mismatch (exit 2) for a bad file, naming it and the line, or the two grains that overlap too much
 // (grain k is atom id k + 1).
-Bed read_lammps_bed(const std::filesystem::path& path, const ReplicaSpec& spec);
+replica::Bed read_lammps_bed(const std::filesystem::path& path, const replica::ReplicaSpec& spec);
 
 }  // namespace gd::store

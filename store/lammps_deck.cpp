@@ -9,6 +9,8 @@
 
 namespace gd::store {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 
 // The coefficients of one kind of contact, in LAMMPS's terms: Hertz F = k_n sqrt(R_eff delta) delta, viscoelastic

@@ -35,6 +35,6 @@ struct LammpsScene {
   double delta_ref;              // reference_overlap()
 };
 
-std::string lammps_deck_text(const ReplicaSpec& spec, const LammpsScene& scene);
+std::string lammps_deck_text(const replica::ReplicaSpec& spec, const LammpsScene& scene);
 
 }  // namespace gd::store

@@ -16,6 +16,8 @@
 
 namespace gd::store {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 
 namespace rs = result::summary;

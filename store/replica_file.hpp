@@ -18,7 +18,7 @@ std::filesystem::path intruder_xdmf_path(const std::filesystem::path& path);
 
 // Writes `path` atomically and, when the replica took snapshots, its sidecars, just before the result is renamed
 // into place: a result file always has them.
-void write_replica(const std::filesystem::path& path, const Replica& replica, const cfg::Config& config);
+void write_replica(const std::filesystem::path& path, const replica::Replica& replica, const cfg::Config& config);
 
 // Whether `path` is a whole result: an HDF5 file with /config, /provenance and the /summary's drag_mean (written
 // atomically, so anything else was damaged or replaced after the fact: truncated, emptied, another kind of file).

@@ -4,6 +4,8 @@
 
 namespace gd::store {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace r = result::settle;
 
 void write_settle(const h5::Group& g, const SettleReport& s) {

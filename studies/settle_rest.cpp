@@ -16,6 +16,8 @@
 #include "replica/schema.hpp"
 #include "replica/surface.hpp"
 
+using namespace gd::replica;  // the replica this program runs
+
 int main(int argc, char** argv) {
   using namespace gd;
   if (argc != 6) {

@@ -14,6 +14,8 @@
 #include "engine/system.hpp"
 #include "replica/schema.hpp"
 
+using namespace gd::replica;  // the replica this program runs
+
 namespace {
 
 using namespace gd;

@@ -21,6 +21,8 @@
 
 namespace gd::sweep {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace fs = std::filesystem;
 
 namespace {

@@ -9,6 +9,8 @@
 
 namespace gd::sweep {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 using Clock = std::chrono::steady_clock;
 
 std::string duration_text(double s) {

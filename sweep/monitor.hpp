@@ -25,9 +25,9 @@ class Monitor {
   ~Monitor();
 
   // A job is one bed being settled or one replica being dragged; steps from first_step to expected_steps.
-  int begin(const std::string& id, Phase phase, std::uint64_t grains, std::uint64_t first_step,
+  int begin(const std::string& id, replica::Phase phase, std::uint64_t grains, std::uint64_t first_step,
             std::uint64_t expected_steps);
-  ProgressFn progress(int job);
+  replica::ProgressFn progress(int job);
   enum class End { Settled, Completed, Failed };
   void end(int job, End how, const std::string& message);
   // Replicas that will not run: failed without starting (their bed failed), or running in another process.
@@ -43,7 +43,7 @@ class Monitor {
  private:
   struct Job {
     std::string id;
-    Phase phase;
+    replica::Phase phase;
     std::uint64_t grains, expected, steps;
   };
   std::string status_line() const;  // mutex_ held

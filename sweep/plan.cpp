@@ -15,6 +15,8 @@
 
 namespace gd::sweep {
 
+using namespace gd::replica;  // the replica this file reads, writes or runs
+
 namespace {
 
 std::string numbered(char prefix, std::size_t i, std::size_t count) {

@@ -12,6 +12,8 @@
 
 namespace gd::test {
 
+using namespace gd::replica;  // the tests speak of the replica's specs and results unqualified
+
 inline std::filesystem::path source_path(const std::string& rel) { return std::filesystem::path(GRAINDRAG_SOURCE_DIR) / rel; }
 
 inline cfg::Config small_config(const std::vector<std::string>& sets = {}) {

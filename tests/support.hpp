@@ -8,6 +8,8 @@
 
 namespace gd::test {
 
+using namespace gd::replica;  // the tests speak of the replica's specs and results unqualified
+
 constexpr double d1 = 0.30e-2, m1 = 34.9e-6;  // the paper's small grain
 constexpr double d2 = 0.34e-2, m2 = 50.8e-6;  // and large grain
 inline double sphere_inertia(double m, double a) { return 0.4 * m * a * a; }

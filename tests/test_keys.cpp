@@ -12,6 +12,8 @@
 #include "tests/replica_support.hpp"
 
 namespace gd::test {
+
+using namespace gd::replica;  // the replica this file reads, writes or runs
 namespace {
 
 // A valid value of the key other than its default.

@@ -10,6 +10,8 @@
 #include "replica/statistics.hpp"
 
 namespace gd {
+
+using namespace gd::replica;  // the replica this file reads, writes or runs
 namespace {
 
 std::vector<double> ar1(double phi, std::size_t n, std::uint64_t seed) {
