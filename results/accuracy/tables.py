@@ -150,13 +150,14 @@ def plot(rows):
         ax.text(1.02, 1.08, "noise floor: the paper's 5-seed error bar", fontsize=8)
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("speed-up of the drag phase (reference wall time / setting's), one core")
-        ax.set_title(f"{q}: |bias| in units of the reference's 5-seed standard error")
+        ax.set_xlabel("drag-phase speed-up (reference / setting wall time, one core)", fontsize=9)
+        ax.set_title(f"{q}: |bias| / the reference's 5-seed s.e.", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("|bias| / 5-seed SE (filled: pooled)")
-    axes[1].legend(fontsize=8, loc="upper left")
+    # Beside the panels, not on them: the settings' markers fill both panels' corners.
+    axes[1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
-    fig.savefig(OUT_PNG + ".tmp.png", dpi=120)
+    fig.savefig(OUT_PNG + ".tmp.png", dpi=120, bbox_inches="tight")
     os.replace(OUT_PNG + ".tmp.png", OUT_PNG)
 
 
