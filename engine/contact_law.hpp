@@ -55,6 +55,12 @@ void with_friction(FrictionModel m, F&& f) {
   }
 }
 
+// SlipCap: the largest fraction of a contact's slip a step may remove, per unit time (eta / dt, or 1 / cap_time).
+inline double cap_per_dt(const ContactLaw& law, double dt) {
+  // With cap_time the regularisation's slip speed, mu |F_N| w cap_time, does not scale with the step.
+  return law.cap_time > 0 ? 1.0 / law.cap_time : law.cap_fraction / dt;
+}
+
 // The law's constants broadcast to the number type R, so one evaluator serves scalars and vectors.
 template <class R>
 struct LawTerms {
@@ -68,8 +74,7 @@ LawTerms<R> make_terms(const ContactLaw& law, double dt, Broadcast set) {
           set(law.kappa),
           set(law.sigma),
           set(law.clamp_normal ? 0.0 : -HUGE_VAL),
-          // With cap_time the regularisation's slip speed, mu |F_N| w cap_time, does not scale with the step.
-          set(law.cap_time > 0 ? 1.0 / law.cap_time : law.cap_fraction / dt),
+          set(cap_per_dt(law, dt)),
           set(1.0 / law.slip_speed)};
 }
 

@@ -43,7 +43,7 @@ SystemParams params_of(const ReplicaSpec& spec, Phase phase) {
   p.sleep.enabled = p.sleep.enabled && phase == Phase::Drag;
   if (phase == Phase::Drag) {
     p.dt = spec.drag_dt();
-    p.law.cap_time = spec.drag.cap_time;
+    p.law = spec.drag_law();
   }
   return p;
 }

@@ -64,6 +64,12 @@ struct ReplicaSpec {
   double froude() const { return drag.speed * drag.speed / (system.g * intruder_diameter); }
   // The time step of the drag phase; the settling steps by system.dt.
   double drag_dt() const { return system.dt * drag.dt_factor; }
+  // The contact law of the drag phase: the settling's, with the drag's own slip cap (drag.cap_time).
+  ContactLaw drag_law() const {
+    ContactLaw law = system.law;
+    law.cap_time = drag.cap_time;
+    return law;
+  }
   std::uint64_t drag_steps() const;
   // Steps of the settling (system.dt) or of the drag (drag_dt()) in an interval, at least one.
   std::uint64_t settle_steps_per(double interval) const;

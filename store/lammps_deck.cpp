@@ -29,9 +29,7 @@ Coefficients coefficients(const ReplicaSpec& spec, double r_eff, double m_eff, d
   // the Coulomb bound) that does not depend on delta: equal at delta_ref.
   double gamma = 0;
   switch (law.friction) {
-    case FrictionModel::SlipCap:
-      gamma = spec.drag.cap_time > 0 ? 1.0 / (w * spec.drag.cap_time) : law.cap_fraction / (w * spec.drag_dt());
-      break;
+    case FrictionModel::SlipCap: gamma = cap_per_dt(spec.drag_law(), spec.drag_dt()) / w; break;
     case FrictionModel::Sign: gamma = 2.0 / (w * spec.drag_dt()); break;  // one step reverses the slip
     case FrictionModel::Viscous: gamma = law.kappa * std::pow(delta_ref, 1.5) / law.slip_speed; break;
   }
