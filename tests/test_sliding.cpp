@@ -17,15 +17,19 @@ struct Slide {
   double v_end = 0.0;
 };
 
+// A small grain resting on the floor at the static overlap, so that F_N = m g from the start.
+Particles grain_on_floor(const SystemParams& params) {
+  Particles p;
+  add_grain(p, 0.1, 0.5 * d1 - std::pow(m1 * params.g / params.law.kappa, 2.0 / 3.0), d1, m1);
+  return p;
+}
+
 Slide slide(FrictionModel model, double v0) {
   SystemParams params = quiet_params(1.749e-5);
   params.g = 9.81;
   params.law.friction = model;
-  Particles p;
   const double a = 0.5 * d1;
-  // Resting on the floor at the static overlap, so that F_N = m g from the start.
-  const double static_overlap = std::pow(m1 * params.g / params.law.kappa, 2.0 / 3.0);
-  add_grain(p, 0.1, a - static_overlap, d1, m1);
+  Particles p = grain_on_floor(params);
   p.vx[0] = v0;
   System sys(std::move(p), std::nullopt, params);
   Slide out;
@@ -82,9 +86,7 @@ double rolling_friction_flips(FrictionModel model, double* worst_force) {
   SystemParams params = quiet_params(1.749e-5);
   params.g = 9.81;
   params.law.friction = model;
-  Particles p;
-  const double a = 0.5 * d1;
-  add_grain(p, 0.1, a - std::pow(m1 * params.g / params.law.kappa, 2.0 / 3.0), d1, m1);
+  Particles p = grain_on_floor(params);
   p.vx[0] = 0.5;
   System sys(std::move(p), std::nullopt, params);
   int flips = 0, steps = 0;
@@ -129,9 +131,8 @@ double small_slip_decay_time(double dt, double cap_time, double run_time) {
   params.g = 9.81;
   params.law.friction = FrictionModel::SlipCap;
   params.law.cap_time = cap_time;
-  Particles p;
   const double a = 0.5 * d1;
-  add_grain(p, 0.1, a - std::pow(m1 * params.g / params.law.kappa, 2.0 / 3.0), d1, m1);
+  Particles p = grain_on_floor(params);
   // A slip of 0.1 mm/s, below mu F_N w tau (0.3 mm/s for tau = 8.7e-5 s, 0.15 for 4.4e-5 s): no sliding.
   const double slip0 = 1e-4;
   p.omega[0] = slip0 / a;
