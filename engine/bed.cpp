@@ -1,5 +1,6 @@
 #include "engine/bed.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -87,6 +88,21 @@ Particles generate_bed(const BedSpec& spec, std::uint64_t seed, std::optional<Ex
                                std::to_string(spec.generation_fraction) + ")");
   }
   return p;
+}
+
+std::size_t clear_intruder_site(Particles& p, Shape shape, double R, double x, double y) {
+  std::vector<std::uint32_t> kept;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (closest_point(shape, R, p.x[i] - x, p.y[i] - y).s >= p.radius[i]) kept.push_back(static_cast<std::uint32_t>(i));
+  const std::size_t removed = p.size() - kept.size();
+  p.permute(kept);
+  // The kept ids in increasing order get 0, 1, ...: rank[old id] is the new one.
+  std::vector<std::uint32_t> ids(p.id.begin(), p.id.end());
+  std::sort(ids.begin(), ids.end());
+  std::vector<std::uint32_t> rank(ids.empty() ? 0 : ids.back() + 1);
+  for (std::size_t k = 0; k < ids.size(); ++k) rank[ids[k]] = static_cast<std::uint32_t>(k);
+  for (std::uint32_t& id : p.id) id = rank[id];
+  return removed;
 }
 
 }  // namespace gd

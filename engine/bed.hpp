@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "engine/particles.hpp"
+#include "engine/shape.hpp"
 
 namespace gd {
 
@@ -35,5 +36,10 @@ struct Exclusion {
 // the generation packing fraction. Species are assigned in a random order with exactly round(N f) large
 // grains. The same spec and seed give the same bits. Throws std::runtime_error if the gas cannot be placed.
 Particles generate_bed(const BedSpec& spec, std::uint64_t seed, std::optional<Exclusion> exclusion);
+
+// Places an intruder of `shape` and radius R, centred at (x, y), into a bed settled without it (a bed shared by
+// several intruders, docs/model.md "Shared beds"): removes every grain that overlaps its outline, keeps the others
+// in their slots' order and renumbers the ids 0 .. N-1 in their former order. Returns how many were removed.
+std::size_t clear_intruder_site(Particles& p, Shape shape, double R, double x, double y);
 
 }  // namespace gd

@@ -95,6 +95,11 @@ Keys declare() {
   k.real("bed.packing_fraction", 0.864, "",
          "expected settled packing fraction: sets the expected surface, and so the intruder height H",
          {0.0, 0.9069, false, true}, MEMBER(bed.packing_fraction));
+  k.boolean("bed.shared", false,
+            "one bed per seed for every intruder: it settles without one, then the intruder is placed D below its "
+            "measured surface, the grains it overlaps removed, and the bed relaxed to rest (docs/model.md)",
+            MEMBER(shared_bed));
+  k.schema.later();  // the results of the campaign so far do not name it
 
   k.real("contact.kappa", 1.04e5, "N/m^1.5", "Hertz hardness", Range::above(0), MEMBER(system.law.kappa));
   k.real("contact.sigma", 7.28e-2, "N s/m^1.5", "normal damping", Range::at_least(0), MEMBER(system.law.sigma));

@@ -36,6 +36,25 @@ SpeedStats speed_stats(const Particles& p) {
   return {p.kinetic_energy() / static_cast<double>(p.size()), median, max};
 }
 
+bool at_rest(const SpeedStats& v, const SettleSpec& s) {
+  return v.ke_per_grain < s.ke_per_grain && v.median < s.median_speed && v.max < s.max_speed;
+}
+
+[[noreturn]] void not_at_rest(const SpeedStats& v, const SettleSpec& s, std::string_view what) {
+  std::ostringstream m;
+  m << what << " did not come to rest within settle.max_time = " << s.max_time << " s: kinetic energy "
+    << v.ke_per_grain << " J per grain (limit " << s.ke_per_grain << "), median speed " << v.median
+    << " m/s (limit " << s.median_speed << "), max speed " << v.max << " m/s (limit " << s.max_speed
+    << "); raise settle.max_time or relax the rest criterion";
+  throw SettleTimeout(m.str());
+}
+
+// The intruder that settles with the bed; none for a shared bed, which takes its intruder after settling.
+std::optional<Intruder> settling_intruder(const ReplicaSpec& spec) {
+  if (spec.shared_bed) return std::nullopt;
+  return held_intruder(spec);
+}
+
 // Grains sleep during the drag only (the settling bed is integrated whole), and the drag has its own step and
 // may have its own slip cap.
 SystemParams params_of(const ReplicaSpec& spec, Phase phase) {
@@ -58,26 +77,29 @@ Bed bed_from_grains(const ReplicaSpec& spec, Particles grains) {
   b.settle.max_speed = v.max;
   b.settle.surface_height = free_surface_height(grains, spec.bed.width, spec.bed.d_large);
   b.grains = std::move(grains);
-  b.intruder = held_intruder(spec);
+  b.intruder = settling_intruder(spec);
   return b;
 }
 
 Replica Replica::fresh(const ReplicaSpec& spec) {
-  const Intruder in = held_intruder(spec);
-  return settle_from(spec, generate_bed(spec.bed, spec.seed, Exclusion{in.x, in.y, in.radius}));
+  std::optional<Exclusion> exclusion;
+  if (const std::optional<Intruder> in = settling_intruder(spec)) exclusion = Exclusion{in->x, in->y, in->radius};
+  return settle_from(spec, generate_bed(spec.bed, spec.seed, exclusion));
 }
 
 Replica Replica::settle_from(const ReplicaSpec& spec, Particles grains) {
   Replica r(spec);
-  r.sys_.emplace(std::move(grains), held_intruder(spec), params_of(spec, Phase::Settle));
+  r.sys_.emplace(std::move(grains), settling_intruder(spec), params_of(spec, Phase::Settle));
   r.phase_ = Phase::Settle;
   return r;
 }
 
 Replica Replica::from_bed(const ReplicaSpec& spec, Bed bed) {
   Replica r(spec);
-  r.settle_ = bed.settle;
-  r.start_drag(std::move(bed));
+  if (bed.intruder)
+    r.start_drag(std::move(bed));
+  else
+    r.place_intruder(std::move(bed));
   return r;
 }
 
@@ -100,7 +122,7 @@ ReplicaState Replica::state() const {
   ReplicaState st;
   st.phase = phase_;
   st.grains = sys_->grains();
-  st.intruder = *sys_->intruder();
+  if (sys_->intruder()) st.intruder = *sys_->intruder();
   st.time = sys_->time();
   st.steps = sys_->steps();
   st.settle = settle_;
@@ -116,7 +138,7 @@ ReplicaState Replica::state() const {
 Bed Replica::bed() const {
   Bed b;
   b.grains = sys_->grains();
-  b.intruder = *sys_->intruder();
+  if (sys_->intruder()) b.intruder = *sys_->intruder();
   b.settle = settle_;
   return b;
 }
@@ -126,8 +148,23 @@ void Replica::set_executor(Executor* exec) {
   sys_->set_executor(exec);
 }
 
+// docs/model.md, "Shared beds": the intruder D below the bed's measured surface, the grains it overlaps removed;
+// the bed then settles again around it (relaxing(): the same rest criterion, no minimum time).
+void Replica::place_intruder(Bed bed) {
+  Intruder in = held_intruder(spec_);
+  in.y = bed.settle.surface_height - spec_.depth;
+  settle_ = bed.settle;
+  settle_.grains_removed = clear_intruder_site(bed.grains, in.shape, in.radius, in.x, in.y);
+  sys_.emplace(std::move(bed.grains), in, params_of(spec_, Phase::Settle));
+  sys_->set_executor(exec_);
+  phase_ = Phase::Settle;
+}
+
+bool Replica::relaxing() const { return phase_ == Phase::Settle && spec_.shared_bed && sys_->intruder(); }
+
 void Replica::start_drag(Bed bed) {
-  Intruder in = bed.intruder;
+  settle_ = bed.settle;
+  Intruder in = *bed.intruder;
   in.vx = spec_.drag.speed;
   in.vy = 0.0;
   // The drag starts from the settled state with the intruder already moving: forces are evaluated afresh
@@ -147,7 +184,11 @@ void Replica::start_drag(Bed bed) {
 Replica::Stop Replica::advance(const ProgressFn& progress) {
   if (settled_pending_) {
     settled_pending_ = false;
-    start_drag(bed());
+    Bed b = bed();
+    if (b.intruder)
+      start_drag(std::move(b));
+    else
+      place_intruder(std::move(b));
   }
   switch (phase_) {
     case Phase::Settle:
@@ -197,8 +238,15 @@ Replica::Stop Replica::settle_until_event(const ProgressFn& progress) {
       last_check_.median_speed = v.median;
       last_check_.max_speed = v.max;
       last_check_.steps = n;
-      if (sys.time() >= s.min_time && v.ke_per_grain < s.ke_per_grain && v.median < s.median_speed &&
-          v.max < s.max_speed) {
+      if (relaxing() && at_rest(v, s)) {
+        settle_.relax_time = sys.time();
+        settle_.relax_steps = n;
+        settle_.surface_height = free_surface_height(sys.grains(), spec_.bed.width, spec_.bed.d_large);
+        settle_.relax_wall_seconds += seconds_since(t0);
+        settled_pending_ = true;
+        return Stop::Settled;
+      }
+      if (!relaxing() && sys.time() >= s.min_time && at_rest(v, s)) {
         settle_.time = sys.time();
         settle_.ke_per_grain = v.ke_per_grain;
         settle_.median_speed = v.median;
@@ -209,18 +257,11 @@ Replica::Stop Replica::settle_until_event(const ProgressFn& progress) {
         settled_pending_ = true;
         return Stop::Settled;
       }
-      if (sys.time() >= s.max_time) {
-        std::ostringstream m;
-        m << "the bed did not come to rest within settle.max_time = " << s.max_time << " s: kinetic energy "
-          << v.ke_per_grain << " J per grain (limit " << s.ke_per_grain << "), median speed " << v.median
-          << " m/s (limit " << s.median_speed << "), max speed " << v.max << " m/s (limit " << s.max_speed
-          << "); raise settle.max_time or relax the rest criterion";
-        throw SettleTimeout(m.str());
-      }
+      if (sys.time() >= s.max_time) not_at_rest(v, s, relaxing() ? "the bed around the placed intruder" : "the bed");
     }
     if (n % checkpoint == 0) {
       sys.request_rebuild();
-      settle_.wall_seconds += seconds_since(t0);
+      (relaxing() ? settle_.relax_wall_seconds : settle_.wall_seconds) += seconds_since(t0);
       return Stop::Checkpoint;
     }
   }
@@ -301,7 +342,7 @@ std::vector<SummaryEntry> Replica::summary() const {
     out.push_back({std::string(f.name), value, f.unit, f.kind});
   };
   const double V = spec_.drag.speed;
-  const double H = spec_.intruder_height();
+  const double H = sys_->intruder()->y;  // spec_.intruder_height(), or a shared bed's surface - D
   const double steps = static_cast<double>(sys_->steps());
   namespace s = result::summary;
   add(s::speed, V);

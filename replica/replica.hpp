@@ -1,6 +1,7 @@
 #pragma once
 // One replica of the paper's experiment as a resumable state machine:
-//   generate a random gas -> settle under gravity with the intruder held -> drag at constant speed.
+//   generate a random gas -> settle under gravity with the intruder held -> drag at constant speed;
+// with a shared bed (bed.shared): settle without the intruder -> place it, settle again around it -> drag.
 // advance() runs until the next event (a checkpoint boundary, the end of settling, the end of the drag);
 // the caller decides what to write at each. A replica resumed from its state at a checkpoint boundary
 // continues bit for bit as if it had never stopped.
@@ -31,16 +32,23 @@ struct SettleReport {
   double surface_height = 0.0;  // m, measured
   std::uint64_t steps = 0;
   double wall_seconds = 0.0;
+  // A shared bed (bed.shared) after its intruder was placed: the grains that overlapped it, and the relaxation
+  // to rest around it (surface_height is then the relaxed bed's). All 0 for a bed settled with its intruder.
+  std::uint64_t grains_removed = 0;
+  double relax_time = 0.0;  // s
+  std::uint64_t relax_steps = 0;
+  double relax_wall_seconds = 0.0;
 };
 
-// A settled bed: the start of every drag that shares its grains, shape, depth and seed.
+// A settled bed: the start of every drag that shares its grains, shape, depth and seed; a shared bed
+// (bed.shared), settled without an intruder, that of every drag of its seed.
 struct Bed {
   Particles grains;
-  Intruder intruder;  // held in place, at rest
+  std::optional<Intruder> intruder;  // held in place, at rest; none in a shared bed
   SettleReport settle;
 };
 
-// A bed made elsewhere (e.g. a LAMMPS data file) taken as it is: the spec's held intruder, and the rest
+// A bed made elsewhere (e.g. a LAMMPS data file) taken as it is: the spec's held intruder (none if bed.shared), and the rest
 // criterion's quantities and the free surface measured on the grains (time and steps 0: nothing was settled here).
 Bed bed_from_grains(const ReplicaSpec& spec, Particles grains);
 
@@ -48,7 +56,7 @@ Bed bed_from_grains(const ReplicaSpec& spec, Particles grains);
 struct ReplicaState {
   Phase phase = Phase::Settle;
   Particles grains;  // including the forces of the last evaluation
-  Intruder intruder;
+  std::optional<Intruder> intruder;  // none while a shared bed settles
   double time = 0.0;  // of the phase
   std::uint64_t steps = 0;
   SettleReport settle;
@@ -93,7 +101,9 @@ class Replica {
 
   static Replica fresh(const ReplicaSpec& spec);                  // a new random gas, to settle
   static Replica settle_from(const ReplicaSpec& spec, Particles grains);  // these grains, to settle
-  static Replica from_bed(const ReplicaSpec& spec, Bed bed);      // straight to the drag
+  // Straight to the drag; a shared bed (no intruder) first takes its intruder and settles again around it
+  // (advance() to Stop::Settled, then bed() holds the intruder).
+  static Replica from_bed(const ReplicaSpec& spec, Bed bed);
   static Replica resume(const ReplicaSpec& spec, ReplicaState state);
 
   // Runs to the next event. Throws BlowUp (engine) or SettleTimeout.
@@ -120,6 +130,8 @@ class Replica {
  private:
   explicit Replica(const ReplicaSpec& spec) : spec_(spec), frame_times_(spec.frame_times()) {}
   void start_drag(Bed bed);
+  void place_intruder(Bed bed);  // a shared bed's: then it settles again around it
+  bool relaxing() const;         // settling again around the intruder placed into a shared bed
   Stop settle_until_event(const ProgressFn& progress);
   Stop drag_until_event(const ProgressFn& progress);
   bool in_window(double displacement) const;

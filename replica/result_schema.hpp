@@ -75,6 +75,11 @@ inline constexpr Field max_speed{"max_speed", "m s-1"};
 inline constexpr Field surface_height{"surface_height", "m"};
 inline constexpr Field steps{"steps", "1", Kind::count};
 inline constexpr Field wall_seconds{"wall_seconds", "s"};
+// A shared bed's (bed.shared), once its intruder is placed: only then are these written.
+inline constexpr Field grains_removed{"grains_removed", "1", Kind::count};
+inline constexpr Field relax_time{"relax_time", "s"};
+inline constexpr Field relax_steps{"relax_steps", "1", Kind::count};
+inline constexpr Field relax_wall_seconds{"relax_wall_seconds", "s"};
 }  // namespace settle
 
 // /profiles: per bin of phi, means per step over the window.

@@ -37,10 +37,20 @@ bool decides_bed(std::string_view key) {
   return true;
 }
 
-std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b) {
+bool decides_shared_bed(std::string_view key) { return decides_bed(key) && !key.starts_with("intruder."); }
+
+std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b, bool shared) {
   for (const cfg::KeySpec& k : a.schema().keys())
-    if (decides_bed(k.key) && !(a.value(k.key) == b.value(k.key))) return k.key;
+    if ((shared ? decides_shared_bed(k.key) : decides_bed(k.key)) && !(a.value(k.key) == b.value(k.key)))
+      return k.key;
   return "";
+}
+
+std::string shared_bed_text(const cfg::Config& c) {
+  std::string text;
+  for (const cfg::KeySpec& k : c.schema().keys())
+    if (decides_shared_bed(k.key)) text += k.key + " = " + cfg::to_toml(c.value(k.key)) + "\n";
+  return text;
 }
 
 ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {

@@ -21,8 +21,13 @@ const ReplicaSpec& default_spec();
 // Keys whose values decide the settled bed: all but the drag and its measurements. A bed is reused only by a
 // run that agrees with it on every one of them.
 bool decides_bed(std::string_view key);
+// Those that decide a shared bed (bed.shared, settled without the intruder): all those but the intruder's.
+bool decides_shared_bed(std::string_view key);
 
-// The first bed-deciding key on which two configs differ, or "" when they agree.
-std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b);
+// The first bed-deciding key (of a shared bed if `shared`) on which two configs differ, or "" when they agree.
+std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b, bool shared = false);
+
+// The values of the keys that decide a shared bed, one "key = value" line each: what names it.
+std::string shared_bed_text(const cfg::Config& c);
 
 }  // namespace gd::replica

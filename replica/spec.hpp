@@ -53,12 +53,14 @@ struct ReplicaSpec {
   double intruder_diameter;  // m, d_I
   double depth;              // m, D: centre below the expected surface
   double start_x;            // m
+  bool shared_bed;           // bed.shared: settled without the intruder, which is placed into it afterwards
   SettleSpec settle;
   DragSpec drag;
   MeasureSpec measure;
   double checkpoint_interval;  // s of simulated time between checkpoint boundaries
 
-  // The intruder's height above the floor: H = h_expected - D.
+  // The intruder's height above the floor: H = h_expected - D (where the intruder settles with the bed; a
+  // shared bed places it D below its measured surface).
   double intruder_height() const { return expected_surface_height(bed) - depth; }
   // Fr = V^2 / (g d_I).
   double froude() const { return drag.speed * drag.speed / (system.g * intruder_diameter); }

@@ -133,7 +133,7 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     c.set_attr(kWallSeconds.name, st.wall_seconds);
     set_units(c, {kTime, kSteps, kWallSeconds});
     write_particles(c.group("grains"), st.grains);
-    write_intruder(c.group("intruder"), st.intruder);
+    if (st.intruder) write_intruder(c.group("intruder"), *st.intruder);
     write_settle(c.group("settle"), st.settle);
     write_series(c.group("series"), st.series);
     const h5::Group pr = c.group("profiles");
@@ -172,7 +172,7 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     st.steps = c.attr_u64(kSteps.name);
     st.wall_seconds = c.attr_f64(kWallSeconds.name);
     st.grains = read_particles(c.open_group("grains"));
-    st.intruder = read_intruder(c.open_group("intruder"));
+    if (c.exists("intruder")) st.intruder = read_intruder(c.open_group("intruder"));
     st.settle = read_settle(c.open_group("settle"));
     st.series = read_series(c.open_group("series"));
     const h5::Group pr = c.open_group("profiles");
@@ -197,8 +197,10 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
           throw h5::Error(s.path() + "/" + std::string(field.name) + " does not hold one value per grain");
     }
     const ReplicaSpec run = spec_of(config);
-    check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width,
-                   run.system.max_overlap);
+    // Only a shared bed settles without its intruder (bed.shared).
+    if (!st.intruder && !(run.shared_bed && st.phase == Phase::Settle)) no_intruder(path);
+    check_contents(path, st.grains, st.intruder ? &*st.intruder : nullptr,
+                   st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width, run.system.max_overlap);
     return st;
   });
 }

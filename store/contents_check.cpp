@@ -18,7 +18,9 @@ namespace {
 std::string grain(const Particles& p, std::size_t i) { return "grain " + std::to_string(p.id[i]); }
 }  // namespace
 
-void check_contents(const std::filesystem::path& path, const Particles& p, const Intruder& in,
+void no_intruder(const std::filesystem::path& path) { bad(path, "it holds no intruder"); }
+
+void check_contents(const std::filesystem::path& path, const Particles& p, const Intruder* in,
                     const SettleReport* settle, double width, double max_overlap) {
   const std::size_t n = p.size();
   if (n == 0) bad(path, "it holds no grains");
@@ -37,8 +39,8 @@ void check_contents(const std::filesystem::path& path, const Particles& p, const
       bad(path, grain(p, i) + " is outside the container (x = " + std::to_string(p.x[i]) +
                     " m, y = " + std::to_string(p.y[i]) + " m, bed.width = " + std::to_string(width) + " m)");
   }
-  if (!(std::isfinite(in.x) && std::isfinite(in.y) && std::isfinite(in.vx) && std::isfinite(in.vy) &&
-        std::isfinite(in.radius) && in.radius > 0))
+  if (in && !(std::isfinite(in->x) && std::isfinite(in->y) && std::isfinite(in->vx) && std::isfinite(in->vy) &&
+              std::isfinite(in->radius) && in->radius > 0))
     bad(path, "the intruder's position, velocity or radius is not finite and positive");
   if (settle && !(std::isfinite(settle->surface_height) && settle->surface_height > 0))
     bad(path, "the surface height is not finite and positive");

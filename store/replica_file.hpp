@@ -9,7 +9,7 @@
 namespace gd::store {
 
 // Attributes that change from run to run of the same inputs (timings): left out of bit-for-bit comparisons.
-inline const std::vector<std::string> kTimingAttributes{"wall_seconds"};
+inline const std::vector<std::string> kTimingAttributes{"wall_seconds", "relax_wall_seconds"};
 
 // The sidecars of a result with snapshots: `path` with the extension .xdmf (grains and intruder, io/xdmf.hpp) and
 // .intruder.xdmf (the intruder alone).

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -72,9 +73,48 @@ void remove_leftover_checkpoints(const Context& ctx) {
     if (store::is_complete_result(ctx.layout.result(r.id))) remove_leftover_checkpoint(ctx.layout, r.id);
 }
 
+namespace {
+
+// Settles the bed `id` into `file` under `config` (resuming its checkpoint if there is one) from a fresh gas, or
+// around the intruder placed into `shared`; journaled and shown as a settling job. The caller holds id's lock.
+void settle_into(const Context& ctx, const std::string& id, const fs::path& file, const cfg::Config& config,
+                 std::uint64_t grains, std::uint64_t estimate, const Bed* shared) {
+  const fs::path checkpoint = ctx.layout.checkpoint(id);
+  remove_stale_temporaries(file);
+  remove_stale_temporaries(checkpoint);
+  std::optional<int> job;
+  try {
+    const ReplicaSpec spec = to_spec(config, id);
+    const bool resumed = fs::exists(checkpoint);
+    Replica r = resumed  ? Replica::resume(spec, store::read_checkpoint(checkpoint, config))
+                : shared ? Replica::from_bed(spec, *shared)
+                         : Replica::fresh(spec);
+    job = ctx.monitor.begin(id, Phase::Settle, grains, r.system().steps(), estimate);
+    Credit credit(r);
+    advance_journaled(r, ctx, id, config, credit, ctx.monitor.progress(*job));  // to Stop::Settled
+    store::write_bed(file, r.bed(), config);
+    const SettleReport& s = r.settle_report();
+    const auto [particle_steps, seconds] = credit.take(r);
+    ctx.journal.record("settled", id, particle_steps, seconds);
+    fs::remove(checkpoint);
+    const std::string how =
+        shared ? fmt::format("around its intruder in {:.3f} s of simulated time ({} grains removed, {} steps, "
+                             "{:.1f} s wall)", s.relax_time, s.grains_removed, s.relax_steps, s.relax_wall_seconds)
+               : fmt::format("in {:.3f} s of simulated time ({} steps, {:.1f} s wall)", s.time, s.steps,
+                             s.wall_seconds);
+    ctx.monitor.end(*job, Monitor::End::Settled,
+                    fmt::format("{} settled {}{}", id, how, resumed ? ", resumed from its checkpoint" : ""));
+  } catch (const std::runtime_error& e) {
+    if (job) ctx.monitor.end(*job, Monitor::End::Failed, fmt::format("{} failed to settle: {}", id, e.what()));
+    throw;
+  }
+}
+
+}  // namespace
+
 Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
   const PlannedBed& bed = ctx.plan.table.beds[b];
-  const fs::path file = ctx.layout.bed(bed.id), checkpoint = ctx.layout.checkpoint(bed.id);
+  const fs::path file = ctx.layout.bed(bed.id);
   if (fs::exists(file)) {
     remove_leftover_checkpoint(ctx.layout, bed.id);
     return Outcome::Done;
@@ -82,32 +122,35 @@ Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
   const std::optional<Lock> lock = Lock::try_acquire(ctx.layout.lock(bed.id));
   if (!lock) return Outcome::Busy;
   if (fs::exists(file)) return Outcome::Done;  // settled by the process that held the lock before us
-  remove_stale_temporaries(file);
-  remove_stale_temporaries(checkpoint);
 
   // Settling depends only on bed-deciding keys, which every replica of the bed shares: the first one's config
   // settles it, so the bed is the same whichever replica's process gets here first.
   const cfg::Config& config = ctx.plan.configs[bed.first];
-  std::optional<int> job;
   try {
-    const ReplicaSpec spec = to_spec(config, bed.id);
-    const bool resumed = fs::exists(checkpoint);
-    Replica r = resumed ? Replica::resume(spec, store::read_checkpoint(checkpoint, config)) : Replica::fresh(spec);
-    job = ctx.monitor.begin(bed.id, Phase::Settle, bed.grains, r.system().steps(), bed.settle_steps);
-    Credit credit(r);
-    advance_journaled(r, ctx, bed.id, config, credit, ctx.monitor.progress(*job));  // to Stop::Settled
-    store::write_bed(file, r.bed(), config);
-    const SettleReport& s = r.settle_report();
-    const auto [particle_steps, seconds] = credit.take(r);
-    ctx.journal.record("settled", bed.id, particle_steps, seconds);
-    fs::remove(checkpoint);
-    ctx.monitor.end(*job, Monitor::End::Settled,
-                    fmt::format("{} settled in {:.3f} s of simulated time ({} steps, {:.1f} s wall{})", bed.id, s.time,
-                                s.steps, s.wall_seconds, resumed ? ", resumed from its checkpoint" : ""));
+    if (!to_spec(config, bed.id).shared_bed) {
+      settle_into(ctx, bed.id, file, config, bed.grains, bed.settle_steps, nullptr);
+      return Outcome::Done;
+    }
+    // bed.shared: the seed's shared bed first, then this bed's intruder placed into it and the bed settled
+    // again around it. The shared bed is named by the values that decide it, and settled under the config of
+    // the plan's first bed that shares it, whichever process gets to it (its checkpoint names that config).
+    const std::string text = shared_bed_text(config);
+    const std::string shared_id = "shared-" + config_hash(text).substr(0, 12);
+    const auto shares = [&](const PlannedBed& other) { return shared_bed_text(ctx.plan.configs[other.first]) == text; };
+    const auto& beds = ctx.plan.table.beds;
+    const cfg::Config& shared_config = ctx.plan.configs[std::find_if(beds.begin(), beds.end(), shares)->first];
+    const fs::path shared_file = ctx.layout.bed(shared_id);
+    if (!fs::exists(shared_file)) {
+      const std::optional<Lock> shared_lock = Lock::try_acquire(ctx.layout.lock(shared_id));
+      if (!shared_lock) return Outcome::Busy;
+      if (!fs::exists(shared_file))
+        settle_into(ctx, shared_id, shared_file, shared_config, bed.grains, bed.settle_steps, nullptr);
+    }
+    const Bed shared = store::read_bed(shared_file, config);
+    settle_into(ctx, bed.id, file, config, bed.grains, bed.settle_steps / 4, &shared);
     return Outcome::Done;
   } catch (const std::runtime_error& e) {  // what a bed can meet (jobs.hpp); anything else is a bug
     why = e.what();
-    if (job) ctx.monitor.end(*job, Monitor::End::Failed, fmt::format("{} failed to settle: {}", bed.id, why));
     return Outcome::Failed;
   } catch (const std::logic_error& e) {
     throw std::logic_error(fmt::format("settling {}: {}", bed.id, e.what()));

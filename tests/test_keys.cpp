@@ -127,6 +127,7 @@ TEST(Keys, FidelityTomlIsThePapersModelAndTheDefaultsAreIt) {
   EXPECT_EQ(fidelity.drag_dt(), fidelity.system.dt);
   EXPECT_EQ(fidelity.drag.cap_time, 0.0);
   EXPECT_FALSE(fidelity.system.sleep.enabled);
+  EXPECT_FALSE(fidelity.shared_bed);  // every bed settled around its own intruder
   EXPECT_EQ(fidelity.system.law.kappa, 1.04e5);
   EXPECT_EQ(fidelity.system.law.sigma, 7.28e-2);
   EXPECT_EQ(fidelity.system.law.mu_pp, 0.10);

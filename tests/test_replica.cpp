@@ -211,7 +211,7 @@ TEST(Replica, FramesEveryIntervalBesidesTheTimesSurviveCheckpoints) {
     const Frame& f = st.frames.back();
     EXPECT_EQ(f.step, static_cast<std::int64_t>(st.steps));
     for (std::size_t i = 0; i < st.grains.size(); ++i) EXPECT_EQ(f.omega[st.grains.id[i]], st.grains.omega[i]) << i;
-    EXPECT_EQ(f.intruder_x, st.intruder.x);
+    EXPECT_EQ(f.intruder_x, st.intruder->x);
     ++checked;
   });
   EXPECT_EQ(checked, 1);

@@ -144,6 +144,33 @@ TEST(SweepRun, EachResultIsTheSingleRunOfItsConfig) {
       << diff;
 }
 
+// bed.shared: one bed settled per seed for every shape and depth, each replica's bed made from it by placing the
+// intruder, and each result the single run of its config (which settles and places the same way in process).
+TEST(SweepRun, ASharedBedIsSettledOncePerSeedAndEachResultIsTheSingleRunOfItsConfig) {
+  const fs::path dir = scratch("sweep-shared");
+  const fs::path file = dir / "shared.toml";
+  std::ofstream(file) << "base = \"" << source_path("tests/data/replica/small.toml").string() << "\"\n"
+                      << "[axes]\n\"intruder.depth\" = [0.03, 0.035]\n"
+                      << "\"intruder.shape\" = [\"circle\", \"half-circle\"]\n"
+                      << "[set]\n\"bed.shared\" = true\n\"snapshots.times\" = []\n";
+  const Outcome o = graindrag("sweep " + file.string() + " --dir " + (dir / "s").string() + " --threads 2");
+  ASSERT_EQ(o.status, 0) << o.err;
+  std::size_t beds = 0, shared = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "s" / "beds"))
+    (e.path().filename().string().starts_with("shared-") ? shared : beds) += 1;
+  EXPECT_EQ(beds, 4u);
+  EXPECT_EQ(shared, 1u);
+  for (const char* id : {"r0000", "r0003"}) {
+    const fs::path result = dir / "s" / "results" / (std::string(id) + ".h5");
+    std::ofstream(dir / "config.toml") << h5::File::open(result.string()).root().read_string("config");
+    const fs::path single = dir / (std::string(id) + ".h5");
+    const Outcome run = graindrag("run " + (dir / "config.toml").string() + " --out " + single.string());
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::string diff;
+    EXPECT_TRUE(io::same_except_provenance(single, result, store::kTimingAttributes, &diff)) << id << ": " << diff;
+  }
+}
+
 TEST(SweepRun, TwoThreadsGiveTheSameBytes) {
   const fs::path dir = scratch("sweep-threads") / "run";
   sweep_into(dir, "--threads 2");

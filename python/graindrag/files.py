@@ -160,7 +160,8 @@ def load_replica(path):
 
 @dataclass
 class Bed:
-    """A settled bed (graindrag settle): the grains, the held intruder, the settling report."""
+    """A settled bed (graindrag settle): the grains, the held intruder (None in a shared bed, bed.shared, which
+    settles without one), the settling report."""
     path: str
     grains: dict
     intruder: dict
@@ -173,8 +174,10 @@ def load_bed(path):
     with h5py.File(path, "r") as f:
         units = {}
         g = _arrays(f["bed/grains"], "grains/", units)
-        intruder = _scalars(f["bed/intruder"])
-        units.update({f"intruder/{k}": u for k, u in _units(f["bed/intruder"]).items()})
+        intruder = None
+        if "bed/intruder" in f:
+            intruder = _scalars(f["bed/intruder"])
+            units.update({f"intruder/{k}": u for k, u in _units(f["bed/intruder"]).items()})
         settle = _scalars(f["settle"])
         units.update({f"settle/{k}": u for k, u in _units(f["settle"]).items()})
         return Bed(path, g, intruder, settle, _config(f), units)

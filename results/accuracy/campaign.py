@@ -62,14 +62,20 @@ for factor in (0.5, 1.5, 2, 3, 4):
     SETTINGS[f"dt-x{factor:g}"] = ("time step", f"{factor:g} dt", [f"drag.dt_factor={factor:g}"])
 
 # The same at a fixed regularisation: drag.cap_time = the paper's dt / 0.2, so the slip cap removes 0.2 of a slip
-# per paper step whatever the step; the difference to the reference is then the integration's alone.
-for factor in (0.5, 0.25):
+# per paper step whatever the step; the difference to the reference is then the integration's alone. Above the
+# paper's step the cap's fraction eta = dt / cap_time grows with it (0.3 at 1.5, 0.4 at 2): the cost-saving side.
+for factor in (0.5, 0.25, 1.5, 2):
     SETTINGS[f"ct-x{factor:g}"] = ("time step, fixed slip cap", f"{factor:g} dt at cap_time = dt/0.2",
                                    [f"drag.dt_factor={factor:g}", "drag.cap_time=8.745e-05"])
 
+# Shared beds (docs/model.md, "Shared beds"): the seed's bed settled once without an intruder, the point's intruder
+# placed into it and the bed settled again around it. Not paired with the reference's bed (another bed of the same
+# seed): the bias is the mean over seeds of independent differences, its standard error their scatter.
+SETTINGS["shared-bed"] = ("shared bed", "one bed per seed, intruder placed", ["bed.shared=true"])
+
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
-          "settle_wall_seconds", "commit"]
+          "settle_wall_seconds", "relax_wall_seconds", "commit"]
 SUMMARY = ["drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean", "lift_bottom_mean", "contacts_mean",
            "steps", "grains"]
 
@@ -118,9 +124,11 @@ def run_cmd(cmd, log):
 bed_locks = {}
 
 
-def ensure_bed(work, point, seed):
+def ensure_bed(work, point, seed, shared=False):
     base, sets = point_sets(point, seed)
     key = f"{base[:-5]}-{point[2]}-D{point[3]}-s{seed}"
+    if shared:  # one bed for every intruder of the seed
+        key, sets = f"{base[:-5]}-shared-s{seed}", [f"seed={seed}", "bed.shared=true"]
     path = os.path.join(work, "beds", key + ".h5")
     with lock:
         bl = bed_locks.setdefault(key, threading.Lock())
@@ -144,6 +152,7 @@ def summary_of(path):
         out = {k: float(s[k]) for k in SUMMARY}
         out["drag_wall_seconds"] = float(s["wall_seconds"])
         out["settle_wall_seconds"] = float(f["settle"].attrs["wall_seconds"])
+        out["relax_wall_seconds"] = float(f["settle"].attrs.get("relax_wall_seconds", 0.0))
         out["awake_fraction_mean"] = float(s["awake_fraction_mean"]) if "awake_fraction_mean" in s else 1.0
         out["commit"] = f["provenance"].attrs["commit"]
         if isinstance(out["commit"], bytes):
@@ -152,7 +161,7 @@ def summary_of(path):
 
 
 def one(work, setting, point, seed):
-    bed = ensure_bed(work, point, seed)
+    bed = ensure_bed(work, point, seed, shared="bed.shared=true" in SETTINGS[setting][2])
     base, sets = point_sets(point, seed)
     out = os.path.join(work, "replicas", f"{setting}-{point[0]}-s{seed}.h5")
     os.makedirs(os.path.dirname(out), exist_ok=True)
