@@ -8,7 +8,15 @@ window of the first L metres of it, the batch-means standard error (8 batches, e
 correlation time d1 / V). Fitting SE(L) = a L^-1/2 per cell, pooled over its seeds, gives the distance needed
 for a target error. Where 3 or more seeds share a cell, the seed-to-seed standard deviation of
 the full-window means is written beside it, the independent check of the batch-means error.
-    /usr/bin/python3 results/accuracy/drag_length.py     -> results/accuracy/drag-length.{csv,png}
+
+Per speed (drag-length-by-speed.csv, pooled over shapes, depths and seeds): the median length a 1 % error needs,
+and what a window cut to its first half would do: its bias against the full window (the forces' drift along the
+drag, the only bias a shorter drag can have once the start-up transient is skipped), as a mean over replicas
+with its standard error, in % of the mean drag and in N of lift. Along the travel (drag-along-travel.csv, .png):
+the drag in 10 bins of the whole travel over each replica's window mean, averaged over the replicas of a speed
+range, which shows where that drift is.
+    /usr/bin/python3 results/accuracy/drag_length.py
+        -> results/accuracy/drag-length{,-by-speed}.csv, drag-length.png, drag-along-travel.{csv,png}
 """
 import glob
 import os
@@ -39,6 +47,7 @@ def replica(path):
         return {"shape": shape, "speed": float(s["speed"]), "depth": float(s["depth_nominal"]),
                 "grains": int(s["grains"]), "seed": int(s["seed"]), "cols": cols,
                 "start": cfg["intruder"]["start_x"] + cfg["drag"]["skip_start"],
+                "start_x": cfg["intruder"]["start_x"], "cfg_skip_end": cfg["drag"]["skip_end"],
                 "end": cfg["intruder"]["start_x"] + cfg["drag"]["distance"] - cfg["drag"]["skip_end"],
                 "drag_mean": float(s["drag_mean"]), "lift_mean": float(s["lift_mean"])}
 
@@ -67,6 +76,14 @@ def main(digests):
                     (f * length, batch_se(v[:k]), r["drag_mean"]))
         cells[(r["shape"], r["speed"], r["depth"], r["grains"])].append(r)
     rows = []
+    half = defaultdict(lambda: {"drag": [], "lift": []})  # speed -> the first half's bias, per replica
+    for r in reps:
+        x = r["cols"]["x"]
+        inside = (x >= r["start"]) & (x <= r["end"])
+        for q in ("drag", "lift"):
+            v = r["cols"][q][inside]
+            bias = v[: len(v) // 2].mean() - v.mean()
+            half[r["speed"]][q].append(100 * bias / r["drag_mean"] if q == "drag" else bias)
     for (shape, speed, depth, grains, q), pts in sorted(by_cell.items()):
         L = np.array([p[0] for p in pts])
         se = np.array([p[1] for p in pts])
@@ -91,21 +108,109 @@ def main(digests):
         for r in rows:
             fh.write(",".join(f"{r[n]:.6g}" if isinstance(r[n], float) else str(r[n]) for n in names) + "\n")
     os.replace(out + ".tmp", out)
-    plot(rows, by_cell)
+    by_speed = speed_rows(rows, half)
+    write_speed_table(by_speed)
+    plot(rows, by_cell, by_speed)
+    along_travel(reps)
     print(f"drag_length: {len(reps)} replicas, {len(rows)} rows -> {out}")
+
+
+def mean_se(values):
+    v = np.asarray(values, dtype=float)
+    return float(v.mean()), float(v.std(ddof=1) / np.sqrt(len(v))) if len(v) > 1 else float("nan")
+
+
+def speed_rows(rows, half):
+    out = []
+    for speed in sorted(half):
+        drag = [r for r in rows if r["speed"] == speed and r["quantity"] == "drag"]
+        lengths = [r["length_for_1pct_of_drag_m"] for r in drag]
+        windows = [r["window_m"] for r in drag]
+        se_pct = [100 * r["se_full_window"] * np.sqrt(r["window_m"] / r["length_for_1pct_of_drag_m"]) / 1.0
+                  for r in drag]  # a / sqrt(window) in % of the drag: 1 % at L(1 %)
+        db, dbse = mean_se(half[speed]["drag"])
+        lb, lbse = mean_se(half[speed]["lift"])
+        out.append({"speed": speed, "replicas": len(half[speed]["drag"]), "cells": len(drag),
+                    "window_m": float(np.median(windows)),
+                    "length_for_1pct_median_m": float(np.median(lengths)),
+                    "length_for_1pct_min_m": float(np.min(lengths)), "length_for_1pct_max_m": float(np.max(lengths)),
+                    "replica_error_full_window_pct": float(np.median([np.sqrt(L / w) for L, w in zip(lengths, windows)])),
+                    "half_window_drag_bias_pct": db, "half_window_drag_bias_se_pct": dbse,
+                    "half_window_lift_bias_N": lb, "half_window_lift_bias_se_N": lbse})
+        del se_pct
+    return out
+
+
+def write_speed_table(by_speed):
+    out = os.path.join(HERE, "drag-length-by-speed.csv")
+    names = list(by_speed[0])
+    with open(out + ".tmp", "w") as fh:
+        fh.write("# per speed, pooled over shapes, depths and seeds of results/paper/figures/digests (drag_length.py): "
+                 "the median (min, max over cells) travel a 1 % error of a replica's mean drag needs, the median "
+                 "error over the paper's window (% of the drag), and the bias of the window's first half against "
+                 "the whole window (mean over replicas +- its standard error; drag in % of the drag, lift in N)\n")
+        fh.write(",".join(names) + "\n")
+        for r in by_speed:
+            fh.write(",".join(f"{r[n]:.6g}" if isinstance(r[n], float) else str(r[n]) for n in names) + "\n")
+    os.replace(out + ".tmp", out)
+
+
+RANGES = [("V < 0.7 m/s", 0.0, 0.7), ("0.7 <= V < 2 m/s", 0.7, 2.0), ("V >= 2 m/s", 2.0, 10.0)]
+TRAVEL_BINS = 10
+
+
+def along_travel(reps):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = []
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for label, lo, hi in RANGES:
+        mine = [r for r in reps if lo <= r["speed"] < hi]
+        if not mine:
+            continue
+        travel = mine[0]["end"] + mine[0]["cfg_skip_end"] - mine[0]["start_x"]
+        edges = np.linspace(0.0, travel, TRAVEL_BINS + 1)
+        prof = np.array([[r["cols"]["drag"][(r["cols"]["x"] - r["start_x"] >= edges[i]) &
+                                            (r["cols"]["x"] - r["start_x"] < edges[i + 1])].mean() / r["drag_mean"]
+                          for i in range(TRAVEL_BINS)] for r in mine])
+        mean, se = prof.mean(axis=0), prof.std(axis=0, ddof=1) / np.sqrt(len(mine))
+        centres = 0.5 * (edges[1:] + edges[:-1])
+        for c, m, s in zip(centres, mean, se):
+            rows.append((label, len(mine), c, m, s))
+        ax.errorbar(centres * 100, mean, yerr=se, fmt="o-", ms=4, capsize=2, label=f"{label} ({len(mine)} replicas)")
+        ax.axvspan(0, (mine[0]["start"] - mine[0]["start_x"]) * 100, color="0.9", zorder=0)
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_xlabel("intruder travel (cm); grey: skipped start")
+    ax.set_ylabel("drag / the replica's window mean")
+    ax.set_title("the drag along the drag (figures campaign, every shape and depth)", fontsize=9)
+    ax.set_ylim(0.85, 1.15)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    path = os.path.join(HERE, "drag-along-travel.png")
+    fig.savefig(path + ".tmp.png", dpi=120, bbox_inches="tight")
+    os.replace(path + ".tmp.png", path)
+    out = os.path.join(HERE, "drag-along-travel.csv")
+    with open(out + ".tmp", "w") as fh:
+        fh.write("# the drag in 10 bins of the travel over each replica's window mean, mean over the replicas of a "
+                 "speed range +- its standard error (drag_length.py); travel in m from the start\n")
+        fh.write("speeds,replicas,travel_m,drag_over_window_mean,se\n")
+        for label, n, c, m, s in rows:
+            fh.write(f"{label},{n},{c:.4g},{m:.5g},{s:.3g}\n")
+    os.replace(out + ".tmp", out)
 
 
 def seed_sd(reps, q):
     return float(np.std([r[f"{q}_mean"] for r in reps], ddof=1)) if len(reps) >= 3 else float("nan")
 
 
-def plot(rows, by_cell):
+def plot(rows, by_cell, by_speed):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import matplotlib.ticker  # noqa: F401
-    fig, axes = plt.subplots(1, 2, figsize=(13, 4.6), gridspec_kw={"wspace": 0.3})
-    for ax, q in zip(axes, ("drag", "lift")):
+    fig, axes = plt.subplots(1, 3, figsize=(19, 4.6), gridspec_kw={"wspace": 0.3})
+    for ax, q in zip(axes[:2], ("drag", "lift")):
         for (shape, speed, depth, grains, qq), pts in sorted(by_cell.items()):
             if qq != q:
                 continue
@@ -124,7 +229,21 @@ def plot(rows, by_cell):
         ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     sm = plt.cm.ScalarMappable(cmap="viridis", norm=matplotlib.colors.Normalize(0, 310))
-    fig.colorbar(sm, ax=axes, label="V (cm/s)")
+    fig.colorbar(sm, ax=axes[1], label="V (cm/s)", pad=0.02)
+    ax = axes[2]
+    v = np.array([r["speed"] for r in by_speed]) * 100
+    med = np.array([r["length_for_1pct_median_m"] for r in by_speed])
+    lo = med - np.array([r["length_for_1pct_min_m"] for r in by_speed])
+    hi = np.array([r["length_for_1pct_max_m"] for r in by_speed]) - med
+    ax.errorbar(v, med, yerr=[lo, hi], fmt="o", ms=4, capsize=2, label="travel for a 1 % drag error (median, range)")
+    window = by_speed[0]["window_m"]
+    ax.axhline(window, color="k", ls="--", lw=1, label=f"the paper's window ({window * 100:.1f} cm)")
+    ax.set_yscale("log")
+    ax.set_xlabel("V (cm/s)")
+    ax.set_ylabel("averaging length (m of travel)")
+    ax.set_title("per speed: a replica's averaging length for 1 %", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8, loc="upper left")
     path = os.path.join(HERE, "drag-length.png")
     fig.savefig(path + ".tmp.png", dpi=120, bbox_inches="tight")
     os.replace(path + ".tmp.png", path)
