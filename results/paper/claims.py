@@ -6,6 +6,7 @@ Every verdict comes from the criterion written in its row, applied to the number
 seeds behind a number its verdict is marked provisional. The fits are Eigen's (`graindrag fit`).
     /usr/bin/python3 results/paper/claims.py
 """
+import csv
 import os
 import sys
 
@@ -452,6 +453,25 @@ class Claims:
                  "curvature below 3 s.e.", "; ".join(numbers),
                  verdict_of(ok), runs, series=(len(ok), 4))
 
+    def steady_drag(self, table):
+        """Beyond the paper: is the drag steady over its window? (results/accuracy/drag_length.py, from the digests)"""
+        numbers, runs, ok = [], [], []
+        if os.path.exists(table):
+            with open(table) as fh:
+                rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))
+            for r in rows:
+                bias, se = float(r["half_window_drag_bias_pct"]), float(r["half_window_drag_bias_se_pct"])
+                numbers.append(f"V = {float(r['speed']) * 100:.1f}: {pm(bias, se, 2)} %")
+                runs.append(int(r["replicas"]))
+                ok.append(abs(bias) < 2 * se)
+        self.add("Beyond the paper: the drag is steady over the window it is averaged over (the paper's mean "
+                 "assumes it)", "accuracy/drag-along-travel", "the window's first half against the whole window, "
+                 "within 2 s.e. of zero at every speed (pooled over shapes, depths and seeds)",
+                 "; ".join(numbers) + " (the drag rises along the whole travel: docs/accuracy.md, \"The drag length\")",
+                 # A claim about every speed at once: partly only if most speeds pass.
+                 None if not ok else "reproduced" if all(ok) else "partly" if 2 * sum(ok) > len(ok) else
+                 "not reproduced", runs, series=(len(ok), len(SPEEDS)))
+
     def tally(self):
         count = {}
         for row in self.rows:
@@ -499,6 +519,7 @@ def main():
         step()
     c.surface_and_trail(os.path.join(HERE, "snapshots"))
     c.drag_size(os.path.join(ROOT, "results", "paper-drag-size.csv"))
+    c.steady_drag(os.path.join(ROOT, "results", "accuracy", "drag-length-by-speed.csv"))
     c.write(args.out)
     print(f"claims: {len(c.rows)} rows in {args.out}")
 
