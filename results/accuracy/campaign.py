@@ -73,6 +73,10 @@ for factor in (0.5, 0.25, 1.5, 2):
 # seed): the bias is the mean over seeds of independent differences, its standard error their scatter.
 SETTINGS["shared-bed"] = ("shared bed", "one bed per seed, intruder placed", ["bed.shared=true"])
 
+# A smaller scene (issue 9): the 7.5 cm points on half the bed (15638 grains, its surface ~14.6 cm up, 7 cm of bed
+# under the intruder's centre instead of 22). Its own beds, so not paired either.
+SETTINGS["half-bed"] = ("scene size", "half the bed's grains", ["bed.grains=15638"])
+
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
           "settle_wall_seconds", "relax_wall_seconds", "commit"]
@@ -124,11 +128,16 @@ def run_cmd(cmd, log):
 bed_locks = {}
 
 
-def ensure_bed(work, point, seed, shared=False):
+def ensure_bed(work, point, seed, setting):
+    """The bed a setting's replica starts from: the reference's, unless the setting changes the bed (its keys
+    outside drag and sleep), which then has beds of its own; a shared bed serves every intruder of its seed."""
     base, sets = point_sets(point, seed)
+    own = [s for s in SETTINGS[setting][2] if not s.startswith(("drag.", "sleep."))]
     key = f"{base[:-5]}-{point[2]}-D{point[3]}-s{seed}"
-    if shared:  # one bed for every intruder of the seed
-        key, sets = f"{base[:-5]}-shared-s{seed}", [f"seed={seed}", "bed.shared=true"]
+    if "bed.shared=true" in own:
+        key, sets = f"{base[:-5]}-shared-s{seed}", [f"seed={seed}"]
+    key += "".join("-" + s.replace("=", "") for s in own)
+    sets = sets + own
     path = os.path.join(work, "beds", key + ".h5")
     with lock:
         bl = bed_locks.setdefault(key, threading.Lock())
@@ -161,7 +170,7 @@ def summary_of(path):
 
 
 def one(work, setting, point, seed):
-    bed = ensure_bed(work, point, seed, shared="bed.shared=true" in SETTINGS[setting][2])
+    bed = ensure_bed(work, point, seed, setting)
     base, sets = point_sets(point, seed)
     out = os.path.join(work, "replicas", f"{setting}-{point[0]}-s{seed}.h5")
     os.makedirs(os.path.dirname(out), exist_ok=True)
