@@ -48,11 +48,15 @@ SETTINGS = {
 # first design; its rows were made by 012c0c0, before the mean existed, whose test was exactly that).
 # "-i1000": a sleeper also wakes when the force of one step has changed by m 1000 m/s^2 (from af4ed06+1 on;
 # without the suffix, the rows were made before that key existed, when no such test was made: impact 1e12).
-for label, wake, tau, impact in [("sleep-a200-instant", 200, 1.749e-5, 1e12), ("sleep-a100", 100, 2e-3, 1e12),
-                                 ("sleep-a50", 50, 2e-3, 1e12), ("sleep-a100-i1000", 100, 2e-3, 1e3),
-                                 ("sleep-a100-i200", 100, 2e-3, 200)]:
-    SETTINGS[label] = ("sleep", f"wake {wake:g} m/s^2, mean over {tau:g} s, impact {impact:g} m/s^2",
-                       ["sleep.enabled=true", "sleep.window=0.02", "sleep.intruder_margin=0.05",
+# "-m10": a 10 cm margin around the intruder instead of 5.
+for label, wake, tau, impact, margin in [("sleep-a200-instant", 200, 1.749e-5, 1e12, 0.05),
+                                         ("sleep-a100", 100, 2e-3, 1e12, 0.05), ("sleep-a50", 50, 2e-3, 1e12, 0.05),
+                                         ("sleep-a100-i1000", 100, 2e-3, 1e3, 0.05),
+                                         ("sleep-a100-i200", 100, 2e-3, 200, 0.05),
+                                         ("sleep-a100-i200-m10", 100, 2e-3, 200, 0.10)]:
+    SETTINGS[label] = ("sleep", f"wake {wake:g} m/s^2, mean over {tau:g} s, impact {impact:g} m/s^2"
+                       + (f", margin {margin * 100:g} cm" if margin != 0.05 else ""),
+                       ["sleep.enabled=true", "sleep.window=0.02", f"sleep.intruder_margin={margin:g}",
                         "sleep.distance=1e-05", f"sleep.wake_acceleration={wake:g}", f"sleep.force_time={tau:g}",
                         f"sleep.impact_acceleration={impact:g}"])
 
