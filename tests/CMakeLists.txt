@@ -18,6 +18,7 @@ endfunction()
 graindrag_test(test_collisions test_collisions.cpp)
 graindrag_test(test_conservation test_conservation.cpp)
 graindrag_test(test_sliding test_sliding.cpp)
+graindrag_test(test_precision test_precision.cpp)
 graindrag_test(test_rest test_rest.cpp)
 graindrag_test(test_shapes test_shapes.cpp LINK Eigen3::Eigen)  # the brute-force distances
 graindrag_test(test_neighbours test_neighbours.cpp)
