@@ -220,6 +220,20 @@ class Pictures(unittest.TestCase):
                     head = fh.read(8)
                 self.assertTrue(head.startswith(b"\x89PNG") or b"<?xml" in head or head.startswith(b"<svg"), m)
 
+    def test_a_bed_is_drawn_and_other_files_are_refused(self):
+        bed = sorted(glob.glob(os.path.join(SWEEP, "beds", "*.h5")))[0]
+        with tempfile.TemporaryDirectory() as out:
+            self.assertEqual(plot.main([bed, "--out", out]), 0)
+            with open(os.path.join(out, "bed.png"), "rb") as fh:
+                self.assertTrue(fh.read(8).startswith(b"\x89PNG"))
+            other = os.path.join(out, "other.h5")
+            with h5py.File(other, "w") as f:
+                f["x"] = [1.0]
+            self.assertEqual(plot.main([other, "--out", out]), 2)
+            with open(other, "w") as fh:
+                fh.write("not HDF5")
+            self.assertEqual(plot.main([other, "--out", out]), 2)
+
     def test_outline_of_each_shape(self):
         for shape, (lo, hi) in {"circle": (-1, 1), "half-circle": (0, 1), "inverted-half-circle": (-1, 0)}.items():
             x, y = plot.intruder_outline(shape, 1.0)

@@ -1,6 +1,7 @@
-"""Pictures of a replica result or a sweep directory (graindrag plot FILE-OR-DIR --out DIR).
+"""Pictures of a replica result, a settled bed or a sweep directory (graindrag plot FILE-OR-DIR --out DIR).
 
     /usr/bin/python3 -m graindrag.plot r.h5 --out pictures            # a replica
+    /usr/bin/python3 -m graindrag.plot bed.h5 --out pictures          # a bed (graindrag settle)
     /usr/bin/python3 -m graindrag.plot runs/demo --out pictures       # a sweep: its results table
 """
 import argparse
@@ -9,7 +10,9 @@ import sys
 
 import numpy as np
 
-from .files import load_replica, load_results
+import h5py
+
+from .files import load_bed, load_replica, load_results
 
 SHAPE_LABEL = {"circle": "circle", "half-circle": "half-circle", "inverted-half-circle": "inverted half-circle"}
 
@@ -165,6 +168,44 @@ def plot_replica(path, out, fmt="png", color_by="species"):
     return made
 
 
+def plot_bed(path, out, fmt="png"):
+    """The settled bed: grains by species, the held intruder (a shared bed, bed.shared, has none), the surface."""
+    plt = _plt()
+    bed = load_bed(path)
+    g = bed.grains
+    os.makedirs(out, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(12, 4.5))
+    large = g["radius"] > g["radius"].mean()
+    draw_grains(ax, g["x"], g["y"], g["radius"],
+                np.where(large[:, None], [[0.80, 0.45, 0.20, 1]], [[0.25, 0.45, 0.75, 1]]))
+    what = "a shared bed (no intruder)"
+    if bed.intruder is not None:
+        shape = bed.intruder["shape"]
+        shape = shape.decode() if isinstance(shape, bytes) else str(shape)
+        ox, oy = intruder_outline(shape, bed.intruder["radius"], bed.intruder["x"], bed.intruder["y"])
+        ax.fill(ox, oy, color="k", zorder=3)
+        what = f"the {shape} held at ({bed.intruder['x'] * 100:.1f}, {bed.intruder['y'] * 100:.1f}) cm"
+    h = bed.settle["surface_height"]
+    ax.axhline(h, color="k", lw=0.6, ls="--")
+    ax.set_xlim(0, bed.config.get("bed.width", 1.0))
+    ax.set_ylim(0, (g["y"] + g["radius"]).max() * 1.05)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(f"settled bed: {len(g['x'])} grains (small blue, large orange), {what}; surface (dashed) at "
+                 f"{h * 100:.2f} cm, at rest after {bed.settle['time']:.2f} s", fontsize=10)
+    return [_save(fig, out, "bed", fmt)]
+
+
+def kind_of(path):
+    """'replica', 'bed', or None for an HDF5 file graindrag did not write as either (or not HDF5 at all)."""
+    try:
+        with h5py.File(path, "r") as f:
+            return "bed" if "bed/grains" in f else "replica" if "summary" in f else None
+    except OSError:
+        return None
+
+
 def plot_sweep(directory, out, fmt="png"):
     """Drag and lift against V (one series per depth) and against D (one per speed), one panel per shape."""
     plt = _plt()
@@ -209,7 +250,7 @@ def plot_sweep(directory, out, fmt="png"):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="graindrag plot", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("path", help="a replica result (.h5) or a sweep directory")
+    ap.add_argument("path", help="a replica result (.h5), a bed (.h5) or a sweep directory")
     ap.add_argument("--out", required=True, help="directory for the pictures")
     ap.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
     ap.add_argument("--color-by", default="species", choices=["species", "speed"], help="snapshots' colours")
@@ -217,7 +258,12 @@ def main(argv=None):
     if os.path.isdir(a.path):
         made = plot_sweep(a.path, a.out, a.format)
     elif os.path.isfile(a.path):
-        made = plot_replica(a.path, a.out, a.format, a.color_by)
+        kind = kind_of(a.path)
+        if kind is None:
+            print(f"graindrag plot: {a.path}: not a replica result or a bed written by graindrag", file=sys.stderr)
+            return 2
+        made = (plot_bed(a.path, a.out, a.format) if kind == "bed" else
+                plot_replica(a.path, a.out, a.format, a.color_by))
     else:
         print(f"graindrag plot: {a.path}: no such file or directory", file=sys.stderr)
         return 2
