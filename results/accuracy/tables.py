@@ -34,7 +34,8 @@ def mean_se(values):
 def rows_by(rows):
     out = {}
     for r in rows:
-        out.setdefault((r["setting"], r["point"]), {})[int(r["seed"])] = {k: (float(v) if k not in (
+        # Columns added after a row was written are empty in it (relax_wall_seconds: 0, nothing relaxed).
+        out.setdefault((r["setting"], r["point"]), {})[int(r["seed"])] = {k: (float(v or 0) if k not in (
             "setting", "point", "commit") else v) for k, v in r.items()}
     return out
 
@@ -127,25 +128,25 @@ def main():
 
 
 def plot(rows):
+    """One colour per setting, one marker per point (hollow, faint); the pooled row of a setting large and filled."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
     settings = sorted({r["setting"] for r in rows})
-    markers = "osD^vP*X"
+    points = [p[0] for p in campaign.POINTS]
+    markers = dict(zip(points, "os^Dv<"))
     for ax, q in zip(axes, ("drag", "lift")):
         for si, s in enumerate(settings):
             for r in (r for r in rows if r["setting"] == s):
                 pooled_row = r["point"] == "pooled"
                 z = abs(r[f"{q}_error"]) / (1.0 if pooled_row else r[f"{q}_noise"])
                 zse = r[f"{q}_error_se"] / (1.0 if pooled_row else r[f"{q}_noise"])
-                ax.errorbar(r["speedup"], max(z, 1e-2), yerr=zse, fmt=markers[si % len(markers)],
-                            color=f"C{si}", ms=9 if pooled_row else 4, alpha=1.0 if pooled_row else 0.5,
-                            mfc="none" if not pooled_row else f"C{si}", capsize=2,
-                            label=s if pooled_row else None)
-                if not pooled_row:
-                    ax.annotate(r["point"], (r["speedup"], max(z, 1e-2)), fontsize=6, color=f"C{si}",
-                                xytext=(3, 3), textcoords="offset points")
+                ax.errorbar(r["speedup"], max(z, 1e-2), yerr=zse, fmt="o" if pooled_row else markers[r["point"]],
+                            color=f"C{si % 10}", ms=10 if pooled_row else 4, alpha=1.0 if pooled_row else 0.45,
+                            mfc=f"C{si % 10}" if pooled_row else "none", mec="k" if pooled_row else f"C{si % 10}",
+                            capsize=2, zorder=3 if pooled_row else 2)
         ax.axhline(1.0, color="k", ls="--", lw=1)
         ax.text(1.02, 1.08, "noise floor: the paper's 5-seed error bar", fontsize=8)
         ax.set_xscale("log")
@@ -153,9 +154,16 @@ def plot(rows):
         ax.set_xlabel("drag-phase speed-up (reference / setting wall time, one core)", fontsize=9)
         ax.set_title(f"{q}: |bias| / the reference's 5-seed s.e.", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].set_ylabel("|bias| / 5-seed SE (filled: pooled)")
+    axes[0].set_ylabel("|bias| / 5-seed SE (large: pooled over the points)")
     # Beside the panels, not on them: the settings' markers fill both panels' corners.
-    axes[1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    by_setting = [Line2D([], [], ls="none", marker="o", ms=8, color=f"C{si % 10}", mec="k", label=s)
+                  for si, s in enumerate(settings)]
+    by_point = [Line2D([], [], ls="none", marker=markers[p], ms=5, mfc="none", color="0.3", label=p) for p in points]
+    first = axes[1].legend(handles=by_setting, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0),
+                           title="setting", title_fontsize=8)
+    axes[1].add_artist(first)
+    axes[1].legend(handles=by_point, fontsize=7, loc="lower left", bbox_to_anchor=(1.02, 0.0), title="point",
+                   title_fontsize=8)
     fig.tight_layout()
     fig.savefig(OUT_PNG + ".tmp.png", dpi=120, bbox_inches="tight")
     os.replace(OUT_PNG + ".tmp.png", OUT_PNG)
