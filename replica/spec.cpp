@@ -16,6 +16,10 @@ std::uint64_t ReplicaSpec::drag_steps() const {
 }
 
 std::uint64_t ReplicaSpec::settle_steps_per(double interval) const { return steps_in(interval, system.dt); }
+
+std::uint64_t ReplicaSpec::settle_steps_estimate() const {
+  return settle_steps_per(std::min(4 * settle.min_time, settle.max_time));
+}
 std::uint64_t ReplicaSpec::drag_steps_per(double interval) const { return steps_in(interval, drag_dt()); }
 
 std::vector<double> ReplicaSpec::frame_times() const {

@@ -75,6 +75,11 @@ struct ReplicaSpec {
   std::uint64_t drag_steps() const;
   // Steps of the settling (system.dt) or of the drag (drag_dt()) in an interval, at least one.
   std::uint64_t settle_steps_per(double interval) const;
+  // Estimates, for plans and ETAs: a bed comes to rest in 4 settle.min_time (beds of the test and demo scenes
+  // took 1.0 to 3.0 s, settle.min_time = 0.5 s; docs/sweep.md), and a shared bed again around its intruder in a
+  // fifth of that (measured: 0.29-0.88 s against 2.70 s, docs/model.md "Shared beds").
+  std::uint64_t settle_steps_estimate() const;
+  std::uint64_t resettle_steps_estimate() const { return settle_steps_estimate() / 5; }
   std::uint64_t drag_steps_per(double interval) const;
   // The drag times of the snapshots: the listed ones and the multiples of the interval up to the drag's end,
   // sorted, times closer than half a step (which would fall on one step) taken once.

@@ -127,7 +127,8 @@ Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
   // settles it, so the bed is the same whichever replica's process gets here first.
   const cfg::Config& config = ctx.plan.configs[bed.first];
   try {
-    if (!to_spec(config, bed.id).shared_bed) {
+    const ReplicaSpec spec = to_spec(config, bed.id);
+    if (!spec.shared_bed) {
       settle_into(ctx, bed.id, file, config, bed.grains, bed.settle_steps, nullptr);
       return Outcome::Done;
     }
@@ -144,10 +145,10 @@ Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
       const std::optional<Lock> shared_lock = Lock::try_acquire(ctx.layout.lock(shared_id));
       if (!shared_lock) return Outcome::Busy;
       if (!fs::exists(shared_file))
-        settle_into(ctx, shared_id, shared_file, shared_config, bed.grains, bed.settle_steps, nullptr);
+        settle_into(ctx, shared_id, shared_file, shared_config, bed.grains, spec.settle_steps_estimate(), nullptr);
     }
     const Bed shared = store::read_bed(shared_file, config);
-    settle_into(ctx, bed.id, file, config, bed.grains, bed.settle_steps / 4, &shared);
+    settle_into(ctx, bed.id, file, config, bed.grains, spec.resettle_steps_estimate(), &shared);
     return Outcome::Done;
   } catch (const std::runtime_error& e) {  // what a bed can meet (jobs.hpp); anything else is a bug
     why = e.what();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <map>
+#include <set>
 
 #include "config/error.hpp"
 #include "config/load.hpp"
@@ -89,6 +90,7 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
   cell_keys.insert(cell_keys.end(), t.extra_keys.begin(), t.extra_keys.end());
 
   std::map<std::string, std::size_t> beds, cells;
+  std::set<std::string> shared_beds;
   for (std::size_t i = 0; i < n; ++i) {
     const cfg::Config& c = plan.configs[i];
     const ReplicaSpec& s = specs[i];
@@ -106,8 +108,11 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
 
     const auto [bed, new_bed] = beds.try_emplace(joined_values(c, bed_keys), t.beds.size());
     if (new_bed) {
-      const double settle_time = std::min(4 * s.settle.min_time, s.settle.max_time);
-      t.beds.push_back({"", i, {}, s.bed.grains, s.settle_steps_per(settle_time)});
+      const std::uint64_t steps =
+          !s.shared_bed ? s.settle_steps_estimate()
+                        : s.resettle_steps_estimate() +
+                              (shared_beds.insert(shared_bed_text(c)).second ? s.settle_steps_estimate() : 0);
+      t.beds.push_back({"", i, {}, s.bed.grains, steps});
     }
     r.bed = bed->second;
     t.beds[r.bed].replicas.push_back(i);

@@ -36,8 +36,8 @@ struct PlannedBed {
   std::size_t first = 0;              // the replica whose config settles it
   std::vector<std::size_t> replicas;  // every replica that starts from it, in plan order
   std::uint64_t grains = 0;
-  // An estimate, for plans and ETAs: 4 settle.min_time (beds of the test and demo scenes came to rest in
-  // 1.0 to 3.0 s, settle.min_time = 0.5 s; docs/sweep.md).
+  // An estimate, for plans and ETAs (ReplicaSpec::settle_steps_estimate): with bed.shared, the settling again
+  // around the intruder, plus the shared bed's own for the first bed that uses it.
   std::uint64_t settle_steps = 0;
 };
 
