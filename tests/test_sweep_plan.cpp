@@ -67,6 +67,23 @@ TEST(SweepPlan, SpeedsShareABedAndSeedsShareARow) {
   EXPECT_TRUE(t.extra_keys.empty());
 }
 
+// bed.shared: the same beds (one per seed, shape and depth), each estimated at a fifth of a settling (the settling
+// again around its intruder), and each seed's shared bed once in full, with the first bed that uses it.
+TEST(SweepPlan, SharedBedsAreCountedOncePerSeed) {
+  const Plan p = plan_of(kGrid + "\"bed.shared\" = true\n");
+  const sweep::PlanTable& t = p.table;
+  ASSERT_EQ(t.beds.size(), 30u);
+  const ReplicaSpec spec = to_spec(p.configs.front(), "s.toml");
+  std::uint64_t steps = 0;
+  std::set<std::int64_t> seeds_seen;
+  for (const sweep::PlannedBed& b : t.beds) {
+    const bool first_of_seed = seeds_seen.insert(t.replicas[b.first].seed).second;
+    EXPECT_EQ(b.settle_steps, spec.resettle_steps_estimate() + (first_of_seed ? spec.settle_steps_estimate() : 0));
+    steps += b.settle_steps;
+  }
+  EXPECT_EQ(steps, 30 * spec.resettle_steps_estimate() + 5 * spec.settle_steps_estimate());
+}
+
 TEST(SweepPlan, ReplicaColumnsAreTheirConfigsValues) {
   const Plan p = plan_of(kGrid);
   for (std::size_t i = 0; i < p.configs.size(); ++i) {
