@@ -72,6 +72,12 @@ for factor in (0.5, 0.25, 1.5, 2):
     SETTINGS[f"ct-x{factor:g}"] = ("time step, fixed slip cap", f"{factor:g} dt at cap_time = dt/0.2",
                                    [f"drag.dt_factor={factor:g}", "drag.cap_time=8.745e-05"])
 
+# The regularisation at the paper's step (the other open question of the reference): the drag's slip cap as
+# eta = dt / cap_time of 0.1 (the regularisation's slip speed doubled) and 0.4 (halved, towards the sign law).
+for eta in (0.1, 0.4):
+    SETTINGS[f"eta-{eta:g}"] = ("slip cap at the paper's step", f"eta = {eta:g}",
+                                [f"drag.cap_time={1.749e-5 / eta:.6g}"])
+
 # Shared beds (docs/model.md, "Shared beds"): the seed's bed settled once without an intruder, the point's intruder
 # placed into it and the bed settled again around it. Not paired with the reference's bed (another bed of the same
 # seed): the bias is the mean over seeds of independent differences, its standard error their scatter.
