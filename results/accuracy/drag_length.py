@@ -98,18 +98,15 @@ def main(digests):
                      "window_m": full, "se_full_window": a / np.sqrt(full),
                      "length_for_1pct_of_drag_m": (a / target) ** 2,
                      "seed_sd_full_window": seed_sd(cells[(shape, speed, depth, grains)], q)})
-    out = os.path.join(HERE, "drag-length.csv")
-    with open(out + ".tmp", "w") as fh:
-        names = list(rows[0]) if rows else []
-        fh.write("# the drag length from results/paper/figures/digests (drag_length.py); lengths in m of travel, "
-                 "errors in N; seed_sd_full_window: the seeds' standard deviation of the full-window mean, over "
-                 "cells with >= 3 seeds (nan: fewer)\n")
-        fh.write(",".join(names) + "\n")
-        for r in rows:
-            fh.write(",".join(f"{r[n]:.6g}" if isinstance(r[n], float) else str(r[n]) for n in names) + "\n")
-    os.replace(out + ".tmp", out)
+    out = write_csv("drag-length.csv", "the drag length from results/paper/figures/digests (drag_length.py); lengths "
+                    "in m of travel, errors in N; seed_sd_full_window: the seeds' standard deviation of the "
+                    "full-window mean, over cells with >= 3 seeds (nan: fewer)", rows)
     by_speed = speed_rows(rows, half)
-    write_speed_table(by_speed)
+    write_csv("drag-length-by-speed.csv", "per speed, pooled over shapes, depths and seeds of "
+              "results/paper/figures/digests (drag_length.py): the median (min, max over cells) travel a 1 % error "
+              "of a replica's mean drag needs, the median error over the paper's window (% of the drag), and the "
+              "bias of the window's first half against the whole window (mean over replicas +- its standard "
+              "error; drag in % of the drag, lift in N)", by_speed)
     plot(rows, by_cell, by_speed)
     along_travel(reps)
     print(f"drag_length: {len(reps)} replicas, {len(rows)} rows -> {out}")
@@ -126,8 +123,6 @@ def speed_rows(rows, half):
         drag = [r for r in rows if r["speed"] == speed and r["quantity"] == "drag"]
         lengths = [r["length_for_1pct_of_drag_m"] for r in drag]
         windows = [r["window_m"] for r in drag]
-        se_pct = [100 * r["se_full_window"] * np.sqrt(r["window_m"] / r["length_for_1pct_of_drag_m"]) / 1.0
-                  for r in drag]  # a / sqrt(window) in % of the drag: 1 % at L(1 %)
         db, dbse = mean_se(half[speed]["drag"])
         lb, lbse = mean_se(half[speed]["lift"])
         out.append({"speed": speed, "replicas": len(half[speed]["drag"]), "cells": len(drag),
@@ -137,22 +132,20 @@ def speed_rows(rows, half):
                     "replica_error_full_window_pct": float(np.median([np.sqrt(L / w) for L, w in zip(lengths, windows)])),
                     "half_window_drag_bias_pct": db, "half_window_drag_bias_se_pct": dbse,
                     "half_window_lift_bias_N": lb, "half_window_lift_bias_se_N": lbse})
-        del se_pct
     return out
 
 
-def write_speed_table(by_speed):
-    out = os.path.join(HERE, "drag-length-by-speed.csv")
-    names = list(by_speed[0])
+def write_csv(name, comment, rows):
+    """results/accuracy/NAME, atomically: the comment line, a header of rows[0]'s keys, one line per row."""
+    out = os.path.join(HERE, name)
+    names = list(rows[0]) if rows else []
     with open(out + ".tmp", "w") as fh:
-        fh.write("# per speed, pooled over shapes, depths and seeds of results/paper/figures/digests (drag_length.py): "
-                 "the median (min, max over cells) travel a 1 % error of a replica's mean drag needs, the median "
-                 "error over the paper's window (% of the drag), and the bias of the window's first half against "
-                 "the whole window (mean over replicas +- its standard error; drag in % of the drag, lift in N)\n")
+        fh.write(f"# {comment}\n")
         fh.write(",".join(names) + "\n")
-        for r in by_speed:
+        for r in rows:
             fh.write(",".join(f"{r[n]:.6g}" if isinstance(r[n], float) else str(r[n]) for n in names) + "\n")
     os.replace(out + ".tmp", out)
+    return out
 
 
 RANGES = [("V < 0.7 m/s", 0.0, 0.7), ("0.7 <= V < 2 m/s", 0.7, 2.0), ("V >= 2 m/s", 2.0, 10.0)]
