@@ -50,7 +50,14 @@ int export_lammps_command(const ExportLammpsArgs& a) {
     std::string name = a.file.stem().string(), source = a.file.filename().string();
     if (is_bed(a.file)) {
       if (a.frame) throw cfg::Error("--frame", "", a.file.string() + " is a bed: it has no frames");
-      grains = store::read_bed(a.file, config).grains;
+      Bed bed = store::read_bed(a.file, config);
+      if (!bed.intruder)
+        throw cfg::Error(a.file.string(), "bed.shared",
+                         "a shared bed (bed.shared = true), settled without an intruder: export a bed made from it, "
+                         "which holds its intruder (a sweep's beds/bNNNN.h5)");
+      grains = std::move(bed.grains);
+      intruder_x = bed.intruder->x;
+      intruder_y = bed.intruder->y;
     } else {
       const std::size_t frames = store::frame_count(a.file);
       if (frames == 0)

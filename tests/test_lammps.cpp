@@ -334,6 +334,17 @@ TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
   EXPECT_FALSE(std::filesystem::exists(other / "lmp"));
 }
 
+// A shared bed (bed.shared) holds no intruder: there is no scene to export until one is placed into it.
+TEST_F(Exported, ASharedBedIsRefusedWithNothingWritten) {
+  const auto other = scratch("lammps-shared");
+  const cfg::Config shared = small_config({"bed.shared=true"});
+  store::write_bed(other / "bed.h5", bed_from_grains(to_spec(shared, "small.toml"), lattice()), shared);
+  const Outcome o = graindrag("export-lammps " + (other / "bed.h5").string() + " --out " + (other / "lmp").string());
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("bed.shared"), std::string::npos) << o.err;
+  EXPECT_FALSE(std::filesystem::exists(other / "lmp"));
+}
+
 TEST_F(Exported, AnOutputInAMissingDirectoryIsRefused) {
   const Outcome o = graindrag("export-lammps " + (dir / "bed.h5").string() + " --out " + (dir / "no" / "lmp").string());
   EXPECT_EQ(o.status, 2) << o.err;
