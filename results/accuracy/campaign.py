@@ -236,10 +236,10 @@ def cmd_timing(args):
             for rnd in range(args.rounds):
                 if any(r["setting"] == setting and r["point"] == point[0] and int(r["round"]) == rnd for r in rows):
                     continue
-                bed = ensure_bed(args.work, point, args.seed)
                 base, sets = point_sets(point, args.seed)
                 secs = {}
                 for which in ("reference", setting) if rnd % 2 == 0 else (setting, "reference"):
+                    bed = ensure_bed(args.work, point, args.seed, which)
                     out = os.path.join(args.work, "timing.h5")
                     cmd = [graindrag(), "run", os.path.join(CONFIG, base), "--bed", bed, "--threads", "1", "--out", out]
                     for x in sets + SETTINGS[which][2]:
