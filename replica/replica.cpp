@@ -96,10 +96,7 @@ Replica Replica::settle_from(const ReplicaSpec& spec, Particles grains) {
 
 Replica Replica::from_bed(const ReplicaSpec& spec, Bed bed) {
   Replica r(spec);
-  if (bed.intruder)
-    r.start_drag(std::move(bed));
-  else
-    r.place_intruder(std::move(bed));
+  r.start_from(std::move(bed));
   return r;
 }
 
@@ -160,6 +157,13 @@ void Replica::place_intruder(Bed bed) {
   phase_ = Phase::Settle;
 }
 
+void Replica::start_from(Bed bed) {
+  if (bed.intruder)
+    start_drag(std::move(bed));
+  else
+    place_intruder(std::move(bed));
+}
+
 bool Replica::relaxing() const { return phase_ == Phase::Settle && spec_.shared_bed && sys_->intruder(); }
 
 void Replica::start_drag(Bed bed) {
@@ -184,11 +188,7 @@ void Replica::start_drag(Bed bed) {
 Replica::Stop Replica::advance(const ProgressFn& progress) {
   if (settled_pending_) {
     settled_pending_ = false;
-    Bed b = bed();
-    if (b.intruder)
-      start_drag(std::move(b));
-    else
-      place_intruder(std::move(b));
+    start_from(bed());
   }
   switch (phase_) {
     case Phase::Settle:

@@ -129,6 +129,7 @@ class Replica {
 
  private:
   explicit Replica(const ReplicaSpec& spec) : spec_(spec), frame_times_(spec.frame_times()) {}
+  void start_from(Bed bed);  // the drag, or first the intruder placed into a shared bed (no intruder yet)
   void start_drag(Bed bed);
   void place_intruder(Bed bed);  // a shared bed's: then it settles again around it
   bool relaxing() const;         // settling again around the intruder placed into a shared bed
