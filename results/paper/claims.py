@@ -502,8 +502,9 @@ class Claims:
                  "the leading point. Fig. 1 is a schematic in the paper, a frame of our bed here.", "",
                  self.tally(), "",
                  "| claim | figure | test | our numbers | verdict |", "|---|---|---|---|---|"]
-        for claim, figure, test, numbers, verdict in self.rows:
-            lines.append(f"| {claim} | {figure} | {test} | {numbers} | {verdict} |")
+        for row in self.rows:
+            # A "|" inside a cell (|φ|) would end it: GitHub's tables take it escaped.
+            lines.append("| " + " | ".join(str(cell).replace("|", "\\|") for cell in row) + " |")
         lines += [""]
         with open(path + ".tmp", "w") as fh:
             fh.write("\n".join(lines))
