@@ -324,25 +324,24 @@ TEST_F(Exported, AFrameOfAResultIsExportedWithItsSpinsTheIntruderWhereItWasAndTh
   EXPECT_NE(no_frame.err.find("--frame 0 .. 1"), std::string::npos) << no_frame.err;
 }
 
-TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
-  const auto other = scratch("lammps-half");
-  const cfg::Config half = small_config({"intruder.shape=half-circle"});
-  store::write_bed(other / "bed.h5", bed_from_grains(to_spec(half, "small.toml"), lattice()), half);
+// The bed of a config with `set` (a lattice, as the fixture's): its export exits 2 naming `key`, writing nothing.
+::testing::AssertionResult export_refused(const std::string& name, const std::string& set, const std::string& key) {
+  const auto other = scratch("lammps-" + name);
+  const cfg::Config config = small_config({set});
+  store::write_bed(other / "bed.h5", bed_from_grains(to_spec(config, "small.toml"), lattice()), config);
   const Outcome o = graindrag("export-lammps " + (other / "bed.h5").string() + " --out " + (other / "lmp").string());
-  EXPECT_EQ(o.status, 2) << o.err;
-  EXPECT_NE(o.err.find("intruder.shape"), std::string::npos) << o.err;
-  EXPECT_FALSE(std::filesystem::exists(other / "lmp"));
+  if (o.status != 2 || o.err.find(key) == std::string::npos || std::filesystem::exists(other / "lmp"))
+    return ::testing::AssertionFailure() << "exit " << o.status << ": " << o.err;
+  return ::testing::AssertionSuccess();
+}
+
+TEST_F(Exported, AHalfCircleIsRefusedWithNothingWritten) {
+  EXPECT_TRUE(export_refused("half", "intruder.shape=half-circle", "intruder.shape"));
 }
 
 // A shared bed (bed.shared) holds no intruder: there is no scene to export until one is placed into it.
 TEST_F(Exported, ASharedBedIsRefusedWithNothingWritten) {
-  const auto other = scratch("lammps-shared");
-  const cfg::Config shared = small_config({"bed.shared=true"});
-  store::write_bed(other / "bed.h5", bed_from_grains(to_spec(shared, "small.toml"), lattice()), shared);
-  const Outcome o = graindrag("export-lammps " + (other / "bed.h5").string() + " --out " + (other / "lmp").string());
-  EXPECT_EQ(o.status, 2) << o.err;
-  EXPECT_NE(o.err.find("bed.shared"), std::string::npos) << o.err;
-  EXPECT_FALSE(std::filesystem::exists(other / "lmp"));
+  EXPECT_TRUE(export_refused("shared", "bed.shared=true", "bed.shared"));
 }
 
 TEST_F(Exported, AnOutputInAMissingDirectoryIsRefused) {
