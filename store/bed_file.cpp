@@ -45,8 +45,7 @@ Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
     if (!shared) b.intruder = read_intruder(root.open_group("bed/intruder"));
     b.settle = read_settle(root.open_group(result::group::settle));
     const ReplicaSpec run = spec_of(run_config);
-    check_contents(path, b.grains, b.intruder ? &*b.intruder : nullptr, &b.settle, run.bed.width,
-                   run.system.max_overlap);
+    check_contents(path, b.grains, b.intruder, &b.settle, run.bed.width, run.system.max_overlap);
     return b;
   });
 }

@@ -199,8 +199,8 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     const ReplicaSpec run = spec_of(config);
     // Only a shared bed settles without its intruder (bed.shared).
     if (!st.intruder && !(run.shared_bed && st.phase == Phase::Settle)) no_intruder(path);
-    check_contents(path, st.grains, st.intruder ? &*st.intruder : nullptr,
-                   st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width, run.system.max_overlap);
+    check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width,
+                   run.system.max_overlap);
     return st;
   });
 }

@@ -20,7 +20,7 @@ std::string grain(const Particles& p, std::size_t i) { return "grain " + std::to
 
 void no_intruder(const std::filesystem::path& path) { bad(path, "it holds no intruder"); }
 
-void check_contents(const std::filesystem::path& path, const Particles& p, const Intruder* in,
+void check_contents(const std::filesystem::path& path, const Particles& p, const std::optional<Intruder>& in,
                     const SettleReport* settle, double width, double max_overlap) {
   const std::size_t n = p.size();
   if (n == 0) bad(path, "it holds no grains");
