@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 cfg::Config config_of(const fs::path& file) {
   return store::read_input(file, "a bed or a result written by graindrag", [&] {
-    const h5::File f = h5::File::open(file.string());
+    const io::h5::File f = io::h5::File::open(file.string());
     if (!f.root().exists("config"))
       throw store::Mismatch(file.string() + " is not a bed or a result written by graindrag (no /config)");
     return cfg::parse(replica_schema(), f.root().read_string("config"), file.string() + ":/config");
@@ -35,7 +35,7 @@ cfg::Config config_of(const fs::path& file) {
 
 bool is_bed(const fs::path& file) {
   return store::read_input(file, "a bed or a result written by graindrag",
-                           [&] { return h5::File::open(file.string()).root().exists("bed/grains"); });
+                           [&] { return io::h5::File::open(file.string()).root().exists("bed/grains"); });
 }
 
 }  // namespace

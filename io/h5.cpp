@@ -8,7 +8,7 @@
 
 #include "io/h5_detail.hpp"
 
-namespace gd::h5 {
+namespace gd::io::h5 {
 
 using namespace detail;
 
@@ -357,4 +357,4 @@ std::string Group::unit(std::string_view dataset) const {
   return "";
 }
 
-}  // namespace gd::h5
+}  // namespace gd::io::h5

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-namespace gd::h5 {
+namespace gd::io::h5 {
 
 // The message names the file, the object path and what went wrong, followed by HDF5's own explanation.
 struct Error : std::runtime_error {
@@ -158,4 +158,4 @@ class File {
   std::string path_;
 };
 
-}  // namespace gd::h5
+}  // namespace gd::io::h5

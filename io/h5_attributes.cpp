@@ -6,7 +6,7 @@
 
 #include "io/h5_detail.hpp"
 
-namespace gd::h5 {
+namespace gd::io::h5 {
 
 using namespace detail;
 
@@ -189,4 +189,4 @@ std::vector<Group::NamedUnit> Group::attr_units() const {
   return out;
 }
 
-}  // namespace gd::h5
+}  // namespace gd::io::h5

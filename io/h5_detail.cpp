@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-namespace gd::h5 {
+namespace gd::io::h5 {
 
 // Identifiers may outlive their file (closing a file closes its objects), so check before letting go.
 Handle::Handle(const Handle& other) : id_(other.id_) {
@@ -116,4 +116,4 @@ Handle string_type(std::size_t size, Id loc, std::string_view name, H5T_cset_t c
 }
 
 }  // namespace detail
-}  // namespace gd::h5
+}  // namespace gd::io::h5

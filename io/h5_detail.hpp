@@ -10,7 +10,7 @@
 
 #include "io/h5.hpp"
 
-namespace gd::h5::detail {
+namespace gd::io::h5::detail {
 
 static_assert(std::is_same_v<Id, hid_t>);
 
@@ -68,4 +68,4 @@ Id memory_type() {
   if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
 }
 
-}  // namespace gd::h5::detail
+}  // namespace gd::io::h5::detail

@@ -17,8 +17,8 @@ using namespace gd::replica;  // the replica this file reads, writes or runs
 
 void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Config& config) {
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
-    h5::File f = h5::File::create(tmp.string());
-    const h5::Group root = f.root();
+    io::h5::File f = io::h5::File::create(tmp.string());
+    const io::h5::Group root = f.root();
     io::write_provenance(root, io::current_provenance(), config.to_toml(), spec_of(config).seed);
     write_particles(root.group("bed/grains"), bed.grains);
     if (bed.intruder) write_intruder(root.group("bed/intruder"), *bed.intruder);
@@ -29,8 +29,8 @@ void write_bed(const std::filesystem::path& path, const Bed& bed, const cfg::Con
 
 Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
   return read_input(path, "a bed written by graindrag settle", [&] {
-    const h5::File f = h5::File::open(path.string());
-    const h5::Group root = f.root();
+    const io::h5::File f = io::h5::File::open(path.string());
+    const io::h5::Group root = f.root();
     if (!root.exists("bed/grains") || !root.exists("config"))
       throw Mismatch(path.string() + " is not a bed written by graindrag settle");
     const cfg::Config made = cfg::parse(replica_schema(), root.read_string("config"), path.string() + ":/config");

@@ -68,14 +68,14 @@ constexpr std::array<Bound<SleepState, AlignedVector<double>>, 7> kSleepArrays{{
     {{"rest_fy", "N"}, &SleepState::rest_fy}}};
 constexpr Field kAnchorStep{"anchor_step", "1", Kind::count};
 
-void write_series(const h5::Group& g, const TimeSeries& s) {
+void write_series(const io::h5::Group& g, const TimeSeries& s) {
   for (int c = 0; c < TimeSeries::kColumns; ++c)
     g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
   g.write(kPending, std::span<const double>(s.pending), {s.pending.size()}, "");
   g.set_attr(kPendingSteps, static_cast<std::uint64_t>(s.pending_steps));
 }
 
-TimeSeries read_series(const h5::Group& g) {
+TimeSeries read_series(const io::h5::Group& g) {
   TimeSeries s;
   for (int c = 0; c < TimeSeries::kColumns; ++c) s.columns[c] = g.read<double>(TimeSeries::name(c));
   const std::vector<double> pending = g.read<double>(kPending);
@@ -85,11 +85,11 @@ TimeSeries read_series(const h5::Group& g) {
   return s;
 }
 
-void write_frames(const h5::Group& g, const std::vector<Frame>& frames) {
+void write_frames(const io::h5::Group& g, const std::vector<Frame>& frames) {
   g.set_attr(kFrameCount, static_cast<std::uint64_t>(frames.size()));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Frame& f = frames[k];
-    const h5::Group fg = g.group(std::to_string(k));
+    const io::h5::Group fg = g.group(std::to_string(k));
     fg.set_attr(kFrameTime.name, f.time);
     fg.set_attr(kFrameStep.name, f.step);
     fg.set_attr(kIntruderX.name, f.intruder_x);
@@ -99,10 +99,10 @@ void write_frames(const h5::Group& g, const std::vector<Frame>& frames) {
   }
 }
 
-std::vector<Frame> read_frames(const h5::Group& g) {
+std::vector<Frame> read_frames(const io::h5::Group& g) {
   std::vector<Frame> frames(g.attr_u64(kFrameCount));
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    const h5::Group fg = g.open_group(std::to_string(k));
+    const io::h5::Group fg = g.open_group(std::to_string(k));
     Frame& f = frames[k];
     f.time = fg.attr_f64(kFrameTime.name);
     f.step = fg.attr_i64(kFrameStep.name);
@@ -123,10 +123,10 @@ std::vector<Frame> read_frames(const h5::Group& g) {
 
 void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st, const cfg::Config& config) {
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
-    h5::File f = h5::File::create(tmp.string());
-    const h5::Group root = f.root();
+    io::h5::File f = io::h5::File::create(tmp.string());
+    const io::h5::Group root = f.root();
     io::write_provenance(root, io::current_provenance(), config.to_toml(), spec_of(config).seed);
-    const h5::Group c = root.group("checkpoint");
+    const io::h5::Group c = root.group("checkpoint");
     c.set_attr(kPhase, static_cast<std::int64_t>(st.phase));
     c.set_attr(kTime.name, st.time);
     c.set_attr(kSteps.name, static_cast<std::uint64_t>(st.steps));
@@ -136,11 +136,11 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     if (st.intruder) write_intruder(c.group("intruder"), *st.intruder);
     write_settle(c.group("settle"), st.settle);
     write_series(c.group("series"), st.series);
-    const h5::Group pr = c.group("profiles");
+    const io::h5::Group pr = c.group("profiles");
     pr.set_attr(kBins, static_cast<std::int64_t>(st.profiles.bins));
     pr.set_attr(kProfileSteps, static_cast<std::uint64_t>(st.profiles.steps));
     for (const auto& [field, v] : kProfileSums) write_field(pr, field, st.profiles.*v, {(st.profiles.*v).size()});
-    const h5::Group fi = c.group("fields");
+    const io::h5::Group fi = c.group("fields");
     fi.set_attr(kCells.name, static_cast<std::int64_t>(st.fields.cells));
     fi.set_attr(kWindow.name, st.fields.window);
     fi.set_attr(kFrames.name, static_cast<std::uint64_t>(st.fields.frames));
@@ -148,8 +148,8 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     for (const auto& [field, v] : kFieldSums) write_field(fi, field, st.fields.*v, {(st.fields.*v).size()});
     write_frames(c.group("frames"), st.frames);
     if (st.sleep.size()) {
-      const h5::Group s = c.group("sleep");
-      const h5::Dims d{st.sleep.size()};
+      const io::h5::Group s = c.group("sleep");
+      const io::h5::Dims d{st.sleep.size()};
       for (const auto& [field, v] : kSleepArrays) write_field(s, field, st.sleep.*v, d);
       s.write(kAnchorStep.name, std::span<const std::uint64_t>(st.sleep.anchor_step), d, kAnchorStep.unit);
     }
@@ -159,13 +159,13 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
 
 ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Config& config) {
   return read_input(path, "a checkpoint written by graindrag", [&] {
-    const h5::File f = h5::File::open(path.string());
-    const h5::Group root = f.root();
+    const io::h5::File f = io::h5::File::open(path.string());
+    const io::h5::Group root = f.root();
     if (!root.exists("checkpoint") || !root.exists("config"))
       throw Mismatch(path.string() + " is not a checkpoint written by graindrag");
     if (root.read_string("config") != config.to_toml())
       throw Mismatch(path.string() + " is the checkpoint of a run with another configuration: remove it to start over");
-    const h5::Group c = root.open_group("checkpoint");
+    const io::h5::Group c = root.open_group("checkpoint");
     ReplicaState st;
     st.phase = static_cast<Phase>(c.attr_i64(kPhase));
     st.time = c.attr_f64(kTime.name);
@@ -175,18 +175,18 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     if (c.exists("intruder")) st.intruder = read_intruder(c.open_group("intruder"));
     st.settle = read_settle(c.open_group("settle"));
     st.series = read_series(c.open_group("series"));
-    const h5::Group pr = c.open_group("profiles");
+    const io::h5::Group pr = c.open_group("profiles");
     st.profiles.bins = static_cast<int>(pr.attr_i64(kBins));
     st.profiles.steps = pr.attr_u64(kProfileSteps);
     for (const auto& [field, v] : kProfileSums) st.profiles.*v = pr.read<double>(field.name);
-    const h5::Group fi = c.open_group("fields");
+    const io::h5::Group fi = c.open_group("fields");
     st.fields.cells = static_cast<int>(fi.attr_i64(kCells.name));
     st.fields.window = fi.attr_f64(kWindow.name);
     st.fields.frames = fi.attr_u64(kFrames.name);
     for (const auto& [field, v] : kFieldSums) st.fields.*v = fi.read<double>(field.name);
     st.frames = read_frames(c.open_group("frames"));
     if (c.exists("sleep")) {
-      const h5::Group s = c.open_group("sleep");
+      const io::h5::Group s = c.open_group("sleep");
       for (const auto& [field, v] : kSleepArrays) {
         const std::vector<double> data = s.read<double>(field.name);
         (st.sleep.*v).assign(data.begin(), data.end());
@@ -194,7 +194,7 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
       st.sleep.anchor_step = s.read<std::uint64_t>(kAnchorStep.name);
       for (const auto& [field, v] : kSleepArrays)
         if ((st.sleep.*v).size() != st.grains.size() || st.sleep.anchor_step.size() != st.grains.size())
-          throw h5::Error(s.path() + "/" + std::string(field.name) + " does not hold one value per grain");
+          throw io::h5::Error(s.path() + "/" + std::string(field.name) + " does not hold one value per grain");
     }
     const ReplicaSpec run = spec_of(config);
     // Only a shared bed settles without its intruder (bed.shared).

@@ -15,7 +15,7 @@ constexpr const char* kKind = "a result written by graindrag run with snapshots"
 
 std::size_t frame_count(const std::filesystem::path& result) {
   return read_input(result, kKind, [&]() -> std::size_t {
-    const h5::File f = h5::File::open(result.string());
+    const io::h5::File f = io::h5::File::open(result.string());
     if (!f.root().exists("particles/all/position")) return 0;
     return f.root().open_group("particles/all/position").read<double>("time").size();
   });
@@ -23,9 +23,9 @@ std::size_t frame_count(const std::filesystem::path& result) {
 
 FrameGrains read_frame(const std::filesystem::path& result, std::size_t index, const ReplicaSpec& spec) {
   return read_input(result, kKind, [&] {
-    const h5::File f = h5::File::open(result.string());
-    const h5::Group all = f.root().open_group("particles/all");
-    h5::Dims dims;
+    const io::h5::File f = io::h5::File::open(result.string());
+    const io::h5::Group all = f.root().open_group("particles/all");
+    io::h5::Dims dims;
     const std::vector<double> position = all.open_group("position").read<double>("value", &dims);
     const std::vector<double> velocity = all.open_group("velocity").read<double>("value");
     const std::vector<double> radius = all.open_group("radius").read<double>("value");

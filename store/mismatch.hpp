@@ -20,7 +20,7 @@ template <class Read>
 auto read_input(const std::filesystem::path& path, const std::string& kind, Read&& read) {
   try {
     return read();
-  } catch (const h5::Error& e) {
+  } catch (const io::h5::Error& e) {
     throw Mismatch(path.string() + " is not " + kind + " (" + e.what() + ")");
   }
 }

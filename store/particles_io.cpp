@@ -37,18 +37,18 @@ constexpr std::array<Bound<Intruder, double>, 5> kIntruder{{{{"radius", "m"}, &I
 
 Shape shape_from(std::string_view name) {
   if (const std::optional<Shape> shape = shape_named(name)) return *shape;
-  throw h5::Error("unknown intruder shape '" + std::string(name) + "'");
+  throw io::h5::Error("unknown intruder shape '" + std::string(name) + "'");
 }
 
 }  // namespace
 
-void write_particles(const h5::Group& g, const Particles& p) {
-  const h5::Dims dims{p.size()};
+void write_particles(const io::h5::Group& g, const Particles& p) {
+  const io::h5::Dims dims{p.size()};
   for (const auto& [f, v] : kArrays) write_field(g, f, p.*v, dims);
   g.write(kId, std::span<const std::uint32_t>(p.id), dims, "");
 }
 
-Particles read_particles(const h5::Group& g) {
+Particles read_particles(const io::h5::Group& g) {
   Particles p;
   for (const auto& [f, v] : kArrays) {
     const std::vector<double> data = g.read<double>(f.name);
@@ -58,7 +58,7 @@ Particles read_particles(const h5::Group& g) {
   const std::size_t n = p.x.size();
   for (const auto& [f, v] : kArrays)
     if ((p.*v).size() != n)
-      throw h5::Error(g.path() + "/" + std::string(f.name) + " has " + std::to_string((p.*v).size()) +
+      throw io::h5::Error(g.path() + "/" + std::string(f.name) + " has " + std::to_string((p.*v).size()) +
                       " values, x has " + std::to_string(n));
   p.inv_mass.resize(n);
   p.inv_inertia.resize(n);
@@ -69,13 +69,13 @@ Particles read_particles(const h5::Group& g) {
   return p;
 }
 
-void write_intruder(const h5::Group& g, const Intruder& in) {
+void write_intruder(const io::h5::Group& g, const Intruder& in) {
   g.set_attr(kShape, shape_name(in.shape));
   for (const auto& [f, v] : kIntruder) g.set_attr(f.name, in.*v);
   set_units(g, kIntruder);
 }
 
-Intruder read_intruder(const h5::Group& g) {
+Intruder read_intruder(const io::h5::Group& g) {
   Intruder in;
   in.shape = shape_from(g.attr_str(kShape));
   for (const auto& [f, v] : kIntruder) in.*v = g.attr_f64(f.name);

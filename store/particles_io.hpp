@@ -6,10 +6,10 @@
 
 namespace gd::store {
 
-void write_particles(const h5::Group& g, const Particles& p);
-Particles read_particles(const h5::Group& g);
+void write_particles(const io::h5::Group& g, const Particles& p);
+Particles read_particles(const io::h5::Group& g);
 
-void write_intruder(const h5::Group& g, const Intruder& in);
-Intruder read_intruder(const h5::Group& g);
+void write_intruder(const io::h5::Group& g, const Intruder& in);
+Intruder read_intruder(const io::h5::Group& g);
 
 }  // namespace gd::store

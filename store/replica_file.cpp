@@ -22,8 +22,8 @@ namespace {
 
 namespace rs = result::summary;
 
-void write_summary(const h5::Group& g, const Replica& r) {
-  std::vector<h5::Group::NamedUnit> units;
+void write_summary(const io::h5::Group& g, const Replica& r) {
+  std::vector<io::h5::Group::NamedUnit> units;
   for (const SummaryEntry& e : r.summary()) {
     if (e.kind == result::Kind::count)
       g.set_attr(e.name, static_cast<std::uint64_t>(e.value));
@@ -39,9 +39,9 @@ void write_summary(const h5::Group& g, const Replica& r) {
 
 // The columns, each on the scale of the rows' drag time; and as H5MD observables (/observables/<column>: value
 // and time are the same datasets, linked, with the step at each row's end).
-void write_timeseries(const h5::Group& root, const Replica& r) {
+void write_timeseries(const io::h5::Group& root, const Replica& r) {
   const TimeSeries& s = r.series();
-  const h5::Group g = root.group(result::group::timeseries);
+  const io::h5::Group g = root.group(result::group::timeseries);
   for (int c = 0; c < TimeSeries::kColumns; ++c)
     g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
   const std::string time(TimeSeries::name(TimeSeries::Time));
@@ -50,12 +50,12 @@ void write_timeseries(const h5::Group& root, const Replica& r) {
     if (c != TimeSeries::Time) g.attach_scale(TimeSeries::name(c), time, 0);
 
   const std::vector<std::int64_t> steps = r.series_steps();
-  const h5::Group observables = root.group(result::group::observables);
+  const io::h5::Group observables = root.group(result::group::observables);
   std::string first_step;
   for (int c = 0; c < TimeSeries::kColumns; ++c) {
     if (c == TimeSeries::Time) continue;
     const std::string name(TimeSeries::name(c));
-    const h5::Group o = observables.group(name);
+    const io::h5::Group o = observables.group(name);
     const std::string series = fmt::format("/{}/", result::group::timeseries);
     o.link(series + name, "value");
     o.link(series + time, "time");
@@ -72,7 +72,7 @@ namespace rp = result::profiles;
 namespace rf = result::fields;
 
 // Means per step of the window: the force on the part of the outline in each bin, and its contact number.
-void write_profiles(const h5::Group& g, const Profiles& p) {
+void write_profiles(const io::h5::Group& g, const Profiles& p) {
   const std::size_t n = static_cast<std::size_t>(p.bins);
   const double inv = p.steps ? 1.0 / static_cast<double>(p.steps) : 0.0;
   std::vector<double> centre(n), edges(n + 1), lift(n), drag(n), contacts(n);
@@ -95,7 +95,7 @@ void write_profiles(const h5::Group& g, const Profiles& p) {
 
 // Time averages over the field frames. Velocities are means over the grains seen in a cell, 0 in a cell
 // no grain ever entered (count tells them apart).
-void write_fields(const h5::Group& g, const Fields& f) {
+void write_fields(const io::h5::Group& g, const Fields& f) {
   const std::size_t c = static_cast<std::size_t>(f.cells), n = c * c;
   const double h = f.cell_size();
   const double per_area = f.frames ? 1.0 / (static_cast<double>(f.frames) * h * h) : 0.0;
@@ -107,7 +107,7 @@ void write_fields(const h5::Group& g, const Fields& f) {
     vx[k] = f.count[k] > 0 ? f.vx[k] / f.count[k] : 0.0;
     vy[k] = f.count[k] > 0 ? f.vy[k] / f.count[k] : 0.0;
   }
-  const h5::Dims grid{c, c};
+  const io::h5::Dims grid{c, c};
   write_field(g, rf::x, centres, {c});
   write_field(g, rf::y, centres, {c});
   write_field(g, rf::number_density, density, grid);
@@ -165,8 +165,8 @@ std::filesystem::path intruder_xdmf_path(const std::filesystem::path& path) {
 void write_replica(const std::filesystem::path& path, const Replica& r, const cfg::Config& config) {
   const std::vector<io::Snapshot> snaps = snapshots(r.frames());
   io::write_atomically(path, [&](const std::filesystem::path& tmp) {
-    h5::File f = h5::File::create(tmp.string());
-    const h5::Group root = f.root();
+    io::h5::File f = io::h5::File::create(tmp.string());
+    const io::h5::Group root = f.root();
     io::write_provenance(root, io::current_provenance(), config.to_toml(), r.spec().seed);
     io::write_h5md_metadata(root);
     write_summary(root.group(result::group::summary), r);
@@ -191,11 +191,11 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
 
 bool is_complete_result(const std::filesystem::path& path) {
   try {
-    const h5::File f = h5::File::open(path.string());
-    const h5::Group root = f.root();
+    const io::h5::File f = io::h5::File::open(path.string());
+    const io::h5::Group root = f.root();
     return root.exists("config") && root.exists("provenance") && root.exists(result::group::summary) &&
            root.open_group(result::group::summary).has_attr(result::kTableQuantities[0].source.name);
-  } catch (const h5::Error&) {
+  } catch (const io::h5::Error&) {
     return false;
   }
 }

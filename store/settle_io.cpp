@@ -10,7 +10,7 @@ using namespace gd::replica;  // the replica this file reads, writes or runs
 
 namespace r = result::settle;
 
-void write_settle(const h5::Group& g, const SettleReport& s) {
+void write_settle(const io::h5::Group& g, const SettleReport& s) {
   g.set_attr(r::time.name, s.time);
   g.set_attr(r::ke_per_grain.name, s.ke_per_grain);
   g.set_attr(r::median_speed.name, s.median_speed);
@@ -30,7 +30,7 @@ void write_settle(const h5::Group& g, const SettleReport& s) {
   set_units(g, fields);
 }
 
-SettleReport read_settle(const h5::Group& g) {
+SettleReport read_settle(const io::h5::Group& g) {
   SettleReport s;
   s.time = g.attr_f64(r::time.name);
   s.ke_per_grain = g.attr_f64(r::ke_per_grain.name);

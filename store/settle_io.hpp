@@ -5,7 +5,7 @@
 
 namespace gd::store {
 
-void write_settle(const h5::Group& g, const replica::SettleReport& s);
-replica::SettleReport read_settle(const h5::Group& g);
+void write_settle(const io::h5::Group& g, const replica::SettleReport& s);
+replica::SettleReport read_settle(const io::h5::Group& g);
 
 }  // namespace gd::store

@@ -15,9 +15,9 @@ std::size_t adopt_results(const Layout& layout, const PlanTable& table, const fs
     const fs::path source = from / (r.id + ".h5");
     if (store::is_complete_result(layout.result(r.id)) || !store::is_complete_result(source)) continue;
     try {
-      const h5::File f = h5::File::open(source.string());
+      const io::h5::File f = io::h5::File::open(source.string());
       if (!computed_with(schema, f.root().read_string("config"), r)) continue;
-    } catch (const h5::Error&) {
+    } catch (const io::h5::Error&) {
       continue;  // not a graindrag result: not adopted (the replica runs)
     }
     io::write_atomically(layout.result(r.id),

@@ -42,7 +42,7 @@ struct Result {
   std::array<double, kQuantities.size()> values;
   std::array<std::vector<double>, kProfiles.size()> profiles;
   std::vector<double> x, y;
-  h5::Dims grid;
+  io::h5::Dims grid;
   std::array<std::vector<double>, kFields.size()> fields;
   std::vector<double> vx, vy;
   bool has_fields = true;  // a digest (results/paper) may keep only the summary and profiles
@@ -50,18 +50,18 @@ struct Result {
 };
 
 Result read_result(const fs::path& file, const PlannedReplica& planned) {
-  const h5::File f = h5::File::open(file.string());
-  const h5::Group root = f.root();
+  const io::h5::File f = io::h5::File::open(file.string());
+  const io::h5::Group root = f.root();
   if (!computed_with(replica_schema(), root.read_string("config"), planned))
     throw std::runtime_error(file.string() + " was computed with another config than the manifest's " + planned.id);
   Result r;
-  const h5::Group summary = root.open_group(result::group::summary);
+  const io::h5::Group summary = root.open_group(result::group::summary);
   for (std::size_t q = 0; q < kQuantities.size(); ++q) r.values[q] = summary.attr_f64(kQuantities[q].source.name);
-  const h5::Group profiles = root.open_group(result::group::profiles);
+  const io::h5::Group profiles = root.open_group(result::group::profiles);
   for (std::size_t p = 0; p < kProfiles.size(); ++p) r.profiles[p] = profiles.read<double>(kProfiles[p].name);
   r.has_fields = root.exists(result::group::fields);
   if (r.has_fields) {
-    const h5::Group fields = root.open_group(result::group::fields);
+    const io::h5::Group fields = root.open_group(result::group::fields);
     r.x = fields.read<double>(rf::x.name);
     r.y = fields.read<double>(rf::y.name);
     // Counts are integers since the H5MD notation came in, doubles before.
@@ -69,7 +69,7 @@ Result read_result(const fs::path& file, const PlannedReplica& planned) {
     r.vx = fields.read<double>(rf::vx.name);
     r.vy = fields.read<double>(rf::vy.name);
   }
-  const h5::Group provenance = root.open_group("provenance");
+  const io::h5::Group provenance = root.open_group("provenance");
   r.build = provenance.attr_str("version") + " " + provenance.attr_str("commit");
   return r;
 }
@@ -184,7 +184,7 @@ std::string csv_text(const PlanTable& t, const std::vector<Row>& rows) {
 }
 
 // One cell's results, read, summarised and written to its group /cells/c0000; only the summary stays.
-void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5::Group& cell,
+void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const io::h5::Group& cell,
                     std::map<std::string, std::size_t>& builds) {
   std::vector<Result> runs;
   for (std::size_t i : row.replicas) {
@@ -212,14 +212,14 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
   std::vector<std::string> ids;
   for (std::size_t i : row.found) ids.push_back(t.replicas[i].id);
   cell.set_attr("replicas", std::span<const std::string>(ids));
-  std::vector<h5::Group::NamedUnit> units;
+  std::vector<io::h5::Group::NamedUnit> units;
   for (const rq::Field& f : {rt::speed, rt::depth, rt::froude})
     units.push_back({std::string(f.name), std::string(f.unit)});
   if (!runs.empty()) units.push_back({"field_runs", "1"});
   cell.set_units(units);
   if (runs.empty()) return;
 
-  const h5::Group profiles = cell.group(result::group::profiles);
+  const io::h5::Group profiles = cell.group(result::group::profiles);
   for (std::size_t p = 0; p < kProfiles.size(); ++p) {
     const std::vector<double> m = mean_over(
         runs, [&](const Result& r) -> const auto& { return r.profiles[p]; });
@@ -231,7 +231,7 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
   cell.set_attr("field_runs", static_cast<std::uint64_t>(runs.size()));
   if (runs.empty()) return;
   const Result& one = runs.front();
-  const h5::Group fields = cell.group(result::group::fields);
+  const io::h5::Group fields = cell.group(result::group::fields);
   store::write_field(fields, rf::x, one.x, {one.x.size()});
   store::write_field(fields, rf::y, one.y, {one.y.size()});
   // A mean over seeds: the count is no longer an integer here.
@@ -248,7 +248,7 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const h5
 
 // Every column of results.csv as a dataset of /table, one element per row, in the order the attribute `columns`
 // lists: text as strings, counts as integers, `complete` as a boolean (h5py's enumeration FALSE, TRUE).
-void write_table(const h5::Group& table, const PlanTable& t, const std::vector<Row>& rows) {
+void write_table(const io::h5::Group& table, const PlanTable& t, const std::vector<Row>& rows) {
   const std::size_t n = rows.size();
   std::vector<std::string> shapes;
   std::vector<std::vector<std::string>> extras(t.extra_keys.size());
@@ -302,8 +302,8 @@ TableReport aggregate(const Layout& layout, const PlanTable& t) {
   TableReport report;
   // One cell at a time, so that memory holds one cell's results whatever the size of the sweep.
   io::write_atomically(layout.table_h5(), [&](const fs::path& tmp) {
-    h5::File f = h5::File::create(tmp.string());
-    const h5::Group root = f.root();
+    io::h5::File f = io::h5::File::create(tmp.string());
+    const io::h5::Group root = f.root();
     root.set_attr("graindrag_version", io::project_version());
     root.write_string("manifest", cfg::read_text(layout.manifest()));
     for (std::size_t c = 0; c < rows.size(); ++c)

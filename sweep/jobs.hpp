@@ -23,7 +23,7 @@ enum class Outcome { Done, Failed, Busy };
 
 // Failed is what work can legitimately meet, all std::runtime_error: a numerical blow-up (BlowUp), no rest
 // within settle.max_time (SettleTimeout), a bed or checkpoint that does not fit or is damaged
-// (store::Mismatch, h5::Error, cfg::Error), an I/O error (std::system_error). Any other exception (a
+// (store::Mismatch, io::h5::Error, cfg::Error), an I/O error (std::system_error). Any other exception (a
 // std::logic_error: a bug) is not the work's fault: it propagates, and the sweep stops with it rather than
 // record it against every replica it would hit.
 

@@ -40,7 +40,7 @@ TEST(IoAtomic, TheTemporaryIsAHiddenSiblingNamedAfterTargetAndProcess) {
   fs::path seen;
   io::write_atomically(target, [&](const fs::path& tmp) {
     seen = tmp;
-    h5::File f = h5::File::create(tmp);
+    io::h5::File f = io::h5::File::create(tmp);
     const std::vector<double> x{1.5, 2.5};
     f.root().write("x", x, {2}, "m");
     f.close();
@@ -48,7 +48,7 @@ TEST(IoAtomic, TheTemporaryIsAHiddenSiblingNamedAfterTargetAndProcess) {
   EXPECT_EQ(seen.parent_path(), dir);
   EXPECT_TRUE(seen.filename().string().starts_with(".replica.h5.tmp." + std::to_string(getpid()) + ".")) << seen;
   EXPECT_FALSE(fs::exists(seen));
-  EXPECT_EQ(h5::File::open(target).root().read<double>("x"), (std::vector<double>{1.5, 2.5}));
+  EXPECT_EQ(io::h5::File::open(target).root().read<double>("x"), (std::vector<double>{1.5, 2.5}));
 }
 
 struct Interrupted : std::runtime_error {

@@ -60,12 +60,12 @@ TEST(IoProvenance, WritesItsGroupAndTheConfig) {
   const io::Provenance p{"1.2.3", "0123456789ab-dirty", "Some CPU @ 3 GHz", "2024-05-01T12:00:00Z", "node7"};
   const std::string toml = "[run]\nseed = 42\n";
   {
-    h5::File f = h5::File::create(file);
+    io::h5::File f = io::h5::File::create(file);
     io::write_provenance(f.root(), p, toml, 42);
     f.close();
   }
-  const h5::File f = h5::File::open(file);
-  const h5::Group g = f.root().open_group("provenance");
+  const io::h5::File f = io::h5::File::open(file);
+  const io::h5::Group g = f.root().open_group("provenance");
   EXPECT_EQ(g.attr_str("version"), "1.2.3");
   EXPECT_EQ(g.attr_str("commit"), "0123456789ab-dirty");
   EXPECT_EQ(g.attr_str("cpu_model"), "Some CPU @ 3 GHz");
@@ -80,7 +80,7 @@ TEST(IoProvenance, WritesItsGroupAndTheConfig) {
 struct Result {
   std::string config = "[run]\n";
   std::vector<double> force{1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
-  h5::Dims force_dims{2, 3};
+  io::h5::Dims force_dims{2, 3};
   std::string force_units = "N";
   bool steps_unsigned = false;
   bool with_steps = true;
@@ -92,11 +92,11 @@ struct Result {
 };
 
 void write_result(const fs::path& path, const io::Provenance& p, std::uint64_t seed, const Result& r) {
-  h5::File f = h5::File::create(path);
-  const h5::Group root = f.root();
+  io::h5::File f = io::h5::File::create(path);
+  const io::h5::Group root = f.root();
   io::write_provenance(root, p, r.config, seed);
   if (r.timings_in_provenance) root.group("provenance/timings").set_attr("total_seconds", 9.0);
-  const h5::Group drag = root.group("drag");
+  const io::h5::Group drag = root.group("drag");
   drag.set_attr("mean_force", r.mean_force);
   drag.set_attr("wall_seconds", r.wall_seconds);
   drag.write("force", r.force, r.force_dims, r.force_units);

@@ -17,7 +17,7 @@
 namespace gd::test {
 namespace {
 
-using h5::Dims;
+using io::h5::Dims;
 
 // The type HDF5 itself reports for a dataset, compared with the little-endian type we promise.
 bool stored_as(const std::string& file, const char* dataset, hid_t expected) {
@@ -39,7 +39,7 @@ std::vector<T> extremes() {
 }
 
 template <class T>
-void expect_round_trip(const h5::Group& g, const char* name) {
+void expect_round_trip(const io::h5::Group& g, const char* name) {
   std::vector<T> v;
   for (int copy = 0; copy < 3; ++copy)
     for (T x : extremes<T>()) v.push_back(x);
@@ -59,8 +59,8 @@ void expect_round_trip(const h5::Group& g, const char* name) {
 TEST(IoH5, EveryElementTypeRoundTripsWithDimsUnitsAndLittleEndianStorage) {
   const std::string file = (scratch_dir() / "types.h5").string();
   {
-    h5::File f = h5::File::create(file);
-    const h5::Group g = f.root().group("types");
+    io::h5::File f = io::h5::File::create(file);
+    const io::h5::Group g = f.root().group("types");
     expect_round_trip<double>(g, "f64");
     expect_round_trip<float>(g, "f32");
     expect_round_trip<std::int64_t>(g, "i64");
@@ -78,7 +78,7 @@ TEST(IoH5, EveryElementTypeRoundTripsWithDimsUnitsAndLittleEndianStorage) {
   EXPECT_FALSE(stored_as(file, "/types/f64", H5T_IEEE_F32LE));  // the probe can tell types apart
 
   // And the values survive a reopen, read-only.
-  const h5::File f = h5::File::open(file);
+  const io::h5::File f = io::h5::File::open(file);
   Dims dims;
   const std::vector<std::uint8_t> u8 = f.root().read<std::uint8_t>("types/u8", &dims);
   EXPECT_EQ(dims, (Dims{3, 5}));
@@ -88,8 +88,8 @@ TEST(IoH5, EveryElementTypeRoundTripsWithDimsUnitsAndLittleEndianStorage) {
 
 TEST(IoH5, ScalarEmptyAndHigherRankShapes) {
   const std::string file = (scratch_dir() / "shapes.h5").string();
-  h5::File f = h5::File::create(file);
-  const h5::Group g = f.root();
+  io::h5::File f = io::h5::File::create(file);
+  const io::h5::Group g = f.root();
   const std::vector<double> one{9.81}, none;
   std::vector<std::int64_t> cube(2 * 3 * 4);
   for (std::size_t i = 0; i < cube.size(); ++i) cube[i] = static_cast<std::int64_t>(i) - 7;
@@ -111,8 +111,8 @@ TEST(IoH5, ScalarEmptyAndHigherRankShapes) {
 TEST(IoH5, StringsRoundTripIncludingEmptyAndUtf8) {
   const std::string file = (scratch_dir() / "strings.h5").string();
   const std::string toml = "# résumé\n[grains]\nsmall_diameter = 3.0e-3  # m\nname = \"a \\\"b\\\"\"\n";
-  h5::File f = h5::File::create(file);
-  const h5::Group g = f.root();
+  io::h5::File f = io::h5::File::create(file);
+  const io::h5::Group g = f.root();
   g.write_string("config", toml);
   g.write_string("empty", "");
   EXPECT_EQ(g.read_string("config"), toml);
@@ -124,7 +124,7 @@ TEST(IoH5, StringsRoundTripIncludingEmptyAndUtf8) {
 TEST(IoH5, UnitsAreScalarAsciiStringsAndNoneForWhatIsNoQuantity) {
   const std::string file = (scratch_dir() / "units.h5").string();
   {
-    h5::File f = h5::File::create(file);
+    io::h5::File f = io::h5::File::create(file);
     f.root().write("v", std::vector<double>{1.0}, {1}, "m s-1");
     f.root().write("step", std::vector<std::int64_t>{1}, {1}, "");
     f.close();
@@ -144,10 +144,10 @@ TEST(IoH5, UnitsAreScalarAsciiStringsAndNoneForWhatIsNoQuantity) {
 
 TEST(IoH5, GroupUnitsRoundTripAndOlderListsAreRead) {
   const std::string file = (scratch_dir() / "group-units.h5").string();
-  h5::File f = h5::File::create(file);
-  const h5::Group now = f.root().group("now"), before = f.root().group("before");
+  io::h5::File f = io::h5::File::create(file);
+  const io::h5::Group now = f.root().group("now"), before = f.root().group("before");
   now.set_attr("speed", 1.0);
-  const std::vector<h5::Group::NamedUnit> units{{"speed", "m s-1"}, {"grains", "1"}, {"torque", "N m"}};
+  const std::vector<io::h5::Group::NamedUnit> units{{"speed", "m s-1"}, {"grains", "1"}, {"torque", "N m"}};
   now.set_units(units);
   const std::vector<std::string> list{"speed: m/s", "grains: 1"};
   before.set_attr("units", std::span<const std::string>(list));
@@ -171,8 +171,8 @@ TEST(IoH5, GroupUnitsRoundTripAndOlderListsAreRead) {
 TEST(IoH5, StringColumnsEnumerationsIntegersReadAsRealsLinksAndDimensionScales) {
   const std::string file = (scratch_dir() / "table.h5").string();
   {
-    h5::File f = h5::File::create(file);
-    const h5::Group g = f.root();
+    io::h5::File f = io::h5::File::create(file);
+    const io::h5::Group g = f.root();
     const std::vector<std::string> shapes{"circle", "half-circle", ""};
     g.write_strings("shape", shapes);
     g.write_enum("complete", std::vector<std::int8_t>{1, 0, 1}, {3}, {"FALSE", "TRUE"});
@@ -205,10 +205,10 @@ TEST(IoH5, StringColumnsEnumerationsIntegersReadAsRealsLinksAndDimensionScales) 
   EXPECT_STREQ(name, "TRUE");
   H5Tclose(type), H5Dclose(complete), H5Dclose(x), H5Dclose(map), H5Fclose(f);
 
-  const h5::File r = h5::File::open(file);
+  const io::h5::File r = io::h5::File::open(file);
   const std::vector<double> runs = r.root().read_reals("runs");
   EXPECT_EQ(runs, (std::vector<double>{2.0, 0.0, 9007199254740992.0}));
-  EXPECT_THROW(r.root().read_reals("shape"), h5::Error);
+  EXPECT_THROW(r.root().read_reals("shape"), io::h5::Error);
 }
 
 // A view is HDF5's virtual dataset of the same file (source ".") holding the selected block, read as any dataset,
@@ -219,16 +219,16 @@ TEST(IoH5, ViewsHoldTheirBlockWithoutACopy) {
   std::vector<double> cube(3 * 4 * 2);
   for (std::size_t k = 0; k < cube.size(); ++k) cube[k] = static_cast<double>(k);  // [f][i][c] = 8 f + 2 i + c
   {
-    h5::File f = h5::File::create(file);
-    const h5::Group g = f.root().group("frames");
+    io::h5::File f = io::h5::File::create(file);
+    const io::h5::Group g = f.root().group("frames");
     g.write("cube", cube, {3, 4, 2}, "m");
     g.write("ids", std::vector<std::int64_t>{0, 1, 2, 3}, {4}, "");
     g.write_view("second", {4, 2}, "/frames/cube", {1, 0, 0}, {1, 4, 2}, "m");
     g.write_view("second_y", {4}, "cube", {1, 0, 1}, {1, 4, 1}, "m s-1");
-    EXPECT_THROW(g.write_view("beyond", {4}, "cube", {3, 0, 0}, {1, 4, 1}, "m"), h5::Error);
-    EXPECT_THROW(g.write_view("too_many", {5}, "cube", {0, 0, 0}, {1, 4, 1}, "m"), h5::Error);
-    EXPECT_THROW(g.write_view("rank", {4}, "cube", {0, 0}, {1, 4}, "m"), h5::Error);
-    EXPECT_THROW(g.write_view("ints", {4}, "ids", {0}, {4}, "m"), h5::Error);
+    EXPECT_THROW(g.write_view("beyond", {4}, "cube", {3, 0, 0}, {1, 4, 1}, "m"), io::h5::Error);
+    EXPECT_THROW(g.write_view("too_many", {5}, "cube", {0, 0, 0}, {1, 4, 1}, "m"), io::h5::Error);
+    EXPECT_THROW(g.write_view("rank", {4}, "cube", {0, 0}, {1, 4}, "m"), io::h5::Error);
+    EXPECT_THROW(g.write_view("ints", {4}, "ids", {0}, {4}, "m"), io::h5::Error);
     f.close();
   }
   std::filesystem::rename(file, moved);
@@ -244,8 +244,8 @@ TEST(IoH5, ViewsHoldTheirBlockWithoutACopy) {
   EXPECT_STREQ(source_file, ".");
   EXPECT_STREQ(source, "/frames/cube");  // a relative source, found from the root
   H5Pclose(plist), H5Dclose(d), H5Fclose(f);
-  const h5::File r = h5::File::open(moved);
-  const h5::Group g = r.root().open_group("frames");
+  const io::h5::File r = io::h5::File::open(moved);
+  const io::h5::Group g = r.root().open_group("frames");
   Dims dims;
   EXPECT_EQ(g.read<double>("second", &dims), (std::vector<double>{8, 9, 10, 11, 12, 13, 14, 15}));
   EXPECT_EQ(dims, (Dims{4, 2}));
@@ -258,8 +258,8 @@ TEST(IoH5, ViewsHoldTheirBlockWithoutACopy) {
 TEST(IoH5, AttributesOfEveryKindRoundTripAndReplace) {
   const std::string file = (scratch_dir() / "attrs.h5").string();
   {
-    h5::File f = h5::File::create(file);
-    const h5::Group g = f.root().group("run");
+    io::h5::File f = io::h5::File::create(file);
+    const io::h5::Group g = f.root().group("run");
     g.set_attr("dt", 1.749e-5);
     g.set_attr("steps", std::int64_t{-42});
     g.set_attr("seed", std::numeric_limits<std::uint64_t>::max());
@@ -274,8 +274,8 @@ TEST(IoH5, AttributesOfEveryKindRoundTripAndReplace) {
     g.set_attr("law", "Hooke");  // replaces
     f.close();
   }
-  const h5::File f = h5::File::open(file);
-  const h5::Group g = f.root().open_group("run");
+  const io::h5::File f = io::h5::File::open(file);
+  const io::h5::Group g = f.root().open_group("run");
   EXPECT_EQ(g.attr_f64("dt"), 1.749e-5);
   EXPECT_EQ(g.attr_i64("steps"), -42);
   EXPECT_EQ(g.attr_u64("seed"), std::numeric_limits<std::uint64_t>::max());
@@ -288,16 +288,16 @@ TEST(IoH5, AttributesOfEveryKindRoundTripAndReplace) {
   EXPECT_FALSE(g.has_attr("date"));
   EXPECT_EQ(g.attr_names(),
             (std::vector<std::string>{"boundary", "dt", "gravity", "law", "nothing", "seed", "steps", "version"}));
-  EXPECT_THROW(g.attr_i64("dt"), h5::Error);        // float64, not int64
-  EXPECT_THROW(g.attr_f64("gravity"), h5::Error);   // a vector, not a scalar
-  EXPECT_THROW(g.attr_str("boundary"), h5::Error);  // two strings, not one
+  EXPECT_THROW(g.attr_i64("dt"), io::h5::Error);        // float64, not int64
+  EXPECT_THROW(g.attr_f64("gravity"), io::h5::Error);   // a vector, not a scalar
+  EXPECT_THROW(g.attr_str("boundary"), io::h5::Error);  // two strings, not one
 }
 
 TEST(IoH5, GroupsNestExistAndList) {
   const std::string file = (scratch_dir() / "groups.h5").string();
-  h5::File f = h5::File::create(file);
-  const h5::Group root = f.root();
-  const h5::Group c = root.group("a/b/c");
+  io::h5::File f = io::h5::File::create(file);
+  const io::h5::Group root = f.root();
+  const io::h5::Group c = root.group("a/b/c");
   EXPECT_EQ(c.path(), "/a/b/c");
   c.set_attr("mark", 1.0);
   EXPECT_EQ(root.group("a/b/c").attr_f64("mark"), 1.0);  // opened, not recreated
@@ -312,22 +312,22 @@ TEST(IoH5, GroupsNestExistAndList) {
   EXPECT_FALSE(root.exists("a/x"));
   EXPECT_FALSE(root.exists("x/y/z"));
   EXPECT_FALSE(root.exists("a/data/below"));  // a dataset has no members
-  EXPECT_EQ(root.kind("a/b"), h5::Kind::group);
-  EXPECT_EQ(root.kind("a/data"), h5::Kind::dataset);
+  EXPECT_EQ(root.kind("a/b"), io::h5::Kind::group);
+  EXPECT_EQ(root.kind("a/data"), io::h5::Kind::dataset);
   EXPECT_EQ(root.open_group("a").children(), (std::vector<std::string>{"b", "data", "z"}));
-  EXPECT_THROW(root.open_group("a/missing"), h5::Error);
-  EXPECT_THROW(root.group("a/data"), h5::Error);  // a dataset is in the way
+  EXPECT_THROW(root.open_group("a/missing"), io::h5::Error);
+  EXPECT_THROW(root.group("a/data"), io::h5::Error);  // a dataset is in the way
 }
 
-// Runs `f`, which must throw h5::Error, and returns its message.
+// Runs `f`, which must throw io::h5::Error, and returns its message.
 template <class F>
 std::string error_of(F f) {
   try {
     f();
-  } catch (const h5::Error& e) {
+  } catch (const io::h5::Error& e) {
     return e.what();
   }
-  ADD_FAILURE() << "no h5::Error thrown";
+  ADD_FAILURE() << "no io::h5::Error thrown";
   return "";
 }
 
@@ -336,9 +336,9 @@ TEST(IoH5, ErrorsNameFileObjectAndCauseWithoutPrintingHdf5Traces) {
   testing::internal::CaptureStderr();
   std::string missing, mismatch, wrong_type, bad_dims, duplicate, closed;
   {
-    missing = error_of([&] { h5::File::open(file + ".absent"); });
-    h5::File f = h5::File::create(file);
-    const h5::Group g = f.root().group("grains");
+    missing = error_of([&] { io::h5::File::open(file + ".absent"); });
+    io::h5::File f = io::h5::File::create(file);
+    const io::h5::Group g = f.root().group("grains");
     const std::vector<double> x{1, 2, 3};
     g.write("x", x, {3}, "m");
     mismatch = error_of([&] { g.open_group("y"); });
@@ -362,10 +362,10 @@ TEST(IoH5, ErrorsNameFileObjectAndCauseWithoutPrintingHdf5Traces) {
 
 // Everything a result file holds, written in one fixed order.
 void write_sample(const std::string& path) {
-  h5::File f = h5::File::create(path);
-  const h5::Group root = f.root();
+  io::h5::File f = io::h5::File::create(path);
+  const io::h5::Group root = f.root();
   root.set_attr("title", "determinism");
-  const h5::Group g = root.group("particles/all");
+  const io::h5::Group g = root.group("particles/all");
   std::vector<double> x(1000);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.01 * static_cast<double>(i));
   const std::vector<std::uint32_t> ids{3, 1, 2};

@@ -213,7 +213,7 @@ const std::vector<std::array<double, 2>> kOutline{{0.5, 0.0}, {0.0, 0.5}, {-0.5,
 fs::path write_replica(const fs::path& dir) {
   const std::vector<io::Snapshot> s = frames(kFrames, kGrains);
   io::write_atomically(dir / "replica.h5", [&](const fs::path& tmp) {
-    h5::File f = h5::File::create(tmp);
+    io::h5::File f = io::h5::File::create(tmp);
     setenv("GRAINDRAG_AUTHOR", "Ada Lovelace", 1);
     io::write_h5md_metadata(f.root());
     io::write_h5md_snapshots(f.root(), s, grains(kGrains), kWidth, kHeight);
@@ -303,7 +303,7 @@ TEST(IoSnapshots, ParaViewsXdmfReadersShowTheFrames) {
 }
 
 TEST(IoSnapshots, NoFramesWriteNothing) {
-  h5::File f = h5::File::create(scratch_dir() / "empty.h5");
+  io::h5::File f = io::h5::File::create(scratch_dir() / "empty.h5");
   io::write_h5md_snapshots(f.root(), {}, grains(0), 1.0, 1.0);
   EXPECT_TRUE(f.root().children().empty());
   EXPECT_EQ(io::xdmf_for_h5md("empty.h5", 0, {}, kOutline), "");
@@ -312,7 +312,7 @@ TEST(IoSnapshots, NoFramesWriteNothing) {
 }
 
 TEST(IoSnapshots, RaggedFramesAreRejectedBeforeAnythingIsWritten) {
-  h5::File f = h5::File::create(scratch_dir() / "ragged.h5");
+  io::h5::File f = io::h5::File::create(scratch_dir() / "ragged.h5");
   std::vector<io::Snapshot> s = frames(3, 4);
   s[2].vy.pop_back();
   EXPECT_THROW(io::write_h5md_snapshots(f.root(), s, grains(4), 1.0, 1.0), std::invalid_argument);

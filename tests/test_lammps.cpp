@@ -275,7 +275,7 @@ TEST_F(Exported, ARunFromTheDataFileIsTheRunFromTheBed) {
     const Outcome o = graindrag("run " + small + " --bed " + bed_file + " --out " + out);
     ASSERT_EQ(o.status, 0) << o.err;
   }
-  const h5::File a = h5::File::open((dir / "a.h5").string()), b = h5::File::open((dir / "b.h5").string());
+  const io::h5::File a = io::h5::File::open((dir / "a.h5").string()), b = io::h5::File::open((dir / "b.h5").string());
   for (const char* name : {"drag_mean", "lift_mean", "contacts_mean", "surface_height"})
     EXPECT_EQ(a.root().open_group("summary").attr_f64(name), b.root().open_group("summary").attr_f64(name)) << name;
 }
@@ -286,8 +286,8 @@ TEST_F(Exported, AFrameOfAResultIsExportedWithItsSpinsTheIntruderWhereItWasAndTh
   const Outcome o = graindrag("export-lammps " + (dir / "r.h5").string() + " --out " + (dir / "f").string() + " --frame 1");
   ASSERT_EQ(o.status, 0) << o.err;
   // The frame as the result holds it (H5MD, docs/results.md).
-  const h5::File f = h5::File::open((dir / "r.h5").string());
-  const h5::Group all = f.root().open_group("particles/all");
+  const io::h5::File f = io::h5::File::open((dir / "r.h5").string());
+  const io::h5::Group all = f.root().open_group("particles/all");
   const std::vector<double> position = all.open_group("position").read<double>("value"),
                             velocity = all.open_group("velocity").read<double>("value"),
                             radius = all.open_group("radius").read<double>("value"),

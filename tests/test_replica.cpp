@@ -74,16 +74,16 @@ TEST(Replica, CircleFeelsPositiveDragAndLift) {
 }
 
 TEST(Replica, ResultFileHoldsEveryDatasetWithConsistentShapes) {
-  const h5::File f = h5::File::open(inline_run().result.string());
-  const h5::Group root = f.root();
-  const h5::Group summary = root.open_group("summary");
+  const io::h5::File f = io::h5::File::open(inline_run().result.string());
+  const io::h5::Group root = f.root();
+  const io::h5::Group summary = root.open_group("summary");
   for (const char* a : {"drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean", "lift_bottom_mean",
                         "contacts_mean", "surface_height", "depth", "steps", "grains", "particle_steps",
                         "wall_seconds"})
     EXPECT_TRUE(summary.has_attr(a)) << a;
-  const h5::Group settle = root.open_group("settle");
+  const io::h5::Group settle = root.open_group("settle");
   for (const char* a : {"time", "ke_per_grain", "median_speed", "max_speed"}) EXPECT_TRUE(settle.has_attr(a)) << a;
-  h5::Dims d;
+  io::h5::Dims d;
   const std::size_t rows = root.open_group("timeseries").read<double>("time", &d).size();
   EXPECT_GT(rows, 70u);
   for (int c = 0; c < TimeSeries::kColumns; ++c) {
@@ -93,14 +93,14 @@ TEST(Replica, ResultFileHoldsEveryDatasetWithConsistentShapes) {
   for (const char* p : {"phi", "lift", "drag", "contacts"}) EXPECT_EQ(root.open_group("profiles").read<double>(p).size(), 72u);
   for (const char* p : {"number_density", "packing_fraction", "vx", "vy"}) {
     root.open_group("fields").read<double>(p, &d);
-    EXPECT_EQ(d, (h5::Dims{12, 12})) << p;
+    EXPECT_EQ(d, (io::h5::Dims{12, 12})) << p;
   }
   root.open_group("fields").read<std::uint64_t>("count", &d);  // a count: an integer
-  EXPECT_EQ(d, (h5::Dims{12, 12}));
+  EXPECT_EQ(d, (io::h5::Dims{12, 12}));
   EXPECT_EQ(summary.attr_u64("grains"), 1200u);
   EXPECT_EQ(summary.attr_u64("steps") * 1200, summary.attr_u64("particle_steps"));
   root.open_group("particles/all/position").read<double>("value", &d);
-  EXPECT_EQ(d, (h5::Dims{2, 1200, 2}));
+  EXPECT_EQ(d, (io::h5::Dims{2, 1200, 2}));
   EXPECT_TRUE(std::filesystem::exists(inline_run().dir / "inline.xdmf"));
   EXPECT_TRUE(std::filesystem::exists(inline_run().dir / "inline.intruder.xdmf"));
   EXPECT_FALSE(root.read_string("config").empty());
@@ -217,8 +217,8 @@ TEST(Replica, FramesEveryIntervalBesidesTheTimesSurviveCheckpoints) {
   EXPECT_EQ(checked, 1);
   EXPECT_TRUE(same_result(in.dir / "frames-straight.h5", in.dir / "frames-resumed.h5", r, config));
 
-  const h5::File f = h5::File::open((in.dir / "frames-straight.h5").string());
-  const h5::Group all = f.root().open_group("particles/all");
+  const io::h5::File f = io::h5::File::open((in.dir / "frames-straight.h5").string());
+  const io::h5::Group all = f.root().open_group("particles/all");
   const std::vector<double> times = all.open_group("omega").read<double>("time");
   const std::vector<std::int64_t> steps = all.open_group("omega").read<std::int64_t>("step");
   ASSERT_EQ(times.size(), expected.size());
@@ -226,11 +226,11 @@ TEST(Replica, FramesEveryIntervalBesidesTheTimesSurviveCheckpoints) {
     EXPECT_NEAR(times[k], expected[k], 0.5 * spec.system.dt) << k;
     EXPECT_EQ(steps[k], std::llround(expected[k] / spec.system.dt)) << k;
   }
-  h5::Dims d;
+  io::h5::Dims d;
   all.open_group("omega").read<double>("value", &d);
-  EXPECT_EQ(d, (h5::Dims{expected.size(), 1200}));
+  EXPECT_EQ(d, (io::h5::Dims{expected.size(), 1200}));
   const std::vector<double> intruder = f.root().open_group("particles/intruder/position").read<double>("value", &d);
-  EXPECT_EQ(d, (h5::Dims{expected.size(), 1, 2}));
+  EXPECT_EQ(d, (io::h5::Dims{expected.size(), 1, 2}));
   for (std::size_t k = 0; k < expected.size(); ++k) {
     const double t = static_cast<double>(steps[k]) * spec.system.dt;
     EXPECT_NEAR(intruder[2 * k], spec.start_x + spec.drag.speed * t, 1e-9) << k;
@@ -256,8 +256,8 @@ TEST(Replica, DragStepsByItsOwnTimeStep) {
 
   const std::uint64_t steps = std::llround(spec.drag.distance / (spec.drag.speed * dt));
   EXPECT_EQ(summary_of(straight).at("steps"), static_cast<double>(steps));
-  const h5::File f = h5::File::open((in.dir / "dt-straight.h5").string());
-  h5::Dims d;
+  const io::h5::File f = io::h5::File::open((in.dir / "dt-straight.h5").string());
+  io::h5::Dims d;
   const std::vector<double> intruder = f.root().open_group("particles/intruder/position").read<double>("value", &d);
   const std::vector<std::int64_t> frame_steps =
       f.root().open_group("particles/intruder/position").read<std::int64_t>("step");

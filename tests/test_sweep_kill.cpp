@@ -184,7 +184,7 @@ TEST(SweepKill, ResumesAfterSigkillsToTheReferenceTable) {
   for (const sweep::JournalEntry& e : sweep::read_journal(dir / "journal"))
     if (e.event == "checkpoint" || e.event == "completed") credited[e.id] += e.particle_steps;
   for (const char* id : {"r0000", "r0001", "r0002", "r0003"}) {
-    const auto total = static_cast<double>(h5::File::open((dir / "results" / (std::string(id) + ".h5")).string())
+    const auto total = static_cast<double>(io::h5::File::open((dir / "results" / (std::string(id) + ".h5")).string())
                                                .root()
                                                .open_group("summary")
                                                .attr_u64("particle_steps"));

@@ -77,7 +77,7 @@ TEST(SweepRun, TableIsTheSeedStatisticsOfItsResults) {
       std::vector<double> x;
       for (const auto& r : t.replicas)
         if (r.cell == c)
-          x.push_back(h5::File::open((ref / "results" / (r.id + ".h5")).string())
+          x.push_back(io::h5::File::open((ref / "results" / (r.id + ".h5")).string())
                           .root()
                           .open_group("summary")
                           .attr_f64(std::string(q) + "_mean"));
@@ -98,10 +98,10 @@ TEST(SweepRun, TableIsTheSeedStatisticsOfItsResults) {
     EXPECT_EQ(rows[1 + c][column(h, "complete")], "true");
   }
   // The HDF5 table: the seed-averaged profile is the mean of the two runs' profiles.
-  const h5::File table = h5::File::open((ref / "results.h5").string());
+  const io::h5::File table = io::h5::File::open((ref / "results.h5").string());
   const std::vector<double> lift = table.root().open_group("cells/c0001/profiles").read<double>("lift");
   const auto profile = [&](const char* id) {
-    return h5::File::open((ref / "results" / (std::string(id) + ".h5")).string())
+    return io::h5::File::open((ref / "results" / (std::string(id) + ".h5")).string())
         .root()
         .open_group("profiles")
         .read<double>("lift");
@@ -110,7 +110,7 @@ TEST(SweepRun, TableIsTheSeedStatisticsOfItsResults) {
   ASSERT_EQ(lift.size(), a.size());
   for (std::size_t k = 0; k < lift.size(); ++k) EXPECT_NEAR(lift[k], 0.5 * (a[k] + b[k]), 1e-15) << k;
   // /table holds every column of the CSV, in its order, with the same values and units.
-  const h5::Group tg = table.root().open_group("table");
+  const io::h5::Group tg = table.root().open_group("table");
   EXPECT_EQ(tg.attr_strs("columns"), h);
   for (std::size_t c = 0; c < h.size(); ++c) {
     ASSERT_TRUE(tg.exists(h[c])) << h[c];
@@ -162,7 +162,7 @@ TEST(SweepRun, ASharedBedIsSettledOncePerSeedAndEachResultIsTheSingleRunOfItsCon
   EXPECT_EQ(shared, 1u);
   for (const char* id : {"r0000", "r0003"}) {
     const fs::path result = dir / "s" / "results" / (std::string(id) + ".h5");
-    std::ofstream(dir / "config.toml") << h5::File::open(result.string()).root().read_string("config");
+    std::ofstream(dir / "config.toml") << io::h5::File::open(result.string()).root().read_string("config");
     const fs::path single = dir / (std::string(id) + ".h5");
     const Outcome run = graindrag("run " + (dir / "config.toml").string() + " --out " + single.string());
     ASSERT_EQ(run.status, 0) << run.err;
@@ -203,12 +203,12 @@ TEST(SweepRun, JournalCreditsAddUpToEachFilesParticleSteps) {
     }
   for (const sweep::PlannedBed& b : t.beds) {
     const double steps = static_cast<double>(
-        h5::File::open((ref / "beds" / (b.id + ".h5")).string()).root().open_group("settle").attr_u64("steps"));
+        io::h5::File::open((ref / "beds" / (b.id + ".h5")).string()).root().open_group("settle").attr_u64("steps"));
     EXPECT_EQ(credited[b.id], steps * static_cast<double>(b.grains)) << b.id;
     EXPECT_GT(checkpoints[b.id], 0) << b.id;
   }
   for (const sweep::PlannedReplica& r : t.replicas) {
-    EXPECT_EQ(credited[r.id], static_cast<double>(h5::File::open((ref / "results" / (r.id + ".h5")).string())
+    EXPECT_EQ(credited[r.id], static_cast<double>(io::h5::File::open((ref / "results" / (r.id + ".h5")).string())
                                                       .root()
                                                       .open_group("summary")
                                                       .attr_u64("particle_steps")))
@@ -277,7 +277,7 @@ TEST(SweepRun, DigestsOfResultsAreAdoptedByANewDirectory) {
   };
   ASSERT_EQ(edit_config(digests / "r0002.h5", "re.sub(rb'mu_pw = [^\\n]*', b'mu_pw = 0.5', c)"), 0);
   ASSERT_EQ(edit_config(digests / "r0001.h5", "re.sub(rb'\\nintruder_margin = [^\\n]*', b'', c)"), 0);
-  const auto config_of = [](const fs::path& file) { return h5::File::open(file.string()).root().read_string("config"); };
+  const auto config_of = [](const fs::path& file) { return io::h5::File::open(file.string()).root().read_string("config"); };
   for (const char* id : {"r0001", "r0002"})  // the edits took
     ASSERT_NE(config_of(digests / (std::string(id) + ".h5")), config_of(reference() / "results" / (std::string(id) + ".h5")));
   const std::string out = sweep_into(dir, "--threads 1 --results-from " + digests.string());
@@ -320,10 +320,10 @@ TEST(SweepRun, ResultsOfAnOlderLayoutAreAdoptedAndAggregated) {
   ASSERT_TRUE(now.starts_with("# units: ")) << now;
   EXPECT_EQ(now.substr(now.find('\n') + 1), then);
   // The seed-averaged fields of the cell whose result kept them (r0000: counts stored as doubles then).
-  const h5::File table = h5::File::open((dir / "results.h5").string());
+  const io::h5::File table = io::h5::File::open((dir / "results.h5").string());
   const std::vector<double> count = table.root().open_group("cells/c0000/fields").read<double>("count");
   const std::vector<double> then_count =
-      h5::File::open((old / "results/r0000.h5").string()).root().open_group("fields").read<double>("count");
+      io::h5::File::open((old / "results/r0000.h5").string()).root().open_group("fields").read<double>("count");
   EXPECT_EQ(count, then_count);
   EXPECT_FALSE(table.root().exists("cells/c0001/fields"));  // a digest without fields
 }
@@ -347,7 +347,7 @@ TEST(SweepRun, ResultsOfTwoBuildsAreNamedByTheAggregate) {
   EXPECT_NE(two.err.find("xxxxxxx (1 results)"), std::string::npos) << two.err;
   EXPECT_NE(two.err.find("(3 results)"), std::string::npos) << two.err;
   EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));  // the numbers are the same
-  const h5::File f = h5::File::open((dir / "results.h5").string());
+  const io::h5::File f = io::h5::File::open((dir / "results.h5").string());
   EXPECT_EQ(f.root().attr_strs("result_builds").size(), 2u);
 }
 
