@@ -77,6 +77,9 @@ graindrag_test(test_threads test_threads.cpp LINK graindrag_parallel)
 add_test(NAME python_package COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py
                                      ${GRAINDRAG_SWEEP_REFERENCE})
 set_tests_properties(python_package PROPERTIES FIXTURES_REQUIRED sweep_reference)
+# The presets' defaults are the setting the accuracy campaign chose (docs/accuracy.md).
+add_test(NAME default_is_the_chosen_setting COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_default_setting.py
+                                                    $<TARGET_FILE:graindrag>)
 # The reproduction's scripts still draw every panel and write every claim from the committed table (into a
 # scratch directory: the committed figures and report are left as they are).
 add_test(NAME reproduction_scripts COMMAND sh -c "set -e; out=$(mktemp -d); \

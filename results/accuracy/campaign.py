@@ -87,6 +87,18 @@ SETTINGS["shared-bed"] = ("shared bed", "one bed per seed, intruder placed", ["b
 # under the intruder's centre instead of 22). Its own beds, so not paired either.
 SETTINGS["half-bed"] = ("scene size", "half the bed's grains", ["bed.grains=15638"])
 
+# The settling at twice the paper's step with the slip cap's fraction doubled, so that its regularisation per unit
+# time is the paper's (results/accuracy/settling.py: the packing it gives is the paper step's within 5 seeds'
+# errors); the drag from those beds at the paper's step and regularisation. Its own beds, so not paired.
+SETTINGS["settle-x2-cap"] = ("settling step", "2 dt settling, slip cap 0.4",
+                             ["time.dt=3.498e-05", "friction.cap_fraction=0.4", "drag.dt_factor=0.5",
+                              "drag.cap_time=8.745e-05"])
+
+# The setting the shipped defaults are (config/default.toml and the sweep presets built on it): the fastest one
+# the criterion of docs/accuracy.md accepts, or the reference while none is. tables.py reports it as the knob
+# "default"; tests/check_default_setting.py checks that default.toml is fidelity.toml with its overrides.
+DEFAULT = "reference"
+
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",
           "settle_wall_seconds", "relax_wall_seconds", "commit"]

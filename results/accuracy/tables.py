@@ -104,6 +104,28 @@ def pooled(rows, setting):
     return out
 
 
+def default_rows(by, rows):
+    """The knob "default": the rows of the setting the presets use (campaign.DEFAULT), or, while that is the
+    reference, the reference against itself (no bias, no speed-up), with its seeds and noise."""
+    if campaign.DEFAULT != "reference":
+        return [dict(r, knob="default") for r in rows if r["setting"] == campaign.DEFAULT]
+    out = []
+    for point in campaign.POINTS:
+        ref = by.get(("reference", point[0]), {})
+        if len(ref) < 2:
+            continue
+        noise = {q: statistics.stdev([ref[s][q] for s in ref]) / math.sqrt(5) for q in ("drag_mean", "lift_mean")}
+        out.append({"knob": "default", "setting": "reference", "point": point[0], "seeds": len(ref), "speedup": 1.0,
+                    "speedup_source": "identity", "speedup_end_to_end": 1.0, "awake_fraction": 1.0,
+                    "drag_error": 0.0, "drag_error_se": 0.0, "lift_error": 0.0, "lift_error_se": 0.0,
+                    "lift_top_error": 0.0, "lift_bottom_error": 0.0, "drag_noise": noise["drag_mean"],
+                    "lift_noise": noise["lift_mean"], "accepted": 1})
+    if out:
+        out.append(dict(out[0], point="pooled", seeds=sum(r["seeds"] for r in out), drag_noise=1.0, lift_noise=1.0,
+                        accepted=int(len(out) == len(campaign.POINTS))))
+    return out
+
+
 def main():
     by = rows_by(campaign.read_rows())
     timed = timing_speedups()
@@ -116,6 +138,7 @@ def main():
             if r:
                 rows.append(r)
     rows += [p for p in (pooled(rows, s) for s in campaign.SETTINGS if s != "reference") if p]
+    rows += default_rows(by, rows)
     tmp = OUT_CSV + ".tmp"
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
@@ -123,7 +146,7 @@ def main():
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     os.replace(tmp, OUT_CSV)
-    plot(rows)
+    plot([r for r in rows if r["knob"] != "default"])
     print(f"wrote {OUT_CSV} ({len(rows)} rows) and {OUT_PNG}")
 
 
@@ -155,6 +178,8 @@ def plot(rows):
         ax.set_title(f"{q}: |bias| / the reference's 5-seed s.e.", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("|bias| / 5-seed SE (large: pooled over the points)")
+    fig.suptitle(f"the presets' default: {campaign.DEFAULT}" + (" (no shortcut accepted yet)"
+                 if campaign.DEFAULT == "reference" else ""), fontsize=10)
     # Beside the panels, not on them: the settings' markers fill both panels' corners.
     by_setting = [Line2D([], [], ls="none", marker="o", ms=8, color=f"C{si % 10}", mec="k", label=s)
                   for si, s in enumerate(settings)]
