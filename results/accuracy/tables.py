@@ -160,15 +160,16 @@ def plot(rows):
     settings = sorted({r["setting"] for r in rows})
     points = [p[0] for p in campaign.POINTS]
     markers = dict(zip(points, "os^Dv<"))
+    colour = {s: plt.cm.tab20(i % 20) for i, s in enumerate(settings)}  # one colour per setting (up to 20)
     for ax, q in zip(axes, ("drag", "lift")):
-        for si, s in enumerate(settings):
+        for s in settings:
             for r in (r for r in rows if r["setting"] == s):
                 pooled_row = r["point"] == "pooled"
                 z = abs(r[f"{q}_error"]) / (1.0 if pooled_row else r[f"{q}_noise"])
                 zse = r[f"{q}_error_se"] / (1.0 if pooled_row else r[f"{q}_noise"])
                 ax.errorbar(r["speedup"], max(z, 1e-2), yerr=zse, fmt="o" if pooled_row else markers[r["point"]],
-                            color=f"C{si % 10}", ms=10 if pooled_row else 4, alpha=1.0 if pooled_row else 0.45,
-                            mfc=f"C{si % 10}" if pooled_row else "none", mec="k" if pooled_row else f"C{si % 10}",
+                            color=colour[s], ms=10 if pooled_row else 4, alpha=1.0 if pooled_row else 0.45,
+                            mfc=colour[s] if pooled_row else "none", mec="k" if pooled_row else colour[s],
                             capsize=2, zorder=3 if pooled_row else 2)
         ax.axhline(1.0, color="k", ls="--", lw=1)
         ax.text(1.02, 1.08, "noise floor: the paper's 5-seed error bar", fontsize=8)
@@ -181,15 +182,13 @@ def plot(rows):
     fig.suptitle(f"the presets' default: {campaign.DEFAULT}" + (" (no shortcut accepted yet)"
                  if campaign.DEFAULT == "reference" else ""), fontsize=10)
     # Beside the panels, not on them: the settings' markers fill both panels' corners.
-    by_setting = [Line2D([], [], ls="none", marker="o", ms=8, color=f"C{si % 10}", mec="k", label=s)
-                  for si, s in enumerate(settings)]
+    by_setting = [Line2D([], [], ls="none", marker="o", ms=8, color=colour[s], mec="k", label=s) for s in settings]
     by_point = [Line2D([], [], ls="none", marker=markers[p], ms=5, mfc="none", color="0.3", label=p) for p in points]
-    first = axes[1].legend(handles=by_setting, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0),
-                           title="setting", title_fontsize=8)
-    axes[1].add_artist(first)
-    axes[1].legend(handles=by_point, fontsize=7, loc="lower left", bbox_to_anchor=(1.02, 0.0), title="point",
+    axes[1].legend(handles=by_setting, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), title="setting",
                    title_fontsize=8)
-    fig.tight_layout()
+    fig.legend(handles=by_point, fontsize=7, loc="lower center", ncol=len(points), title="point (small, hollow)",
+               title_fontsize=8, bbox_to_anchor=(0.45, -0.02))
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(OUT_PNG + ".tmp.png", dpi=120, bbox_inches="tight")
     os.replace(OUT_PNG + ".tmp.png", OUT_PNG)
 
