@@ -29,7 +29,7 @@ cfg::Config config_of(const fs::path& file) {
     const io::h5::File f = io::h5::File::open(file.string());
     if (!f.root().exists("config"))
       throw store::Mismatch(file.string() + " is not a bed or a result written by graindrag (no /config)");
-    return cfg::parse(replica_schema(), f.root().read_string("config"), file.string() + ":/config");
+    return cfg::parse_stored(replica_schema(), f.root().read_string("config"), file.string() + ":/config");
   });
 }
 

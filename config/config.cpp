@@ -47,7 +47,7 @@ std::string Config::to_toml() const {
   for (const auto& table : tables) {
     if (!table.empty()) out += (out.empty() ? "[" : "\n[") + table + "]\n";
     for (std::size_t i = 0; i < keys.size(); ++i)
-      if (table_of(keys[i].key) == table && !(keys[i].later && values_[i] == keys[i].def))
+      if (table_of(keys[i].key) == table && !(keys[i].absent && values_[i] == *keys[i].absent))
         out += keys[i].key.substr(table.empty() ? 0 : table.size() + 1) + " = " + cfg::to_toml(values_[i]) + "\n";
   }
   return out;

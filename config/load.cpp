@@ -41,16 +41,28 @@ Override parse_set(const Schema& schema, std::string_view assignment) {
   spec.reject(text, set_source);
 }
 
+namespace {
+
+void apply_document(Config& config, std::string_view toml, std::string_view source_name) {
+  const toml::table doc = detail::parse_document(toml, source_name);
+  for (const auto& e : detail::flatten(doc, source_name))
+    config.set(e.key, detail::read_value(config.schema().lookup(e.key, e.source), *e.node, e.source), e.source);
+}
+
+void apply_sets(Config& config, const std::vector<std::string>& sets) {
+  for (const auto& s : sets) {
+    const Override o = parse_set(config.schema(), s);
+    config.set(o.key, o.value, set_source);
+  }
+}
+
+}  // namespace
+
 Config parse(const Schema& schema, std::string_view toml, std::string_view source_name,
              const std::vector<std::string>& sets) {
   Config config = defaults(schema);
-  const toml::table doc = detail::parse_document(toml, source_name);
-  for (const auto& e : detail::flatten(doc, source_name))
-    config.set(e.key, detail::read_value(schema.lookup(e.key, e.source), *e.node, e.source), e.source);
-  for (const auto& s : sets) {
-    const Override o = parse_set(schema, s);
-    config.set(o.key, o.value, set_source);
-  }
+  apply_document(config, toml, source_name);
+  apply_sets(config, sets);
   return config;
 }
 
@@ -66,6 +78,14 @@ std::string read_text(const std::filesystem::path& file) {
 
 Config load(const Schema& schema, const std::filesystem::path& file, const std::vector<std::string>& sets) {
   return parse(schema, read_text(file), file.string(), sets);
+}
+
+Config parse_stored(const Schema& schema, std::string_view toml, std::string_view source_name) {
+  Config config = defaults(schema);
+  for (const KeySpec& spec : schema.keys())
+    if (spec.absent) config.set(spec.key, *spec.absent, source_name);
+  apply_document(config, toml, source_name);
+  return config;
 }
 
 }  // namespace gd::cfg

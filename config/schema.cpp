@@ -189,7 +189,12 @@ Schema& Schema::reals(std::string key, std::vector<double> def, std::string unit
 
 Schema& Schema::later() {
   if (keys_.empty()) throw std::invalid_argument("Schema::later: no key declared yet");
-  keys_.back().later = true;
+  return later(keys_.back().def);
+}
+
+Schema& Schema::later(Value absent) {
+  if (keys_.empty()) throw std::invalid_argument("Schema::later: no key declared yet");
+  keys_.back().absent = keys_.back().accept(std::move(absent), "Schema::later");
   return *this;
 }
 

@@ -35,9 +35,10 @@ struct KeySpec {
   std::string help;
   Range range;                       // Real, Integer, and each element of Reals
   std::vector<std::string> choices;  // Choice
-  // Declared after results were written: left out of Config::to_toml() at its default, so that the configs of
-  // those results (which do not name it) print, and hash, as they did.
-  bool later = false;
+  // Declared after results were written: the value those results were made with, which their configs do not
+  // name. Config::to_toml() leaves the key out at that value, so that they print, and hash, as they did, and
+  // parse_stored() reads a config without it at that value, even after the default has changed.
+  std::optional<Value> absent;
 
   // Everything a value must be, as the end of an error message: "must be a real number > 0 (m/s)".
   std::string requirement() const;
@@ -59,7 +60,10 @@ class Schema {
   Schema& text(std::string key, std::string def, std::string help);
   Schema& reals(std::string key, std::vector<double> def, std::string units, std::string help, Range element = {});
 
-  Schema& later();  // marks the key declared last (KeySpec::later)
+  // Marks the key declared last as declared after results were written (KeySpec::absent): at its default, or at
+  // absent, the value it had then, once the default has changed since.
+  Schema& later();
+  Schema& later(Value absent);
 
   const std::vector<KeySpec>& keys() const { return keys_; }
   const KeySpec* find(std::string_view key) const;  // nullptr when not declared

@@ -33,7 +33,7 @@ Bed read_bed(const std::filesystem::path& path, const cfg::Config& run_config) {
     const io::h5::Group root = f.root();
     if (!root.exists("bed/grains") || !root.exists("config"))
       throw Mismatch(path.string() + " is not a bed written by graindrag settle");
-    const cfg::Config made = cfg::parse(replica_schema(), root.read_string("config"), path.string() + ":/config");
+    const cfg::Config made = cfg::parse_stored(replica_schema(), root.read_string("config"), path.string() + ":/config");
     const bool shared = !root.exists("bed/intruder");  // a shared bed (bed.shared): any intruder may take it
     const std::string key = first_bed_difference(made, run_config, shared);
     if (!key.empty())

@@ -47,7 +47,7 @@ std::string integrity_hash(const std::vector<std::string>& lines) {
 std::string base_difference(const Layout& layout, const cfg::Config& common) {
   std::error_code ec;
   if (!fs::exists(layout.base(), ec)) return "";
-  const cfg::Config made = cfg::parse(replica_schema(), cfg::read_text(layout.base()), layout.base().string());
+  const cfg::Config made = cfg::parse_stored(replica_schema(), cfg::read_text(layout.base()), layout.base().string());
   for (const cfg::KeySpec& k : made.schema().keys())
     if (!(made.value(k.key) == common.value(k.key)))
       return fmt::format("it was made with {} = {}, this sweep has {} = {}", k.key, cfg::to_toml(made.value(k.key)),

@@ -47,7 +47,7 @@ std::string joined_values(const cfg::Config& c, const std::vector<std::string>& 
 
 bool computed_with(const cfg::Schema& schema, const std::string& stored_toml, const PlannedReplica& r) {
   try {
-    return config_hash(cfg::parse(schema, stored_toml, r.id).to_toml()) == r.config_hash;
+    return config_hash(cfg::parse_stored(schema, stored_toml, r.id).to_toml()) == r.config_hash;
   } catch (const cfg::Error&) {
     return false;
   }

@@ -168,6 +168,22 @@ TEST(ConfigToml, AKeyDeclaredLaterPrintsOnlyAwayFromItsDefault) {
   EXPECT_EQ(parse(s, set.to_toml(), "t.toml"), set);
 }
 
+// Once such a key's default changes, the configs written before still mean the value they were made with: a stored
+// config without the key reads at that value (parse_stored), a user's file without it at today's default (parse),
+// and the canonical text names the key whenever it is away from the old value, so the two never print alike.
+TEST(ConfigToml, AKeyWhoseDefaultChangedReadsOldConfigsAtTheValueTheyWereMadeWith) {
+  Schema s;
+  s.real("drag.speed", 1.0, "m/s", "V").real("drag.every", 0.5, "s", "default changed").later(0.0);
+  const std::string old_text = "[drag]\nspeed = 1.0\n";  // written when drag.every was 0 by default
+  EXPECT_EQ(parse_stored(s, old_text, "stored").real("drag.every"), 0.0);
+  EXPECT_EQ(parse(s, old_text, "user.toml").real("drag.every"), 0.5);
+  EXPECT_EQ(defaults(s).to_toml(), "[drag]\nspeed = 1.0\nevery = 0.5\n");
+  const Config old = parse_stored(s, old_text, "stored");
+  EXPECT_EQ(old.to_toml(), old_text);
+  EXPECT_EQ(parse_stored(s, defaults(s).to_toml(), "stored"), defaults(s));
+  EXPECT_THROW(Schema().real("a.b", 1.0, "", "x", Range::above(0)).later(-1.0), Error);  // absent must be valid
+}
+
 TEST(ConfigToml, EqualConfigsPrintIdenticalBytesWhateverTheFileLooksLike) {
   const Config a = parse_text("seed = 3\n[drag]\nspeed = 2\n\n[bed]\ngrains = 5   # comment\nwidth = 2.0e0\n");
   const Config b = parse_text("bed = { width = 2, grains = 5 }\n\"drag.speed\" = 2.000\nseed = 3\n");
