@@ -38,7 +38,7 @@ struct KeySpec {
   // Declared after results were written: the value those results were made with, which their configs do not
   // name. Config::to_toml() leaves the key out at that value, so that they print, and hash, as they did, and
   // parse_stored() reads a config without it at that value, even after the default has changed.
-  std::optional<Value> absent;
+  std::optional<Value> absent{};
 
   // Everything a value must be, as the end of an error message: "must be a real number > 0 (m/s)".
   std::string requirement() const;

@@ -55,7 +55,9 @@ TEST(SharedBed, ClearingTheSiteRemovesExactlyTheGrainsTheOutlineOverlaps) {
       const double gap = distance_to_body(shape, R, before.x[i] - cx, before.y[i] - cy) - before.radius[i];
       if (std::abs(gap) < 1e-6) ++ambiguous;  // within the sampling's reach of touching: either is right
       const bool kept = std::find(p.x.begin(), p.x.end(), before.x[i]) != p.x.end();
-      if (std::abs(gap) >= 1e-6) EXPECT_EQ(kept, gap > 0) << shape_name(shape) << " grain " << i << " gap " << gap;
+      if (std::abs(gap) >= 1e-6) {
+        EXPECT_EQ(kept, gap > 0) << shape_name(shape) << " grain " << i << " gap " << gap;
+      }
       overlapping += !kept;
       if (kept) kept_old_ids.push_back(before.id[i]);
     }
