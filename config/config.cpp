@@ -31,6 +31,18 @@ void Config::set(std::string_view key, const Value& value, std::string_view sour
   values_[schema_->index(key)] = spec.accept(value, source);
 }
 
+namespace {
+
+// A key declared later is left out at its default while that default is still the value the results before the
+// key were made with: their configs then print, and hash, as they were written. Once the default has changed,
+// the key is always written, so that a config names its value whatever the default becomes, and parse_stored()
+// reads the older configs, which lack it, at the old value.
+bool left_out(const KeySpec& spec, const Value& value) {
+  return spec.absent && *spec.absent == spec.def && value == spec.def;
+}
+
+}  // namespace
+
 std::string Config::to_toml() const {
   const auto& keys = schema_->keys();
   const auto table_of = [](const std::string& key) {
@@ -47,7 +59,7 @@ std::string Config::to_toml() const {
   for (const auto& table : tables) {
     if (!table.empty()) out += (out.empty() ? "[" : "\n[") + table + "]\n";
     for (std::size_t i = 0; i < keys.size(); ++i)
-      if (table_of(keys[i].key) == table && !(keys[i].absent && values_[i] == *keys[i].absent))
+      if (table_of(keys[i].key) == table && !left_out(keys[i], values_[i]))
         out += keys[i].key.substr(table.empty() ? 0 : table.size() + 1) + " = " + cfg::to_toml(values_[i]) + "\n";
   }
   return out;

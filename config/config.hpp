@@ -31,8 +31,8 @@ class Config {
   void set(std::string_view key, const Value& value, std::string_view source);
 
   // Canonical TOML: top-level keys first, then one [table] per table in order of first declaration, keys in
-  // declaration order, no comments, a key declared later (KeySpec::absent) only when it differs from the value
-  // the results before it were made with.
+  // declaration order, no comments, a key declared later (KeySpec::absent) left out at its default while that is
+  // the value the results before it were made with.
   // The bytes depend only on the values, and parse() reads them back to an equal Config.
   std::string to_toml() const;
 

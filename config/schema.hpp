@@ -36,8 +36,9 @@ struct KeySpec {
   Range range;                       // Real, Integer, and each element of Reals
   std::vector<std::string> choices;  // Choice
   // Declared after results were written: the value those results were made with, which their configs do not
-  // name. Config::to_toml() leaves the key out at that value, so that they print, and hash, as they did, and
-  // parse_stored() reads a config without it at that value, even after the default has changed.
+  // name. Config::to_toml() leaves the key out at that value while it is the default, so that they print, and
+  // hash, as they did, and names it always once the default has changed; parse_stored() reads a config without
+  // it at that value.
   std::optional<Value> absent{};
 
   // Everything a value must be, as the end of an error message: "must be a real number > 0 (m/s)".

@@ -170,7 +170,8 @@ TEST(ConfigToml, AKeyDeclaredLaterPrintsOnlyAwayFromItsDefault) {
 
 // Once such a key's default changes, the configs written before still mean the value they were made with: a stored
 // config without the key reads at that value (parse_stored), a user's file without it at today's default (parse),
-// and the canonical text names the key whenever it is away from the old value, so the two never print alike.
+// and the canonical text names the key at every value, so a config written now reads the same either way and the
+// older ones, read and printed again, name the old value (how a sweep recognises what they were computed with).
 TEST(ConfigToml, AKeyWhoseDefaultChangedReadsOldConfigsAtTheValueTheyWereMadeWith) {
   Schema s;
   s.real("drag.speed", 1.0, "m/s", "V").real("drag.every", 0.5, "s", "default changed").later(0.0);
@@ -179,8 +180,10 @@ TEST(ConfigToml, AKeyWhoseDefaultChangedReadsOldConfigsAtTheValueTheyWereMadeWit
   EXPECT_EQ(parse(s, old_text, "user.toml").real("drag.every"), 0.5);
   EXPECT_EQ(defaults(s).to_toml(), "[drag]\nspeed = 1.0\nevery = 0.5\n");
   const Config old = parse_stored(s, old_text, "stored");
-  EXPECT_EQ(old.to_toml(), old_text);
+  EXPECT_EQ(old.to_toml(), "[drag]\nspeed = 1.0\nevery = 0.0\n");
+  EXPECT_EQ(parse(s, old.to_toml(), "user.toml"), old);
   EXPECT_EQ(parse_stored(s, defaults(s).to_toml(), "stored"), defaults(s));
+  EXPECT_EQ(parse(s, defaults(s).to_toml(), "user.toml"), defaults(s));
   EXPECT_THROW(Schema().real("a.b", 1.0, "", "x", Range::above(0)).later(-1.0), Error);  // absent must be valid
 }
 
