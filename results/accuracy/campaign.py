@@ -108,11 +108,27 @@ SUMMARY = ["drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean", "l
 lock = threading.Lock()
 
 
-def read_rows():
-    if not os.path.exists(REPLICAS):
+def read_csv(path):
+    if not os.path.exists(path):
         return []
-    with open(REPLICAS, newline="") as f:
+    with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def write_csv(path, fields, rows):
+    """Atomically: a temporary file beside it, flushed to disk, renamed over it."""
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix="." + os.path.basename(path) + ".", suffix=".tmp")
+    with os.fdopen(fd, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def read_rows():
+    return read_csv(REPLICAS)
 
 
 def append_row(row):
@@ -121,14 +137,7 @@ def append_row(row):
         fcntl.flock(lk, fcntl.LOCK_EX)
         rows = read_rows() + [row]
         rows.sort(key=lambda r: (r["setting"], r["point"], int(r["seed"])))
-        fd, tmp = tempfile.mkstemp(dir=HERE, prefix=".replicas.", suffix=".tmp")
-        with os.fdopen(fd, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=FIELDS, lineterminator="\n")
-            w.writeheader()
-            w.writerows(rows)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, REPLICAS)
+        write_csv(REPLICAS, FIELDS, rows)
 
 
 def graindrag():

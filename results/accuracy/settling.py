@@ -12,11 +12,9 @@ runs/accuracy/settling/.
     /usr/bin/python3 results/accuracy/settling.py table      # the comparison, paired by seed, as markdown
 """
 import argparse
-import csv
 import os
 import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
@@ -24,7 +22,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 import graindrag  # noqa: E402
-from campaign import CONFIG, seeds_of  # noqa: E402
+from campaign import CONFIG, read_csv, seeds_of, write_csv  # noqa: E402
 from campaign import graindrag as binary  # noqa: E402
 
 TABLE = os.path.join(HERE, "settling.csv")
@@ -83,20 +81,12 @@ def commit_of(path):
 
 
 def read_rows():
-    if not os.path.exists(TABLE):
-        return []
-    with open(TABLE, newline="") as f:
-        return list(csv.DictReader(f))
+    return read_csv(TABLE)
 
 
 def write_rows(rows):
     rows.sort(key=lambda r: (list(SETTINGS).index(r["setting"]), int(r["seed"])))
-    fd, tmp = tempfile.mkstemp(dir=HERE, prefix=".settling.", suffix=".tmp")
-    with os.fdopen(fd, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=FIELDS, lineterminator="\n")
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, TABLE)
+    write_csv(TABLE, FIELDS, rows)
 
 
 def cmd_run(args):
