@@ -72,6 +72,12 @@ for factor in (0.5, 0.25, 1.5, 2):
     SETTINGS[f"ct-x{factor:g}"] = ("time step, fixed slip cap", f"{factor:g} dt at cap_time = dt/0.2",
                                    [f"drag.dt_factor={factor:g}", "drag.cap_time=8.745e-05"])
 
+# Twice the paper's step with the small slip decaying per unit time as in the reference: one step of the cap
+# multiplies a lone contact's slip by (1 - dt / cap_time), the paper's step by 0.8, so two paper steps by 0.64, and
+# 2 dt / cap_time = 0.36 (eta) instead of ct-x2's 0.4, whose decay per unit time is 14 % faster than the reference's.
+SETTINGS["ct-x2-decay"] = ("time step, fixed slip cap", "2 dt at the reference's slip decay (eta = 0.36)",
+                           ["drag.dt_factor=2", f"drag.cap_time={2 * 1.749e-5 / (1 - 0.8 ** 2):.6g}"])
+
 # The regularisation at the paper's step (the other open question of the reference): the drag's slip cap as
 # eta = dt / cap_time of 0.1 (the regularisation's slip speed doubled) and 0.4 (halved, towards the sign law).
 for eta in (0.1, 0.4):

@@ -80,13 +80,20 @@ def compare(by, setting, point, timed):
     }
 
 
-def pooled(rows, setting):
-    """Each point's bias in units of its noise, averaged over the points; (b): |bias| + 2 SE < 1."""
-    mine = [r for r in rows if r["setting"] == setting]
+# The points of the slow and the fast drags (V below and above 1 m/s): issue 9 asks whether a larger step is safe at
+# low V only, so each setting is also pooled over each half, by the same criterion.
+SPEED_GROUPS = {"pooled": [p[0] for p in campaign.POINTS],
+                "pooled-slow": [p[0] for p in campaign.POINTS if p[4] < 1.0],
+                "pooled-fast": [p[0] for p in campaign.POINTS if p[4] >= 1.0]}
+
+
+def pooled(rows, setting, group="pooled"):
+    """Each point's bias in units of its noise, averaged over the group's points; (b): |bias| + 2 SE < 1."""
+    mine = [r for r in rows if r["setting"] == setting and r["point"] in SPEED_GROUPS[group]]
     if not mine:
         return None
     k = len(mine)
-    out = {"knob": mine[0]["knob"], "setting": setting, "point": "pooled", "seeds": sum(r["seeds"] for r in mine),
+    out = {"knob": mine[0]["knob"], "setting": setting, "point": group, "seeds": sum(r["seeds"] for r in mine),
            "speedup": math.exp(statistics.fmean(math.log(r["speedup"]) for r in mine)),
            "speedup_end_to_end": math.exp(statistics.fmean(math.log(r["speedup_end_to_end"]) for r in mine)),
            "speedup_source": ",".join(sorted({r["speedup_source"] for r in mine})),
@@ -100,7 +107,7 @@ def pooled(rows, setting):
         ok = ok and abs(out[f"{q}_error"]) + 2 * out[f"{q}_error_se"] < 1.0
     for q in ("lift_top", "lift_bottom"):
         out[f"{q}_error"] = statistics.fmean(r[f"{q}_error"] / r["lift_noise"] for r in mine)
-    out["accepted"] = int(ok and k == len(campaign.POINTS))
+    out["accepted"] = int(ok and k == len(SPEED_GROUPS[group]))
     return out
 
 
@@ -137,7 +144,8 @@ def main():
             r = compare(by, setting, point[0], timed)
             if r:
                 rows.append(r)
-    rows += [p for p in (pooled(rows, s) for s in campaign.SETTINGS if s != "reference") if p]
+    rows += [p for p in (pooled(rows, s, g) for s in campaign.SETTINGS if s != "reference" for g in SPEED_GROUPS)
+             if p]
     rows += default_rows(by, rows)
     tmp = OUT_CSV + ".tmp"
     with open(tmp, "w", newline="") as f:
@@ -146,7 +154,7 @@ def main():
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     os.replace(tmp, OUT_CSV)
-    plot([r for r in rows if r["knob"] != "default"])
+    plot([r for r in rows if r["knob"] != "default" and not r["point"].startswith("pooled-")])
     print(f"wrote {OUT_CSV} ({len(rows)} rows) and {OUT_PNG}")
 
 
