@@ -29,7 +29,7 @@ int presets_command() {
     bool sweep = false;
     while (std::getline(in, line)) {
       if (about.empty() && line.starts_with("#")) about = line.substr(line.find_first_not_of("# "));
-      sweep = sweep || line.starts_with("[[grid]]") || line.starts_with("[axes]");
+      sweep = sweep || line.starts_with("[[grid]]") || line.starts_with("[axes]") || line.starts_with("of =");
     }
     std::printf("%-44s %-7s %s\n", f.string().c_str(), sweep ? "sweep" : "replica", about.c_str());
   }

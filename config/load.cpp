@@ -88,4 +88,12 @@ Config parse_stored(const Schema& schema, std::string_view toml, std::string_vie
   return config;
 }
 
+Config load(const Schema& schema, const std::vector<std::filesystem::path>& files,
+            const std::vector<std::string>& sets) {
+  Config config = defaults(schema);
+  for (const auto& f : files) apply_document(config, read_text(f), f.string());
+  apply_sets(config, sets);
+  return config;
+}
+
 }  // namespace gd::cfg

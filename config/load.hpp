@@ -26,6 +26,10 @@ Config load(const Schema& schema, const std::filesystem::path& file, const std::
 // A config this program wrote (Config::to_toml, stored in a result, a bed, a sweep directory): a key declared
 // later that it leaves out is at the value it was made with (KeySpec::absent), not at today's default.
 Config parse_stored(const Schema& schema, std::string_view toml, std::string_view source_name);
+// Several files in order, each key taking the value of the last file that sets it (a sweep variant's base
+// followed by its overlay, config/sweep_file.hpp).
+Config load(const Schema& schema, const std::vector<std::filesystem::path>& files,
+            const std::vector<std::string>& sets = {});
 
 // The whole of a regular file, or an Error naming it "cannot read file" (bad input, like any other).
 std::string read_text(const std::filesystem::path& file);

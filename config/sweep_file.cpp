@@ -18,19 +18,23 @@ const toml::table* section(const toml::table& doc, std::string_view key, std::st
   return node ? node->as_table() : nullptr;
 }
 
-std::filesystem::path read_base(const toml::table& doc, const std::filesystem::path& file) {
+// A config file named by key (base, of, with): a path relative to the sweep file, or absolute.
+// missing says what to give when it is not there.
+std::filesystem::path read_path(const toml::table& doc, std::string_view key, const std::filesystem::path& file,
+                                std::string_view missing) {
   const std::string name = file.string();
-  const toml::node* node = doc.get("base");
-  if (!node) throw Error(name, "base", "base: missing; give the config file to start from, base = \"default.toml\"");
+  const std::string k(key);
+  const toml::node* node = doc.get(key);
+  if (!node) throw Error(name, k, k + ": missing; " + std::string(missing));
   const std::string source = detail::where(name, *node);
   const auto* text = node->as_string();
-  if (!text) throw Error(source, "base", "base: must be a string, the path of a config file");
-  std::filesystem::path base = text->get();
-  if (base.is_relative()) base = (file.parent_path() / base).lexically_normal();
+  if (!text) throw Error(source, k, k + ": must be a string, the path of a file");
+  std::filesystem::path path = text->get();
+  if (path.is_relative()) path = (file.parent_path() / path).lexically_normal();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(base, ec))
-    throw Error(source, "base", "base = \"" + text->get() + "\": no such file " + base.string());
-  return base;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(source, k, k + " = \"" + text->get() + "\": no such file " + path.string());
+  return path;
 }
 
 Axis read_axis(const Schema& schema, const detail::Entry& e) {
@@ -51,7 +55,7 @@ Axis read_axis(const Schema& schema, const detail::Entry& e) {
 
 // The pieces of one grid, read from the table that holds its base, axes and set (the file, or a [[grid]]).
 struct GridParts {
-  std::filesystem::path base;
+  std::vector<std::filesystem::path> bases;
   std::vector<Override> set;
   std::vector<Axis> axes;
 };
@@ -63,7 +67,7 @@ GridParts read_grid(const Schema& schema, const toml::table& t, const std::files
     if (k != "base" && k != "axes" && k != "set")
       throw Error(detail::where(name, node), std::string(k.str()),
                   std::string(k.str()) + ": not a sweep key; " + std::string(where) + " has base, [axes] and [set]");
-  GridParts g{read_base(t, file), {}, {}};
+  GridParts g{{read_path(t, "base", file, "give the config file to start from, base = \"default.toml\"")}, {}, {}};
   if (const toml::table* axes = section(t, "axes", name))
     for (const auto& e : detail::flatten(*axes, name)) g.axes.push_back(read_axis(schema, e));
   if (const toml::table* set = section(t, "set", name))
@@ -121,7 +125,7 @@ std::vector<Override> Sweep::overrides(std::size_t i) const {
 Config Sweep::config(std::size_t i) const {
   const auto [grid, k] = locate(i);
   Config c = grid.base_config();
-  for (const auto& o : grid.overrides(k)) c.set(o.key, o.value, grid.base().string());
+  for (const auto& o : grid.overrides(k)) c.set(o.key, o.value, grid.bases().front().string());
   return c;
 }
 
@@ -131,9 +135,10 @@ std::vector<std::vector<Override>> Sweep::expand() const {
   return all;
 }
 
-Sweep parse_sweep(const Schema& schema, std::string_view toml, const std::filesystem::path& file) {
+namespace {
+
+std::vector<GridParts> read_grids(const Schema& schema, const toml::table& doc, const std::filesystem::path& file) {
   const std::string name = file.string();
-  const toml::table doc = detail::parse_document(toml, name);
   std::vector<GridParts> parts;
   if (const toml::node* grids = doc.get("grid")) {
     const toml::array* list = grids->as_array();
@@ -147,10 +152,38 @@ Sweep parse_sweep(const Schema& schema, std::string_view toml, const std::filesy
   } else {
     parts.push_back(read_grid(schema, doc, file, "a sweep file"));
   }
+  return parts;
+}
+
+// A variant: the grids of the sweep file `of`, each base followed by the config file `with`.
+std::vector<GridParts> read_variant(const Schema& schema, const toml::table& doc, const std::filesystem::path& file) {
+  const std::string name = file.string();
+  for (const auto& [k, node] : doc)
+    if (k != "of" && k != "with")
+      throw Error(detail::where(name, node), std::string(k.str()),
+                  std::string(k.str()) + ": a variant has only of (the sweep file it varies) and with (the config "
+                                         "file applied after each of its bases)");
+  const std::filesystem::path of = read_path(doc, "of", file, "");
+  const std::filesystem::path with =
+      read_path(doc, "with", file, "give the config file applied after each base, with = \"fidelity.toml\"");
+  const toml::table original = detail::parse_document(read_text(of), of.string());
+  if (original.contains("of"))
+    throw Error(detail::where(name, *doc.get("of")), "of",
+                "of = \"" + of.string() + "\": is itself a variant; name the sweep file it varies");
+  std::vector<GridParts> parts = read_grids(schema, original, of);
+  for (GridParts& g : parts) g.bases.push_back(with);
+  return parts;
+}
+
+}  // namespace
+
+Sweep parse_sweep(const Schema& schema, std::string_view toml, const std::filesystem::path& file) {
+  const toml::table doc = detail::parse_document(toml, file.string());
+  std::vector<GridParts> parts = doc.contains("of") ? read_variant(schema, doc, file) : read_grids(schema, doc, file);
   Sweep sweep;
   for (GridParts& g : parts) {
-    Config base_config = load(schema, g.base);
-    sweep.grids_.push_back(Grid(std::move(g.base), std::move(base_config), std::move(g.set), std::move(g.axes)));
+    Config base_config = load(schema, g.bases);
+    sweep.grids_.push_back(Grid(std::move(g.bases), std::move(base_config), std::move(g.set), std::move(g.axes)));
   }
   return sweep;
 }

@@ -15,6 +15,12 @@
 //   base = "default.toml"
 //   grid.axes / grid.set as above, written [grid.axes] and [grid.set] after each [[grid]]
 //
+// or a variant of another sweep file, the same replicas with a config file applied after each grid's base (and
+// before its set and axes), e.g. a preset at the paper's full fidelity whatever the defaults are:
+//
+//   of = "sweep-paper-figures.toml"      # the sweep varied (not itself a variant)
+//   with = "fidelity.toml"               # relative to this file, or absolute
+//
 // Keys in axes and set are written as in a config file (quoted dotted keys, dotted keys or tables) and
 // validated as they are. Nothing else may appear at the top level (or in a grid), and no key may be in both
 // axes and set.
@@ -44,8 +50,9 @@ class Sweep;
 // One grid: a base config, fixed overrides, and axes whose product is the grid's replicas.
 class Grid {
  public:
-  const std::filesystem::path& base() const { return base_; }  // resolved path of the base config
-  const Config& base_config() const { return base_config_; }    // the base file alone
+  // Resolved paths of the base config and, in a variant, the file applied after it.
+  const std::vector<std::filesystem::path>& bases() const { return bases_; }
+  const Config& base_config() const { return base_config_; }  // those files alone, without set and axes
   const std::vector<Override>& set() const { return set_; }     // schema order
   const std::vector<Axis>& axes() const { return axes_; }       // schema order
 
@@ -55,10 +62,10 @@ class Grid {
 
  private:
   friend Sweep parse_sweep(const Schema&, std::string_view, const std::filesystem::path&);
-  Grid(std::filesystem::path base, Config base_config, std::vector<Override> set, std::vector<Axis> axes)
-      : base_(std::move(base)), base_config_(std::move(base_config)), set_(std::move(set)), axes_(std::move(axes)) {}
+  Grid(std::vector<std::filesystem::path> bases, Config base_config, std::vector<Override> set, std::vector<Axis> axes)
+      : bases_(std::move(bases)), base_config_(std::move(base_config)), set_(std::move(set)), axes_(std::move(axes)) {}
 
-  std::filesystem::path base_;
+  std::vector<std::filesystem::path> bases_;
   Config base_config_;
   std::vector<Override> set_;
   std::vector<Axis> axes_;

@@ -21,7 +21,7 @@ std::string base_line() { return "base = \"default.toml\"\n"; }
 
 TEST(ConfigSweep, TheIssueExampleResolvesItsBaseNextToTheSweepFile) {
   const Sweep s = load_sweep(schema(), data("sweep/issue.toml"));
-  EXPECT_EQ(s.grids()[0].base(), data("sweep/default.toml").lexically_normal());
+  EXPECT_EQ(s.grids()[0].bases().front(), data("sweep/default.toml").lexically_normal());
   EXPECT_EQ(s.grids()[0].base_config().real("drag.distance"), 0.25);
   EXPECT_EQ(s.grids()[0].set(), (std::vector<Override>{{"bed.grains", std::int64_t{2000}}}));
   EXPECT_EQ(s.size(), 2u * 2u * 3u * 5u);
@@ -77,7 +77,7 @@ TEST(ConfigSweep, AReplicaIsItsBaseWithItsOverridesAsSets) {
   // The overrides, as a user would type them, reproduce the replica.
   std::vector<std::string> sets;
   for (const auto& o : s.overrides(37)) sets.push_back(o.key + "=" + to_toml(o.value));
-  EXPECT_EQ(load(schema(), s.grids()[0].base(), sets), c);
+  EXPECT_EQ(load(schema(), s.grids()[0].bases().front(), sets), c);
 }
 
 TEST(ConfigSweep, WithoutAxesThereIsOneReplica) {
@@ -90,13 +90,13 @@ TEST(ConfigSweep, WithoutAxesThereIsOneReplica) {
 TEST(ConfigSweep, AnAbsoluteBaseIsTakenAsIs) {
   const auto base = data("sweep/default.toml");
   const Sweep s = parse_sweep(schema(), "base = \"" + base.string() + "\"\n", "/nonexistent/dir/s.toml");
-  EXPECT_EQ(s.grids()[0].base(), base);
+  EXPECT_EQ(s.grids()[0].bases().front(), base);
   EXPECT_EQ(s.grids()[0].base_config().real("drag.distance"), 0.25);
 }
 
 TEST(ConfigSweep, ARelativeBaseMayLeaveTheSweepDirectory) {
   const Sweep s = sweep_of("base = \"../partial.toml\"\n");
-  EXPECT_EQ(s.grids()[0].base(), data("partial.toml").lexically_normal());
+  EXPECT_EQ(s.grids()[0].bases().front(), data("partial.toml").lexically_normal());
   EXPECT_EQ(s.grids()[0].base_config().integer("seed"), 7);
 }
 
@@ -183,7 +183,7 @@ TEST(ConfigSweep, GridsFollowOneAnotherEachFromItsOwnBase) {
   // Overrides reproduce each replica from its own grid's base.
   std::vector<std::string> sets;
   for (const auto& o : s.overrides(7)) sets.push_back(o.key + "=" + to_toml(o.value));
-  EXPECT_EQ(load(schema(), s.grids()[1].base(), sets), s.config(7));
+  EXPECT_EQ(load(schema(), s.grids()[1].bases().front(), sets), s.config(7));
 }
 
 TEST(ConfigSweep, GridErrors) {
@@ -193,6 +193,44 @@ TEST(ConfigSweep, GridErrors) {
   EXPECT_EQ(error_of([&] { sweep_of(grid + "speed = 1\n"); }).key(), "speed");            // unknown in a grid
   EXPECT_EQ(error_of([&] { sweep_of("[[grid]]\n[grid.axes]\nseed = [1]\n"); }).key(), "base");  // no base
   EXPECT_EQ(error_of([&] { sweep_of(grid + "[grid.axes]\nseed = [1]\n[grid.set]\nseed = 2\n"); }).key(), "seed");
+}
+
+}  // namespace
+}  // namespace gd::cfg
+
+namespace gd::cfg {
+namespace {
+
+// A variant (of, with): the replicas of the sweep it names, each config its grid's base, then the with-file, then
+// the grid's set and axes, so a key the with-file alone sets takes its value and the set and axes still win.
+TEST(ConfigSweep, AVariantIsItsSweepWithAFileAfterEachBase) {
+  const Sweep original = load_sweep(schema(), data("sweep/issue.toml"));
+  const Sweep variant = load_sweep(schema(), data("sweep/variant.toml"));
+  ASSERT_EQ(variant.size(), original.size());
+  ASSERT_EQ(variant.grids().size(), 1u);
+  EXPECT_EQ(variant.grids()[0].bases(), (std::vector<std::filesystem::path>{
+                                            data("sweep/default.toml").lexically_normal(),
+                                            data("sweep/overlay.toml").lexically_normal()}));
+  for (std::size_t i = 0; i < variant.size(); ++i) {
+    EXPECT_EQ(variant.overrides(i), original.overrides(i));
+    Config expected = original.config(i);
+    expected.set("time.dt", 5e-6, "test");
+    EXPECT_EQ(variant.config(i), expected) << "replica " << i;
+  }
+  EXPECT_EQ(variant.config(0).integer("bed.grains"), 2000);  // issue.toml's [set], not overlay.toml's 3000
+  EXPECT_EQ(variant.config(0).real("drag.distance"), 0.25);  // the base's, which the overlay leaves alone
+}
+
+TEST(ConfigSweep, VariantErrors) {
+  const std::string of = "of = \"issue.toml\"\n";
+  EXPECT_EQ(error_of([&] { sweep_of(of); }).key(), "with");                                      // no with
+  EXPECT_EQ(error_of([&] { sweep_of(of + "with = \"nothing.toml\"\n"); }).key(), "with");        // no such file
+  EXPECT_EQ(error_of([&] { sweep_of("of = \"nothing.toml\"\nwith = \"overlay.toml\"\n"); }).key(), "of");
+  EXPECT_EQ(error_of([&] { sweep_of(of + "with = \"overlay.toml\"\n" + base_line()); }).key(), "base");  // mixed
+  EXPECT_EQ(error_of([&] { sweep_of("of = \"variant.toml\"\nwith = \"overlay.toml\"\n"); }).key(), "of");  // nested
+  const Error bad = error_of([&] { sweep_of(of + "with = \"overlay.toml\"\n[axes]\nseed = [1]\n"); });
+  EXPECT_EQ(bad.key(), "axes");
+  EXPECT_NE(std::string(bad.what()).find("a variant has only of"), std::string::npos) << bad.what();
 }
 
 }  // namespace
