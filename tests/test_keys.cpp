@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "config/load.hpp"
+#include "config/sweep_file.hpp"
 #include "config/toml_input.hpp"
 #include "replica/key_names.hpp"
 #include "tests/replica_support.hpp"
@@ -118,16 +120,23 @@ TEST(Keys, DefaultTomlStatesEveryKeyInTheSchemasOrderAtItsDefault) {
 namespace gd::test {
 namespace {
 
+// The paper's model in a spec: its step for the drag too, no drag slip cap of its own, every grain awake, every bed
+// settled around its own intruder.
+void expect_fidelity(const ReplicaSpec& s, const std::string& what) {
+  EXPECT_EQ(s.system.dt, 1.749e-5) << what;  // 1e-3 sqrt(d1 / g), d1 = 3 mm
+  EXPECT_EQ(s.drag_dt(), s.system.dt) << what;
+  EXPECT_EQ(s.drag.cap_time, 0.0) << what;
+  EXPECT_FALSE(s.system.sleep.enabled) << what;
+  EXPECT_FALSE(s.shared_bed) << what;
+}
+
 // config/fidelity.toml is the paper's model (values from the paper, docs/model.md): its step, its drag, its contact
-// law, every grain awake; and, while no shortcut is accepted (docs/accuracy.md), the defaults are that model.
-TEST(Keys, FidelityTomlIsThePapersModelAndTheDefaultsAreIt) {
+// law, every grain awake; and, while no shortcut is accepted (docs/accuracy.md), the defaults are that model (once
+// one is, they differ from it by that shortcut: tests/check_default_setting.py).
+TEST(Keys, FidelityTomlIsThePapersModel) {
   const ReplicaSpec fidelity = spec_of(cfg::load(replica_schema(), source_path("config/fidelity.toml")));
-  EXPECT_EQ(fidelity.system.dt, 1.749e-5);  // 1e-3 sqrt(d1 / g), d1 = 3 mm
-  EXPECT_EQ(fidelity.drag.distance, 0.81);  // 270 d1
-  EXPECT_EQ(fidelity.drag_dt(), fidelity.system.dt);
-  EXPECT_EQ(fidelity.drag.cap_time, 0.0);
-  EXPECT_FALSE(fidelity.system.sleep.enabled);
-  EXPECT_FALSE(fidelity.shared_bed);  // every bed settled around its own intruder
+  expect_fidelity(fidelity, "config/fidelity.toml");
+  EXPECT_EQ(fidelity.drag.distance, 0.81);  // 270 d1: the default scene's
   EXPECT_EQ(fidelity.system.law.kappa, 1.04e5);
   EXPECT_EQ(fidelity.system.law.sigma, 7.28e-2);
   EXPECT_EQ(fidelity.system.law.mu_pp, 0.10);
@@ -137,7 +146,34 @@ TEST(Keys, FidelityTomlIsThePapersModelAndTheDefaultsAreIt) {
   EXPECT_EQ(fidelity.bed.d_small, 3.0e-3);
   EXPECT_EQ(fidelity.bed.d_large, 3.4e-3);
   EXPECT_EQ(fidelity.intruder_diameter, 0.0254);
-  EXPECT_TRUE(fidelity == default_spec()) << "a shortcut became a default: give the presets fidelity variants";
+  EXPECT_TRUE(fidelity == default_spec()) << "a shortcut became a default: say so here and in docs/accuracy.md";
+}
+
+// Every sweep preset has a fidelity variant (config/sweep-NAME-fidelity.toml) whose replicas are the preset's at the
+// paper's model: the same scenes, speeds, depths, shapes and seeds, nothing else changed but the shortcut.
+TEST(Keys, EverySweepPresetHasAFidelityVariantAtThePapersModel) {
+  const auto dir = source_path("config");
+  int presets = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with("sweep-") || !name.ends_with(".toml") || name.ends_with("-fidelity.toml")) continue;
+    ++presets;
+    const auto variant = dir / (name.substr(0, name.size() - 5) + "-fidelity.toml");
+    ASSERT_TRUE(std::filesystem::exists(variant)) << name << " has no fidelity variant " << variant;
+    const cfg::Sweep preset = cfg::load_sweep(replica_schema(), entry.path());
+    const cfg::Sweep fidelity = cfg::load_sweep(replica_schema(), variant);
+    ASSERT_EQ(fidelity.size(), preset.size()) << variant;
+    for (std::size_t i = 0; i < preset.size(); ++i) {
+      const ReplicaSpec p = spec_of(preset.config(i)), f = spec_of(fidelity.config(i));
+      expect_fidelity(f, variant.filename().string() + " replica " + std::to_string(i));
+      if (::testing::Test::HasFailure()) return;
+      ReplicaSpec shortcut = f;  // the fidelity replica with the preset's drag step and slip cap is the preset's
+      shortcut.drag.dt_factor = p.drag.dt_factor;
+      shortcut.drag.cap_time = p.drag.cap_time;
+      ASSERT_TRUE(shortcut == p) << name << " replica " << i << " differs from its fidelity twin beyond the shortcut";
+    }
+  }
+  EXPECT_GE(presets, 4);
 }
 
 }  // namespace

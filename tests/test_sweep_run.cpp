@@ -308,12 +308,17 @@ TEST(SweepRun, DigestsOfResultsAreAdoptedByANewDirectory) {
   }
 }
 
-// Results written before the H5MD units (tests/data/results-v0: a whole result and a digest, by graindrag f4a4b8d)
-// are adopted and aggregated into the table that build made: the same rows, now under a units line.
+// Results written before the H5MD units (tests/data/results-v0: a whole result and a digest, by graindrag f4a4b8d,
+// at the paper's step: before drag.dt_factor and drag.cap_time existed) are adopted by that sweep at the paper's
+// model (its fidelity variant) and aggregated into the table that build made: the same rows, now under a units
+// line.
 TEST(SweepRun, ResultsOfAnOlderLayoutAreAdoptedAndAggregated) {
   const fs::path old = source_path("tests/data/results-v0"), dir = scratch("sweep-older") / "run";
-  const Outcome o = graindrag("sweep " + (old / "tiny-sweep.toml").string() + " --dir " + dir.string() +
-                              " --no-run --results-from " + (old / "results").string());
+  const fs::path variant = dir.parent_path() / "tiny-sweep-fidelity.toml";
+  std::ofstream(variant) << "of = \"" << (old / "tiny-sweep.toml").string() << "\"\nwith = \""
+                         << source_path("config/fidelity.toml").string() << "\"\n";
+  const Outcome o = graindrag("sweep " + variant.string() + " --dir " + dir.string() + " --no-run --results-from " +
+                              (old / "results").string());
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_NE(o.out.find("adopted 2 results"), std::string::npos) << o.out;
   const std::string now = text_of(dir / "results.csv"), then = text_of(old / "results.csv");

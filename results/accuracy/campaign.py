@@ -150,9 +150,27 @@ def graindrag():
     return os.environ.get("GRAINDRAG", os.path.join(ROOT, "build", "graindrag"))
 
 
+def fidelity_sets():
+    """config/fidelity.toml's keys as --set overrides: every point starts from the paper's model, whatever the
+    defaults of its base (default.toml, deep.toml) have become."""
+    import tomllib
+    with open(os.path.join(CONFIG, "fidelity.toml"), "rb") as f:
+        doc = tomllib.load(f)
+
+    def flat(prefix, d):
+        for k, v in d.items():
+            if isinstance(v, dict):
+                yield from flat(f"{prefix}{k}.", v)
+            else:
+                yield f"{prefix}{k}=" + (("true" if v else "false") if isinstance(v, bool) else
+                                         (v if isinstance(v, str) else repr(v)))
+    return list(flat("", doc))
+
+
 def point_sets(point, seed):
     _, base, shape, depth, speed = point
-    return base, [f"seed={seed}", f"intruder.shape={shape}", f"intruder.depth={depth}", f"drag.speed={speed}"]
+    return base, fidelity_sets() + [f"seed={seed}", f"intruder.shape={shape}", f"intruder.depth={depth}",
+                                    f"drag.speed={speed}"]
 
 
 def run_cmd(cmd, log):
