@@ -23,6 +23,8 @@ int presets_command() {
     return kFailed;
   }
   std::sort(files.begin(), files.end());
+  std::size_t width = 0;
+  for (const fs::path& f : files) width = std::max(width, f.string().size());
   for (const fs::path& f : files) {
     std::ifstream in(f);
     std::string line, about;
@@ -31,7 +33,8 @@ int presets_command() {
       if (about.empty() && line.starts_with("#")) about = line.substr(line.find_first_not_of("# "));
       sweep = sweep || line.starts_with("[[grid]]") || line.starts_with("[axes]") || line.starts_with("of =");
     }
-    std::printf("%-44s %-7s %s\n", f.string().c_str(), sweep ? "sweep" : "replica", about.c_str());
+    std::printf("%-*s %-7s %s\n", static_cast<int>(width), f.string().c_str(), sweep ? "sweep" : "replica",
+                about.c_str());
   }
   return kOk;
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <initializer_list>
+#include <set>
 #include <string_view>
 
 #include "tests/cli_support.hpp"
@@ -210,12 +211,20 @@ TEST(Cli, PresetsListsTheShippedConfigsByKind) {
   const auto [status, out] = shell(std::string(GRAINDRAG_BINARY_DIR) + "/graindrag presets");
   ASSERT_EQ(status, 0);
   for (const auto& [file, kind] : {std::pair{"default.toml", "replica"}, {"deep.toml", "replica"},
-                                   {"sweep-paper-full.toml", "sweep"}, {"sweep-demo.toml", "sweep"}}) {
+                                   {"sweep-paper-full.toml", "sweep"}, {"sweep-demo.toml", "sweep"},
+                                   {"sweep-paper-full-fidelity.toml", "sweep"}}) {  // a variant is a sweep
     const std::size_t at = out.find(std::string("/") + file);
     ASSERT_NE(at, std::string::npos) << file << " in " << out;
     const std::string line = out.substr(at, out.find('\n', at) - at);
     EXPECT_NE(line.find(kind), std::string::npos) << line;
   }
+  // One column for the kinds, however long the names.
+  std::set<std::size_t> kind_column;
+  for (std::size_t at = 0; at < out.size(); at = out.find('\n', at) + 1) {
+    const std::string line = out.substr(at, out.find('\n', at) - at);
+    kind_column.insert(std::min(line.find(" replica "), line.find(" sweep ")));
+  }
+  EXPECT_EQ(kind_column.size(), 1u) << out;
 }
 
 // fit on a table: the rows that match, the weighted fit as one JSON line; a missing column is bad input.
