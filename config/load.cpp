@@ -77,7 +77,7 @@ std::string read_text(const std::filesystem::path& file) {
 }
 
 Config load(const Schema& schema, const std::filesystem::path& file, const std::vector<std::string>& sets) {
-  return parse(schema, read_text(file), file.string(), sets);
+  return load(schema, std::vector<std::filesystem::path>{file}, sets);
 }
 
 Config parse_stored(const Schema& schema, std::string_view toml, std::string_view source_name) {
