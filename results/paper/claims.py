@@ -31,6 +31,12 @@ def verdict_of(passed):
     return "reproduced" if all(passed) else "partly" if any(passed) else "not reproduced"
 
 
+def seeds(runs):
+    """'3 seeds' or '3-5 seeds' per point."""
+    lo, hi = int(min(runs)), int(max(runs))
+    return f"{lo}{'' if lo == hi else f'-{hi}'} seed{'s' if hi > 1 else ''}"
+
+
 def pm(m, s, digits=3):
     return f"{m:.{digits}g} ± {s:.2g}" if np.isfinite(s) else f"{m:.{digits}g}"
 
@@ -39,9 +45,12 @@ class Claims:
     def __init__(self, table):
         self.t = table
         self.rows = []
+        self.discussions = []
 
-    def add(self, claim, figure, test, numbers, verdict, runs, series=None):
-        """series: (measured, expected) for a claim made over several series (depths, shapes, speeds)."""
+    def add(self, claim, figure, test, numbers, verdict, runs, series=None, discussion=None):
+        """series: (measured, expected) for a claim made over several series (depths, shapes, speeds).
+        discussion: what the difference from the paper means, printed under the table when the verdict is partly
+        or not reproduced (written from the row's own numbers, so it follows them as seeds come in)."""
         runs = [int(r) for r in runs]
         planned = len(runs)
         if verdict is None or not runs:
@@ -56,6 +65,7 @@ class Claims:
             if notes:
                 verdict += f" (provisional: {'; '.join(notes)})"
         self.rows.append((claim, figure, test, numbers or f"{planned} points measured", verdict))
+        self.discussions.append(discussion)
 
     # ---- drag ----
     def drag_quadratic(self):
@@ -77,7 +87,7 @@ class Claims:
                      verdict, runs, series=(len(ok), 3))
 
     def drag_low_speed_deviation(self):
-        numbers, runs, dev = [], [], {}
+        numbers, runs, dev, r2 = [], [], {}, {}
         for depth in (0.0375, 0.15):
             v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "drag", depth=depth)
             if len(v) < 8:
@@ -88,6 +98,7 @@ class Claims:
             if slow.sum() < 2 or fast.sum() < 5:
                 continue
             q = eigen_fit(v[fast], m[fast], s[fast], 2)
+            r2[depth] = eigen_fit(v, m, s, 2)["r2"]
             pred = np.polyval(q["coefficients"][::-1], v[slow])
             rel = (m[slow] - pred) / pred
             dev[depth] = np.max(np.abs(rel))
@@ -96,9 +107,20 @@ class Claims:
         verdict = None
         if len(dev) == 2:
             verdict = "reproduced" if dev[0.15] > 2 * dev[0.0375] else "not reproduced"
+        discussion = None
+        if len(dev) == 2:
+            discussion = (f"The quadratic over all 16 speeds fits the deep drag worse than the shallow one (R² "
+                          f"{r2[0.15]:.4f} at D = 15 cm against {r2[0.0375]:.4f} at 3.75 cm), so the deep curve is the "
+                          "least quadratic, as the paper says; but measured against the quadratic of the fast speeds "
+                          f"the slow drag departs by {100 * dev[0.0375]:.0f} % when shallow and "
+                          f"{100 * dev[0.15]:.0f} % when deep, so the departure is not the deep bed's own. The deep "
+                          "slow drag is also the model's least certain number: 30 cm deep at 0.206 m/s it moves by "
+                          "-0.2 % per 1 % change of the slip cap's time scale, five times as much as 7.5 cm deep "
+                          "(docs/accuracy.md, the sixth session), a regularisation of friction the paper does not "
+                          "state.")
         self.add("Drag at D = 15 cm deviates from quadratic at low V (more than shallow)", "3-5",
                  "largest relative departure at V < 60 cm/s from the quadratic fit of the faster speeds: D = 15 cm "
-                 "more than twice D = 3.75 cm's", "; ".join(numbers), verdict, runs)
+                 "more than twice D = 3.75 cm's", "; ".join(numbers), verdict, runs, discussion=discussion)
 
     def drag_linear_in_depth(self):
         numbers, ok, runs = [], [], []
@@ -157,8 +179,9 @@ class Claims:
                      "3-7", "cells with all three shapes measured", "", None, [])
 
     # ---- lift ----
-    def lift_signs(self, shape, claim, test, decide, figure="8-10"):
-        numbers, runs, verdicts = [], [], []
+    def lift_signs(self, shape, claim, test, decide, figure="8-10", discuss=None):
+        """decide(v, m, s) -> (text, passed or None) per depth; discuss(depths passed) -> the discussion."""
+        numbers, runs, verdicts, depths = [], [], [], []
         for depth in (0.0375, 0.075, 0.15):
             v, m, s, n = self.t.series(shape, SPEED_BED, "speed", "lift", depth=depth)
             if len(v) < 8:
@@ -168,8 +191,10 @@ class Claims:
             numbers.append(f"D = {depth * 100:.2f} cm: {text}")
             if ok is not None:
                 verdicts.append(ok)
+                depths.append(depth)
         verdict = verdict_of(verdicts)
-        self.add(claim, figure, test, "; ".join(numbers), verdict, runs, series=(len(verdicts), 3))
+        self.add(claim, figure, test, "; ".join(numbers), verdict, runs, series=(len(verdicts), 3),
+                 discussion=discuss(depths) if discuss and depths else None)
 
     @staticmethod
     def sign_runs(v, m):
@@ -185,19 +210,34 @@ class Claims:
         self.lift_signs("circle", "Lift on the circle is always positive", "lift > 0 at every speed",
                         lambda v, m, s: (f"min {m.min():.3g} N ({self.sign_runs(v, m)})", bool(np.all(m > 0))))
 
+        first, rising = [], []
+
         def regimes(v, m, s):
             if (v <= 1.03).sum() < 3:
                 return "too few speeds below 103 cm/s yet", None
             k = int(np.argmax(m[v <= 1.03]))
             fast = v >= 2.266
             slope = eigen_fit(v[fast], m[fast], s[fast], 1) if fast.sum() >= 3 else None
+            first.append(v[k])
+            rising.append(bool(slope and slope["coefficients"][1] > 2 * slope["errors"][1]))
             text = f"first maximum at {v[k] * 100:.1f} cm/s"
             if slope:
                 text += f", slope at V ≥ 227 cm/s {slope['coefficients'][1]:.3g} ± {slope['errors'][1]:.2g} N/(m/s)"
             return text, bool(0.4 < v[k] < 1.0 and slope and slope["coefficients"][1] > 2 * slope["errors"][1])
+        def regimes_discussed(depths):
+            text = (f"The first regime ends at {', '.join(f'{100 * v:.1f}' for v in first)} cm/s (D = "
+                    f"{', '.join(f'{100 * d:.2f}' for d in depths)} cm), against the paper's 61.8 cm/s when shallow "
+                    "and 82.4 cm/s at 15 cm: ")
+            text += ("later when deeper, as in the paper, " if first == sorted(first) and first[-1] > first[0] else
+                     "not later when deeper, ")
+            text += ("and a grid speed or more later than the paper's. " if min(first) > 0.7 else "")
+            text += ("The fast regime's rise is resolved at every depth." if all(rising) else
+                     f"The fast regime's rise is not resolved at D = "
+                     f"{', '.join(f'{100 * d:.2f}' for d, r in zip(depths, rising) if not r)} cm.")
+            return text
         self.lift_signs("circle", "Circle lift has three regimes: growth to ~62-82 cm/s, then flat or falling, then "
                         "growth for V ≥ 227 cm/s", "first maximum of lift(V) below 103 cm/s lies in 41-100 cm/s and "
-                        "lift rises over V ≥ 227 cm/s (slope > 2 s.e.)", regimes)
+                        "lift rises over V ≥ 227 cm/s (slope > 2 s.e.)", regimes, discuss=regimes_discussed)
         self.lift_signs("half-circle", "Half-circle lift is negative, then positive in a window of V, then negative "
                         "again", "the signs along V read -, +, -", lambda v, m, s: (
                             self.sign_runs(v, m), self.sign_runs(v, m).count("+") >= 1 and
@@ -214,10 +254,15 @@ class Claims:
         if deep.sum() >= 3:
             f = eigen_fit(d[deep], m[deep], s[deep], 1)
             slope, err = f["coefficients"][1], f["errors"][1]
+            scatter = np.std(m[deep] - np.polyval(f["coefficients"][::-1], d[deep]), ddof=2)
             self.add("Circle lift falls linearly with D at high D (V = 247 cm/s, D ≥ 26.3 cm)", "11",
                      "slope of the linear fit over D ≥ 26.25 cm < 0 by > 2 s.e.",
                      f"slope {slope:.3g} ± {err:.2g} N/m", "reproduced" if slope < -2 * err else "not reproduced",
-                     n[deep])
+                     n[deep], discussion=(
+                         f"Over the {int(deep.sum())} deepest depths the lift at 247 cm/s scatters by {scatter:.2g} N "
+                         f"about its line, while the fitted slope moves it by {abs(slope) * 0.1125:.2g} N across them: "
+                         f"the slope is {slope / err:+.1f} of its standard errors on {seeds(n[deep])} per depth, "
+                         "where the paper fits a falling line through its 5-seed means."))
         else:
             self.add("Circle lift falls linearly with D at high D (V = 247 cm/s)", "11", "", "", None, [])
         d, m, s, n = self.t.series("half-circle", DEPTH_BED, "depth", "lift", speed=0.618)
@@ -240,7 +285,7 @@ class Claims:
 
     def lift_depth_onset(self):
         """The circle's lift over the first depths: rising at 61.8, flat at 165, falling at 247 cm/s."""
-        numbers, runs, ok = [], [], []
+        numbers, runs, ok, found = [], [], [], []
         want = {0.618: 1, 1.648: 0, 2.472: -1}
         for speed, sign in want.items():
             d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift", speed=speed)
@@ -252,16 +297,31 @@ class Claims:
             slope, err = f["coefficients"][1], f["errors"][1]
             numbers.append(f"V = {speed * 100:.1f}: slope over D = 3.75-11.25 cm {slope:.3g} ± {err:.2g} N/m")
             ok.append(slope > 2 * err if sign > 0 else slope < -2 * err if sign < 0 else abs(slope) < 2 * err)
+            got = "rises" if slope > 2 * err else "falls" if slope < -2 * err else "is flat"
+            found.append((speed, got, slope * 0.075))
         self.add("Circle lift over the first depths: rising at 61.8 cm/s, a plateau at 165, falling at 247", "11",
                  "sign of the slope of a linear fit over D = 3.75-11.25 cm: > 2 s.e., within 2 s.e. of 0, < -2 s.e.",
-                 "; ".join(numbers), verdict_of(ok), runs, series=(len(ok), 3))
+                 "; ".join(numbers), verdict_of(ok), runs, series=(len(ok), 3), discussion=(
+                     "Over D = 3.75-11.25 cm our lift " + ", ".join(
+                         f"{got} at {speed * 100:.1f} cm/s ({change:+.2g} N over the three depths)"
+                         for speed, got, change in found) +
+                     ". The paper reads rising, flat, falling as V grows, from three points per speed, and adds that "
+                     "the flat 165 cm/s curve \"will eventually grow\"; where our 164.8 cm/s lift is resolved as "
+                     "rising, its rise is the size shown, to be set against the 61.8 cm/s one.") if found else None)
         d, m, s, n = self.t.series("inverted-half-circle", DEPTH_BED, "depth", "lift", speed=0.618)
         if len(d) >= 6:
             rest = m[d >= 0.075 - 1e-9]
             spread = (rest.max() - rest.min()) / abs(rest.mean())
+            d2, m2, _, _ = self.t.series("inverted-half-circle", DEPTH_BED, "depth", "lift", speed=2.472)
+            fast_range = (m2.max() - m2.min()) if len(m2) else np.nan
             self.add("Inverted half-circle lift at 61.8 cm/s is not much affected by depth, except at low D", "12",
                      "lift over D ≥ 7.5 cm within ±25 % of its mean", f"spread {100 * spread:.0f} % of "
-                     f"{rest.mean():.3g} N over D ≥ 7.5 cm", "reproduced" if spread < 0.5 else "not reproduced", n)
+                     f"{rest.mean():.3g} N over D ≥ 7.5 cm", "reproduced" if spread < 0.5 else "not reproduced", n,
+                     discussion=(f"Over D ≥ 7.5 cm the lift ranges over {rest.max() - rest.min():.2g} N "
+                                 f"({rest.min():.2g}-{rest.max():.2g} N), small next to the {fast_range:.2g} N that the "
+                                 "same shape's lift spans at 247 cm/s (fig. 12), but not flat against its own mean: "
+                                 "\"not much affected\" is read here against the series' own size, the stricter "
+                                 "reading; against the fast series it would pass."))
         else:
             self.add("Inverted half-circle lift at 61.8 cm/s is not much affected by depth", "12", "", "", None, [])
 
@@ -292,7 +352,7 @@ class Claims:
         return (p["contacts"][rear].sum() / total if total > 0 else np.nan), n
 
     def trail(self):
-        numbers, runs, onset = [], [], {}
+        numbers, runs, onset, early = [], [], {}, {}
         for depth in (0.0375, 0.075, 0.15):
             fr = []
             for v in SPEEDS:
@@ -304,6 +364,7 @@ class Claims:
                 continue
             below = [v for v, f in fr if f < 0.05]
             onset[depth] = below[0] if below else None
+            early[depth] = [(v, f) for v, f in fr if 0.4 < v < 0.9]
             numbers.append(f"D = {depth * 100:.2f} cm: rear contacts {100 * fr[0][1]:.0f} % at {fr[0][0] * 100:.1f} "
                            f"cm/s, {100 * fr[-1][1]:.1f} % at {fr[-1][0] * 100:.0f} cm/s; below 5 % from "
                            + (f"{onset[depth] * 100:.1f} cm/s" if onset[depth] else "no speed"))
@@ -315,7 +376,18 @@ class Claims:
         self.add("A trail of low density forms behind the intruder at high V; onset near the estimate "
                  "sqrt((d + d_I) g / 2) = 37.5 cm/s, later when deep", "13-16",
                  "the share of the circle's contacts on its rear half (|φ| > π/2) falls below 5 % from a speed "
-                 "between 20.6 and 103 cm/s at every depth", "; ".join(numbers), verdict, runs, series=(len(onset), 3))
+                 "between 20.6 and 103 cm/s at every depth", "; ".join(numbers), verdict, runs, series=(len(onset), 3),
+                 discussion=(
+                     "The rear contacts fall below 5 % from " + ", ".join(
+                         f"{100 * v:.1f} cm/s at D = {100 * d:.2f} cm" for d, v in onset.items() if v) +
+                     ": above the paper's estimate of 37.5 cm/s at every depth, and later when deeper, as the paper "
+                     "argues (more material above the intruder lowers the thrown grains' flight). The paper does not "
+                     "measure an onset; it compares its estimate with the end of the first lift regime (61.7-81.3 "
+                     "cm/s). Between its estimate and that range our trail is forming but not empty: rear share " +
+                     "; ".join(f"D = {100 * d:.2f} cm: " + ", ".join(f"{100 * f:.0f} % at {100 * v:.1f} cm/s"
+                                                                    for v, f in e) for d, e in early.items() if e) +
+                     " (fig. 14's profiles), so a 5 % threshold dates the onset later than a criterion of "
+                     "\"a trail appears\" would.") if onset else None)
         numbers, runs, ok = [], [], []
         for depth in (0.0375, 0.075, 0.15):
             slow, n1 = self.rear_fraction("circle", 0.103, depth, SPEED_BED)
@@ -384,23 +456,32 @@ class Claims:
                  "reproduced" if ok else "not reproduced", [1] * 4)
 
     def flat_plateau(self):
-        numbers, runs, ok = [], [], []
-        for shape in HALVES:
-            vals = []
+        """Fig. 20: the lift on the flat side's half (below the flat line of the half-circle, above that of the
+        inverted one; the corners, where the paper says the fast flow still touches, included) falls with V, and
+        the depths' values, far apart when slow, come together when fast."""
+        numbers, runs, ok, measured = [], [], [], 0
+        for shape, side in (("half-circle", "lift_bottom"), ("inverted-half-circle", "lift_top")):
+            slow, fast, depths = [], [], []
             for depth in (0.0375, 0.075, 0.15):
-                v, m, s, n = self.t.series(shape, SPEED_BED, "speed", "lift_flat", depth=depth)
-                fast = v >= 2.266
-                if fast.sum() >= 3:
-                    vals.append(m[fast].mean())
-                    runs += list(n[fast])
-            if len(vals) >= 2:
-                spread = max(vals) - min(vals)
-                numbers.append(f"{shape}: flat-side lift over V ≥ 227 cm/s {', '.join(f'{x:.3g}' for x in vals)} N "
-                               "at D = 3.75, 7.5, 15 cm")
-                ok.append(spread < 0.2 * max(abs(x) for x in vals))
-        self.add("The flat side's lift falls with V to a common plateau at high V, independent of depth", "20",
-                 "the mean flat-side lift over V ≥ 227 cm/s differs between depths by < 20 %", "; ".join(numbers),
-                 verdict_of(ok), runs, series=(len(ok), 2))
+                v, m, s, n = self.t.series(shape, SPEED_BED, "speed", side, depth=depth)
+                low, high = v <= 0.412 + 1e-9, v >= 2.266
+                if low.sum() >= 2 and high.sum() >= 3:
+                    slow.append(m[low].mean())
+                    fast.append(m[high].mean())
+                    depths.append(f"{depth * 100:g}")
+                    runs += list(n[low]) + list(n[high])
+                    measured += 1
+            if len(fast) >= 2:
+                spread_slow, spread_fast = np.ptp(slow), np.ptp(fast)
+                numbers.append(f"{shape} ({side.split('_')[1]}): {', '.join(f'{a:.3g} → {b:.3g}' for a, b in zip(slow, fast))} N"
+                               f" from V ≤ 41 to V ≥ 227 cm/s at D = {', '.join(depths)} cm; spread between depths "
+                               f"{spread_slow:.2g} → {spread_fast:.2g} N")
+                ok.append(all(abs(b) < abs(a) for a, b in zip(slow, fast)) and spread_fast < 0.25 * spread_slow)
+        self.add("The flat side's lift falls with V to a common plateau at high V, independent of depth (its slow "
+                 "values growing with D)", "20",
+                 "on the flat side's half (fig. 20: the half-circle's bottom, the inverted one's top), |lift| at V ≥ "
+                 "227 cm/s below that at V ≤ 41 cm/s at each depth, and its spread between depths below a quarter "
+                 "of the slow spread", "; ".join(numbers), verdict_of(ok), runs, series=(measured, 6))
 
     def sides(self):
         v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "lift_top", depth=0.0375)
@@ -426,7 +507,7 @@ class Claims:
 
     def drag_size(self, table):
         """Beyond the paper: drag against d_I (config/sweep-paper-drag-size.toml)."""
-        numbers, runs, ok = [], [], []
+        numbers, runs, ok, bent, fits = [], [], [], [], []
         if os.path.exists(table):
             c = load_results(table).columns
             for speed in (0.618, 2.472):
@@ -448,10 +529,19 @@ class Claims:
                         good = good and curv < 3
                     numbers.append(line)
                     ok.append(good)
+                    fits.append((lin["r2"], lin["coefficients"][0], lin["errors"][0]))
+                    if not good:
+                        bent.append(f"V = {speed * 100:.1f} cm/s, D = {depth * 100:.1f} cm")
         self.add("Beyond the paper: drag is linear in d_I (the paper's preliminary result), at 2 speeds and 2 depths",
                  "beyond-drag-vs-diameter", "linear fit over d_I = 1.27-5.08 cm with R² > 0.98 and a degree-2 "
                  "curvature below 3 s.e.", "; ".join(numbers),
-                 verdict_of(ok), runs, series=(len(ok), 4))
+                 verdict_of(ok), runs, series=(len(ok), 4), discussion=(
+                     f"A straight line explains the drag's growth with d_I to R² ≥ {min(f[0] for f in fits):.3f} in "
+                     "every cell, which is what the paper's preliminary claim can rest on; with "
+                     f"{seeds(runs)} per point the degree-2 term is resolved at " + "; ".join(bent) +
+                     ", where the drag grows faster than d_I. " +
+                     ("The lines' intercepts are positive beyond 3 s.e. in every cell, so the drag is affine in d_I, "
+                      "not proportional to it. " if all(c > 3 * e for _, c, e in fits) else "")) if bent else None)
 
     def steady_drag(self, table):
         """Beyond the paper: is the drag steady over its window? (results/accuracy/drag_length.py, from the digests)"""
@@ -470,7 +560,12 @@ class Claims:
                  "; ".join(numbers) + " (the drag rises along the whole travel: docs/accuracy.md, \"The drag length\")",
                  # A claim about every speed at once: partly only if most speeds pass.
                  None if not ok else "reproduced" if all(ok) else "partly" if 2 * sum(ok) > len(ok) else
-                 "not reproduced", runs, series=(len(ok), len(SPEEDS)))
+                 "not reproduced", runs, series=(len(ok), len(SPEEDS)), discussion=(
+                     "The paper averages over its whole drag and does not say whether the drag was steady. Ours "
+                     "rises along the travel at every speed, by a few per cent over the window, so a drag shorter "
+                     "or longer than the paper's 270 d1 measures another mean; every number here is averaged over "
+                     "the paper's window (docs/model.md, \"The drag and its measurements\"), which makes the "
+                     "comparison like for like and the paper's means, like ours, means over a drift."))
 
     def tally(self):
         count = {}
@@ -499,12 +594,20 @@ class Claims:
                  "31276-grain bed and the depth studies on the 46900-grain bed, as the paper's "
                  "\"Simulation design\" says; fig. 15's field (268 cm/s) and fig. 16's packing (247 cm/s) are "
                  "each at the speed of its caption; \"rear\" contacts are those with |φ| > π/2, φ measured from "
-                 "the leading point. Fig. 1 is a schematic in the paper, a frame of our bed here.", "",
+                 "the leading point; the flat side's lift of fig. 20 is the lift on the half on the flat side of the "
+                 "centre line, corners included (the paper says the fast flow touches the flat side only at its "
+                 "leading point; `lift_flat` in the table is the flat segment alone). Fig. 1 is a schematic in the "
+                 "paper, a frame of our bed here.", "",
                  self.tally(), "",
                  "| claim | figure | test | our numbers | verdict |", "|---|---|---|---|---|"]
         for row in self.rows:
             # A "|" inside a cell (|φ|) would end it: GitHub's tables take it escaped.
             lines.append("| " + " | ".join(str(cell).replace("|", "\\|") for cell in row) + " |")
+        differs = [(row, text) for row, text in zip(self.rows, self.discussions)
+                   if text and row[4].startswith(("partly", "not reproduced"))]
+        if differs:
+            lines += ["", "## Where our numbers differ from the paper", ""]
+            lines += [f"- **{row[0]}** (fig. {row[1]}; {row[4]}). {text}" for row, text in differs]
         lines += [""]
         with open(path + ".tmp", "w") as fh:
             fh.write("\n".join(lines))
