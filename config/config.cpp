@@ -65,4 +65,10 @@ std::string Config::to_toml() const {
   return out;
 }
 
+std::string first_difference(const Config& a, const Config& b, const std::function<bool(std::string_view)>& among) {
+  for (const KeySpec& k : a.schema().keys())
+    if ((!among || among(k.key)) && !(a.value(k.key) == b.value(k.key))) return k.key;
+  return "";
+}
+
 }  // namespace gd::cfg

@@ -1,5 +1,6 @@
 #pragma once
 // A resolved configuration: one validated value for every key of a schema.
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,5 +52,10 @@ class Config {
 
 // Every key at its default.
 Config defaults(const Schema& schema);
+
+// The first key, in declaration order, on which two configs of one schema differ (among those `among` accepts,
+// if given), or "" when they agree.
+std::string first_difference(const Config& a, const Config& b,
+                             const std::function<bool(std::string_view)>& among = nullptr);
 
 }  // namespace gd::cfg

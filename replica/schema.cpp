@@ -40,10 +40,7 @@ bool decides_bed(std::string_view key) {
 bool decides_shared_bed(std::string_view key) { return decides_bed(key) && !key.starts_with("intruder."); }
 
 std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b, bool shared) {
-  for (const cfg::KeySpec& k : a.schema().keys())
-    if ((shared ? decides_shared_bed(k.key) : decides_bed(k.key)) && !(a.value(k.key) == b.value(k.key)))
-      return k.key;
-  return "";
+  return cfg::first_difference(a, b, shared ? decides_shared_bed : decides_bed);
 }
 
 std::string shared_bed_text(const cfg::Config& c) {

@@ -1,16 +1,21 @@
 #include "store/checkpoint_file.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "config/load.hpp"
+#include "config/value.hpp"
 #include "io/atomic.hpp"
 #include "io/h5.hpp"
 #include "io/provenance.hpp"
 #include "replica/keys.hpp"
 #include "store/contents_check.hpp"
 #include "store/field_io.hpp"
+#include "store/mismatch.hpp"
 #include "store/particles_io.hpp"
 #include "store/settle_io.hpp"
 
@@ -119,6 +124,40 @@ std::vector<Frame> read_frames(const io::h5::Group& g) {
   return frames;
 }
 
+// What the run adds to the grains (contents_check.cpp checks those): a known phase, a finite clock, and
+// measurements of the config's shape with finite sums, so that a damaged checkpoint is refused instead of
+// resuming into a crash or a result with other numbers in it.
+void check_measurements(const std::filesystem::path& path, const ReplicaState& st, const ReplicaSpec& run) {
+  const auto bad = [&](const std::string& what) {
+    throw Mismatch(path.string() + ": " + what + ": the checkpoint is damaged or was not written by graindrag");
+  };
+  const auto finite = [](const auto& values) {
+    return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+  };
+  if (st.phase != Phase::Settle && st.phase != Phase::Drag) bad("phase " + std::to_string(int(st.phase)) + " is unknown");
+  if (!(std::isfinite(st.time) && st.time >= 0 && std::isfinite(st.wall_seconds) && st.wall_seconds >= 0))
+    bad("the phase's time or wall time is not finite and non-negative");
+  for (int c = 0; c < TimeSeries::kColumns; ++c)
+    if (st.series.columns[c].size() != st.series.rows() || !finite(st.series.columns[c]))
+      bad("the time series' column " + std::string(TimeSeries::name(c)) + " is not finite with one value per row");
+  if (!finite(st.series.pending)) bad("the time series' open row is not finite");
+  const std::size_t bins = static_cast<std::size_t>(run.measure.phi_bins);
+  if (st.profiles.bins != run.measure.phi_bins) bad("the profiles do not have profiles.bins bins");
+  for (const auto& [field, v] : kProfileSums)
+    if ((st.profiles.*v).size() != bins || !finite(st.profiles.*v))
+      bad("profiles/" + std::string(field.name) + " is not finite with one value per bin");
+  const std::size_t cells = static_cast<std::size_t>(run.measure.field_cells);
+  if (st.fields.cells != run.measure.field_cells || st.fields.window != run.measure.field_window)
+    bad("the fields' grid is not fields.cells by fields.cells over fields.window");
+  for (const auto& [field, v] : kFieldSums)
+    if ((st.fields.*v).size() != cells * cells || !finite(st.fields.*v))
+      bad("fields/" + std::string(field.name) + " is not finite with one value per cell");
+  for (std::size_t k = 0; k < st.frames.size(); ++k)
+    for (const auto& [field, v] : kFrameArrays)
+      if ((st.frames[k].*v).size() != st.grains.size() || !finite(st.frames[k].*v))
+        bad("frames/" + std::to_string(k) + "/" + std::string(field.name) + " is not finite with one value per grain");
+}
+
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st, const cfg::Config& config) {
@@ -163,8 +202,12 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     const io::h5::Group root = f.root();
     if (!root.exists("checkpoint") || !root.exists("config"))
       throw Mismatch(path.string() + " is not a checkpoint written by graindrag");
-    if (root.read_string("config") != config.to_toml())
-      throw Mismatch(path.string() + " is the checkpoint of a run with another configuration: remove it to start over");
+    // Compared as configs, not as text: a checkpoint written before a later key existed was made at its old value.
+    const cfg::Config made = cfg::parse_stored(replica_schema(), root.read_string("config"), path.string() + ":/config");
+    if (const std::string key = cfg::first_difference(made, config); !key.empty())
+      throw Mismatch(path.string() + " is the checkpoint of a run with " + key + " = " + cfg::to_toml(made.value(key)) +
+                     ", but this run has " + key + " = " + cfg::to_toml(config.value(key)) +
+                     ": remove it to start over");
     const io::h5::Group c = root.open_group("checkpoint");
     ReplicaState st;
     st.phase = static_cast<Phase>(c.attr_i64(kPhase));
@@ -201,6 +244,7 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     if (!st.intruder && !(run.shared_bed && st.phase == Phase::Settle)) no_intruder(path);
     check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width,
                    run.system.max_overlap);
+    check_measurements(path, st, run);
     return st;
   });
 }

@@ -48,11 +48,10 @@ std::string base_difference(const Layout& layout, const cfg::Config& common) {
   std::error_code ec;
   if (!fs::exists(layout.base(), ec)) return "";
   const cfg::Config made = cfg::parse_stored(replica_schema(), cfg::read_text(layout.base()), layout.base().string());
-  for (const cfg::KeySpec& k : made.schema().keys())
-    if (!(made.value(k.key) == common.value(k.key)))
-      return fmt::format("it was made with {} = {}, this sweep has {} = {}", k.key, cfg::to_toml(made.value(k.key)),
-                         k.key, cfg::to_toml(common.value(k.key)));
-  return "";
+  const std::string key = cfg::first_difference(made, common);
+  if (key.empty()) return "";
+  return fmt::format("it was made with {} = {}, this sweep has {} = {}", key, cfg::to_toml(made.value(key)), key,
+                     cfg::to_toml(common.value(key)));
 }
 
 std::string first_difference(const Layout& layout, const Plan& plan, const std::string& existing) {

@@ -238,6 +238,61 @@ TEST(Replica, FramesEveryIntervalBesidesTheTimesSurviveCheckpoints) {
   }
 }
 
+// A checkpoint's measurements are input like its grains: a damaged phase, clock, series, profile, field or frame is
+// refused naming what is wrong (it used to resume into a crash or a result with other numbers), and its config is
+// compared as a config, not as text (a checkpoint of an older build, which wrote the same values differently, is
+// taken; one of other values is refused naming the key).
+TEST(Replica, DamagedCheckpointIsRefusedNamingWhatIsWrong) {
+  const Inline& in = inline_run();
+  const cfg::Config config = small_config({"snapshots.interval=0.02"});
+  const ReplicaSpec spec = to_spec(config, "small.toml");
+  Replica r = Replica::from_bed(spec, *in.bed);
+  while (r.advance() != Replica::Stop::Checkpoint) {
+  }
+  ASSERT_EQ(r.phase(), Phase::Drag);
+  ASSERT_GT(r.state().series.rows(), 0u);
+  ASSERT_FALSE(r.state().frames.empty());
+  const std::filesystem::path ckpt = in.dir / "damaged-ckpt-source.h5", damaged = in.dir / "damaged-ckpt.h5";
+  store::write_checkpoint(ckpt, r.state(), config);
+  const auto edited = [&](const std::string& edit) {
+    std::filesystem::copy_file(ckpt, damaged, std::filesystem::copy_options::overwrite_existing);
+    const std::string cmd = "/usr/bin/python3 -c \"import h5py, numpy as np; f = h5py.File('" + damaged.string() +
+                            "', 'r+'); c = f['checkpoint']; " + edit + "; f.close()\"";
+    return std::system(cmd.c_str()) == 0;
+  };
+  const auto truncate = [](const std::string& name) {
+    return "d = c['" + name + "'][:-1]; del c['" + name + "']; c['" + name + "'] = d";
+  };
+  for (const auto& [edit, mention] : std::vector<std::pair<std::string, std::string>>{
+           {"c.attrs['phase'] = np.int64(7)", "phase 7"},
+           {"c.attrs['time'] = float('nan')", "time"},
+           {truncate("series/drag"), "column drag"},
+           {"c['series/lift'][2] = float('inf')", "column lift"},
+           {truncate("profiles/lift"), "profiles/lift"},
+           {"c['profiles'].attrs['bins'] = np.int64(10)", "profiles.bins"},
+           {"c['fields/count'][0] = float('nan')", "fields/count"},
+           {truncate("frames/0/x"), "frames/0/x"}}) {
+    SCOPED_TRACE(edit);
+    ASSERT_TRUE(edited(edit));
+    try {
+      store::read_checkpoint(damaged, config);
+      ADD_FAILURE() << "accepted";
+    } catch (const store::Mismatch& e) {
+      EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("damaged-ckpt.h5"), std::string::npos) << e.what();
+    }
+  }
+  // The same values written otherwise (a comment, other spacing) are the same config.
+  ASSERT_TRUE(edited("t = f['config'][()].decode(); del f['config']; f['config'] = np.bytes_(('# older\\n' + t.replace(' = ', '=')).encode())"));
+  EXPECT_EQ(store::read_checkpoint(damaged, config).steps, r.state().steps);
+  try {
+    store::read_checkpoint(ckpt, small_config({"snapshots.interval=0.02", "drag.speed=0.5"}));
+    ADD_FAILURE() << "a checkpoint of another drag.speed accepted";
+  } catch (const store::Mismatch& e) {
+    EXPECT_NE(std::string(e.what()).find("drag.speed"), std::string::npos) << e.what();
+  }
+}
+
 // drag.dt_factor: the drag steps by its own time step from a bed settled at time.dt (the bed is accepted: the factor
 // does not decide the bed), for the number of steps its travel needs, with the intruder where V t puts it at every
 // frame, and a drag resumed at every checkpoint finishes as the one that never stopped.
