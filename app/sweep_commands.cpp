@@ -148,7 +148,7 @@ int sweep_command(const SweepCommands::SweepArgs& a) {
     create_or_check(layout, plan, source);
     const PlanTable& t = plan.table;
     if (!a.results_from.empty())
-      std::printf("  adopted %zu results from %s\n", adopt_results(layout, t, a.results_from, replica_schema()),
+      std::printf("  adopted %zu results from %s\n", adopt_results(layout, t, a.results_from),
                   a.results_from.string().c_str());
     if (a.retry_failed) {
       const Census failed = take_census(layout, t, shard);

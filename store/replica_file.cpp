@@ -189,15 +189,4 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
   });
 }
 
-bool is_complete_result(const std::filesystem::path& path) {
-  try {
-    const io::h5::File f = io::h5::File::open(path.string());
-    const io::h5::Group root = f.root();
-    return root.exists("config") && root.exists("provenance") && root.exists(result::group::summary) &&
-           root.open_group(result::group::summary).has_attr(result::kTableQuantities[0].source.name);
-  } catch (const io::h5::Error&) {
-    return false;
-  }
-}
-
 }  // namespace gd::store

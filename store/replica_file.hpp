@@ -20,8 +20,4 @@ std::filesystem::path intruder_xdmf_path(const std::filesystem::path& path);
 // into place: a result file always has them.
 void write_replica(const std::filesystem::path& path, const replica::Replica& replica, const cfg::Config& config);
 
-// Whether `path` is a whole result: an HDF5 file with /config, /provenance and the /summary's drag_mean (written
-// atomically, so anything else was damaged or replaced after the fact: truncated, emptied, another kind of file).
-bool is_complete_result(const std::filesystem::path& path);
-
 }  // namespace gd::store

@@ -10,6 +10,7 @@ add_library(graindrag_sweep STATIC
   manifest.cpp
   monitor.cpp
   plan.cpp
+  result_read.cpp
   scheduler.cpp
   status.cpp
 )

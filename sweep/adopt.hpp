@@ -7,14 +7,12 @@
 #include <cstddef>
 #include <filesystem>
 
-#include "config/schema.hpp"
 #include "sweep/layout.hpp"
 #include "sweep/plan.hpp"
 
 namespace gd::sweep {
 
 // Looks for FROM/<replica id>.h5; copies each one adopted atomically. Returns how many were adopted.
-std::size_t adopt_results(const Layout& layout, const PlanTable& table, const std::filesystem::path& from,
-                          const cfg::Schema& schema);
+std::size_t adopt_results(const Layout& layout, const PlanTable& table, const std::filesystem::path& from);
 
 }  // namespace gd::sweep

@@ -17,6 +17,7 @@
 #include "replica/statistics.hpp"  // mean_sem
 #include "store/field_io.hpp"
 #include "store/replica_file.hpp"
+#include "sweep/result_read.hpp"
 #include "sweep/text.hpp"
 
 namespace gd::sweep {
@@ -28,51 +29,8 @@ namespace fs = std::filesystem;
 namespace {
 
 namespace rq = result;
-namespace rp = result::profiles;
 namespace rf = result::fields;
 namespace rt = result::table;
-constexpr auto& kQuantities = rq::kTableQuantities;
-constexpr std::array<rq::Field, 4> kProfiles{rp::phi, rp::lift, rp::drag, rp::contacts};
-constexpr std::array<rq::Field, 3> kFields{rf::number_density, rf::packing_fraction, rf::count};
-constexpr std::size_t kCount = 2;  // the grain counts, which weight the velocities
-static_assert(kFields[kCount].name == rf::count.name);
-
-// What the table takes from one result file.
-struct Result {
-  std::array<double, kQuantities.size()> values;
-  std::array<std::vector<double>, kProfiles.size()> profiles;
-  std::vector<double> x, y;
-  io::h5::Dims grid;
-  std::array<std::vector<double>, kFields.size()> fields;
-  std::vector<double> vx, vy;
-  bool has_fields = true;  // a digest (results/paper) may keep only the summary and profiles
-  std::string build;       // graindrag's version and commit that computed it
-};
-
-Result read_result(const fs::path& file, const PlannedReplica& planned) {
-  const io::h5::File f = io::h5::File::open(file.string());
-  const io::h5::Group root = f.root();
-  if (!computed_with(replica_schema(), root.read_string("config"), planned))
-    throw std::runtime_error(file.string() + " was computed with another config than the manifest's " + planned.id);
-  Result r;
-  const io::h5::Group summary = root.open_group(result::group::summary);
-  for (std::size_t q = 0; q < kQuantities.size(); ++q) r.values[q] = summary.attr_f64(kQuantities[q].source.name);
-  const io::h5::Group profiles = root.open_group(result::group::profiles);
-  for (std::size_t p = 0; p < kProfiles.size(); ++p) r.profiles[p] = profiles.read<double>(kProfiles[p].name);
-  r.has_fields = root.exists(result::group::fields);
-  if (r.has_fields) {
-    const io::h5::Group fields = root.open_group(result::group::fields);
-    r.x = fields.read<double>(rf::x.name);
-    r.y = fields.read<double>(rf::y.name);
-    // Counts are integers since the H5MD notation came in, doubles before.
-    for (std::size_t k = 0; k < kFields.size(); ++k) r.fields[k] = fields.read_reals(kFields[k].name, &r.grid);
-    r.vx = fields.read<double>(rf::vx.name);
-    r.vy = fields.read<double>(rf::vy.name);
-  }
-  const io::h5::Group provenance = root.open_group("provenance");
-  r.build = provenance.attr_str("version") + " " + provenance.attr_str("commit");
-  return r;
-}
 
 // Element-wise mean over the runs of one of their arrays, get(run), in the runs' order.
 template <class Get>
@@ -189,7 +147,7 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const io
   std::vector<Result> runs;
   for (std::size_t i : row.replicas) {
     const PlannedReplica& r = t.replicas[i];
-    if (store::is_complete_result(layout.result(r.id))) {  // a damaged one is not counted: sweep reruns it
+    if (is_result_of(layout.result(r.id), r)) {  // a damaged one is not counted: sweep reruns it
       runs.push_back(read_result(layout.result(r.id), r));
       ++builds[runs.back().build];
       row.found.push_back(i);

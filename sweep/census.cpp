@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "store/replica_file.hpp"
+#include "sweep/result_read.hpp"
 #include "sweep/lock.hpp"
 
 namespace gd::sweep {
@@ -13,8 +13,9 @@ namespace {
 
 // A result that exists but is not whole (truncated, emptied, replaced) counts as not run: the sweep runs the
 // replica again and its atomic write replaces the damaged file.
-State state_of(const Layout& layout, const std::string& id) {
-  if (fs::exists(layout.result(id)) && store::is_complete_result(layout.result(id))) return State::Done;
+State state_of(const Layout& layout, const PlannedReplica& r) {
+  const std::string& id = r.id;
+  if (is_result_of(layout.result(id), r)) return State::Done;
   if (fs::exists(layout.failure(id))) return State::Failed;
   if (Lock::is_held(layout.lock(id))) return State::Running;
   if (fs::exists(layout.checkpoint(id))) return State::Checkpointed;
@@ -36,7 +37,7 @@ Census take_census(const Layout& layout, const PlanTable& t, const Shard& shard)
   }
   for (std::size_t i = 0; i < t.replicas.size(); ++i)
     if (shard.has_bed(t.replicas[i].bed))
-      c.replicas[static_cast<std::size_t>(state_of(layout, t.replicas[i].id))].push_back(i);
+      c.replicas[static_cast<std::size_t>(state_of(layout, t.replicas[i]))].push_back(i);
   return c;
 }
 

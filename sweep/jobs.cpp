@@ -14,6 +14,7 @@
 #include "store/bed_file.hpp"
 #include "store/checkpoint_file.hpp"
 #include "store/replica_file.hpp"
+#include "sweep/result_read.hpp"
 #include "sweep/lock.hpp"
 
 namespace gd::sweep {
@@ -70,7 +71,7 @@ void remove_leftover_checkpoints(const Context& ctx) {
   for (const PlannedBed& b : ctx.plan.table.beds)
     if (fs::exists(ctx.layout.bed(b.id))) remove_leftover_checkpoint(ctx.layout, b.id);
   for (const PlannedReplica& r : ctx.plan.table.replicas)
-    if (store::is_complete_result(ctx.layout.result(r.id))) remove_leftover_checkpoint(ctx.layout, r.id);
+    if (is_result_of(ctx.layout.result(r.id), r)) remove_leftover_checkpoint(ctx.layout, r.id);
 }
 
 namespace {
@@ -163,13 +164,13 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
   const std::string& id = planned.id;
   const fs::path result = ctx.layout.result(id), checkpoint = ctx.layout.checkpoint(id);
   // A damaged result (not whole: census.cpp) is run again; its atomic write replaces it.
-  if (store::is_complete_result(result)) {
+  if (is_result_of(result, planned)) {
     remove_leftover_checkpoint(ctx.layout, id);
     return Outcome::Done;
   }
   const std::optional<Lock> lock = Lock::try_acquire(ctx.layout.lock(id));
   if (!lock) return Outcome::Busy;
-  if (store::is_complete_result(result)) return Outcome::Done;
+  if (is_result_of(result, planned)) return Outcome::Done;
   remove_stale_temporaries(result);
   remove_stale_temporaries(checkpoint);
 

@@ -236,6 +236,26 @@ TEST(SweepRun, DamagedResultsAreRunAgain) {
   expect_same_results(dir, reference());
 }
 
+// Results that are whole files but not whole results of their replica: another replica's result in its place, a
+// profile deleted, a field cut short (the census used to call them done, and only the aggregate refused them).
+TEST(SweepRun, ResultsOfAnotherReplicaOrWithPartsMissingAreRunAgain) {
+  const fs::path dir = scratch("sweep-misplaced") / "run";
+  fs::copy(reference(), dir, fs::copy_options::recursive);
+  fs::copy_file(dir / "results" / "r0001.h5", dir / "results" / "r0000.h5", fs::copy_options::overwrite_existing);
+  for (const auto& [id, edit] : {std::pair{"r0001", "del f['profiles/lift']"},
+                                 {"r0002", "d = f['fields/count'][:-1]; del f['fields/count']; f['fields/count'] = d"}})
+    ASSERT_EQ(std::system(("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + (dir / "results" / id).string() +
+                           ".h5', 'r+'); " + edit + "; f.close()\"").c_str()),
+              0);
+  const Outcome status = graindrag("status " + dir.string());
+  EXPECT_EQ(status.status, 0) << status.err;
+  EXPECT_NE(status.out.find("1 done"), std::string::npos) << status.out;
+  const std::string out = sweep_into(dir);
+  EXPECT_NE(out.find("3 to run"), std::string::npos) << out;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  expect_same_results(dir, reference());
+}
+
 // A manifest cut short (its last line gone), emptied or edited is refused by every command, naming it, and the
 // table is left as it was.
 TEST(SweepRun, DamagedManifestIsRefusedByEveryCommand) {
