@@ -75,7 +75,7 @@ graindrag_test(test_threads test_threads.cpp LINK graindrag_parallel)
 
 # The Python package (python/graindrag) against the reference sweep's files, with Debian's python3.
 add_test(NAME python_package COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py
-                                     ${GRAINDRAG_SWEEP_REFERENCE})
+                                     ${GRAINDRAG_SWEEP_REFERENCE} $<TARGET_FILE:graindrag>)
 set_tests_properties(python_package PROPERTIES FIXTURES_REQUIRED sweep_reference)
 # The presets' defaults are the setting the accuracy campaign chose (docs/accuracy.md).
 add_test(NAME default_is_the_chosen_setting COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_default_setting.py

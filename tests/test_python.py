@@ -3,16 +3,24 @@
 (tests/sweep/small.toml). Its replica files, read by graindrag.load_replica, must give back the results table
 that the C++ aggregate wrote (seed means, and the standard error across seeds), and every picture must be made.
 Files of the layout before the H5MD units (tests/data/results-v0, by graindrag f4a4b8d) are read the same way.
-    /usr/bin/python3 tests/test_python.py SWEEP_DIR
+A result with snapshots and a checkpoint come from the binary (default build/graindrag), dragging from the sweep's bed.
+    /usr/bin/python3 tests/test_python.py SWEEP_DIR [GRAINDRAG]
 """
+import contextlib
+import csv
 import glob
+import io
 import math
 import os
+import re
 import shutil
 import statistics
+import subprocess
 import sys
 import tempfile
+import time
 import unittest
+from unittest import mock
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
@@ -27,6 +35,44 @@ from graindrag import digest, plot  # noqa: E402
 OLD = os.path.join(HERE, "data", "results-v0")
 
 SWEEP = sys.argv.pop(1) if len(sys.argv) > 1 else "sweep-reference"
+GRAINDRAG = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(HERE, "..", "build", "graindrag")
+SMALL = os.path.join(HERE, "data", "replica", "small.toml")  # the sweep's base: its beds fit runs of it
+
+
+def bed_file():
+    return sorted(glob.glob(os.path.join(SWEEP, "beds", "*.h5")))[0]
+
+
+def drag(out, *settings, checkpoint=None):
+    """The command of a drag of the small scene from the sweep's first bed, with --set for each of `settings`."""
+    return [GRAINDRAG, "run", SMALL, "--bed", bed_file(), "--out", out, *(a for v in settings for a in ("--set", v)),
+            *(["--checkpoint", checkpoint] if checkpoint else [])]
+
+
+class Made:
+    """Files the sweep has none of, made once in a scratch directory: `result`, a drag with two snapshot frames
+    (a third of a second), and `checkpoint`, of a slow drag with sleeping grains and frames, killed once its first
+    checkpoint is there (a run that ends removes it)."""
+    tmp = result = checkpoint = None
+
+    @classmethod
+    def files(cls):
+        if cls.tmp is None:
+            cls.tmp = tempfile.TemporaryDirectory()
+            cls.result = os.path.join(cls.tmp.name, "r.h5")
+            subprocess.run(drag(cls.result, "snapshots.times=[0.0, 0.04]"), check=True, capture_output=True)
+            cls.checkpoint = os.path.join(cls.tmp.name, "c.h5")
+            # 0.05 m/s: the first checkpoint (checkpoint.interval = 0.03 s, past 1 mm of travel: drag.skip_start) in
+            # a fiftieth of the run.
+            slow = drag(os.path.join(cls.tmp.name, "unfinished.h5"), "drag.speed=0.05", "drag.skip_start=0.001",
+                        "sleep.enabled=true", "snapshots.times=[0.0]", "snapshots.interval=0.01",
+                        checkpoint=cls.checkpoint)
+            with subprocess.Popen(slow, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) as run:
+                while not os.path.exists(cls.checkpoint) and run.poll() is None:
+                    time.sleep(0.002)
+                run.kill()
+            assert os.path.exists(cls.checkpoint), "the slow drag ended or failed before its first checkpoint"
+        return cls
 
 
 class Readers(unittest.TestCase):
@@ -67,6 +113,59 @@ class Readers(unittest.TestCase):
         x0, y0 = r.intruder_at(0.0)
         self.assertAlmostEqual(x0, r.config["intruder.start_x"])
         self.assertAlmostEqual(y0, r.summary["intruder_height"])
+
+    def test_snapshots_hold_every_per_grain_array_of_the_frames(self):
+        r = graindrag.load_replica(Made.files().result)
+        self.assertEqual(len(r.snapshots), 2)
+        with h5py.File(r.path, "r") as f:
+            p = f["particles/all"]
+            names = {c: name for name, c in h5py.check_enum_dtype(p["species"].dtype).items()}
+            for k, s in enumerate(r.snapshots):
+                mine = {"position": np.column_stack([s.x, s.y]), "velocity": np.column_stack([s.vx, s.vy])}
+                for name, node in p.items():  # what the file holds per grain, time-dependent (value) or not
+                    if name == "box":
+                        continue
+                    d = node["value"] if isinstance(node, h5py.Group) else node
+                    stored = d[k] if isinstance(node, h5py.Group) else d[()]
+                    if name == "species":
+                        stored = np.array([names[c] for c in stored])
+                    self.assertTrue(np.array_equal(mine[name] if name in mine else getattr(s, name), stored), name)
+                    self.assertEqual(r.units[f"particles/{name}"], d.attrs.get("unit", b"").decode(), name)
+        s = r.snapshots[1]
+        self.assertTrue(np.array_equal(s.id, np.arange(len(s.x))))
+        large = s.species == "large"
+        self.assertTrue(np.allclose(s.radius, np.where(large, r.config["bed.d_large"], r.config["bed.d_small"]) / 2))
+        self.assertTrue(np.allclose(s.mass, np.where(large, r.config["bed.m_large"], r.config["bed.m_small"])))
+        self.assertEqual((r.units["particles/mass"], r.units["particles/omega"]), ("kg", "rad s-1"))
+
+    def test_a_checkpoint_says_where_it_stands_with_units(self):
+        path = Made.files().checkpoint
+        c = graindrag.checkpoint_summary(path)
+        with h5py.File(path, "r") as f:
+            a = f["checkpoint"].attrs
+            self.assertEqual((c.time, c.steps, c.wall_seconds), (a["time"], a["steps"], a["wall_seconds"]))
+            self.assertEqual(c.grains, len(f["checkpoint/grains/x"]))
+            self.assertEqual(c.awake, np.count_nonzero(f["checkpoint/sleep/mobile"][()]))
+        self.assertEqual(c.phase, "drag")
+        self.assertIsInstance(c.steps, int)
+        self.assertAlmostEqual(c.time, 0.03, delta=1e-4)  # small.toml's checkpoint.interval, to a step
+        self.assertTrue(0 < c.awake <= c.grains)
+        self.assertEqual(c.units, {"time": "s", "steps": "1", "wall_seconds": "s", "grains": "1", "awake": "1"})
+        with tempfile.TemporaryDirectory() as tmp:
+            awake = os.path.join(tmp, "awake.h5")  # a checkpoint of a drag without sleeping grains, or of settling
+            shutil.copy(path, awake)
+            with h5py.File(awake, "r+") as f:
+                del f["checkpoint/sleep"]
+            self.assertIsNone(graindrag.checkpoint_summary(awake).awake)
+
+    def test_a_bed_has_its_grains_and_intruder_with_units(self):
+        b = graindrag.load_bed(bed_file())
+        self.assertEqual(len(b.grains["x"]), b.config["bed.grains"])
+        self.assertEqual(b.grains["id"].dtype.kind, "u")
+        self.assertEqual(sorted(b.grains["id"]), list(range(b.config["bed.grains"])))
+        self.assertEqual((b.units["grains/x"], b.units["grains/inertia"], b.units["intruder/vx"]),
+                         ("m", "kg m+2", "m s-1"))
+        self.assertAlmostEqual(b.intruder["radius"], b.config["intruder.diameter"] / 2)
 
 
 def replica_files():
@@ -208,31 +307,161 @@ class OlderFiles(unittest.TestCase):
                 self.assertEqual((units["time"], units["drag"], units["contacts"]), ("s", "N", "1"))
 
 
+@contextlib.contextmanager
+def figures_drawn():
+    """The figures the picture functions save, by picture name, kept to look at what they show."""
+    kept, save = {}, plot._save
+
+    def keep(fig, out, name, fmt):
+        kept[name] = fig
+        return save(fig, out, name, fmt)
+    with mock.patch.object(plot, "_save", keep):
+        yield kept
+
+
+def points(fig):
+    """Every point of a sweep's picture: (panel title, x, y, half-length of its error bar), sorted."""
+    out = []
+    for ax in fig.axes:
+        for bars in ax.containers:
+            line, _, (bar,) = bars.lines
+            for (x, y), (low, high) in zip(line.get_xydata(), bar.get_segments()):
+                out.append((ax.get_title(), x, y, (high[1] - low[1]) / 2))
+    return sorted(out)
+
+
+def table_points(directory, q, against):
+    """What points() must find in the picture of q against `against` from the table in `directory`."""
+    c = graindrag.load_results(directory).columns
+    return sorted((plot.SHAPE_LABEL[c["shape"][i]], c[against][i] * 100, c[f"{q}_mean"][i], c[f"{q}_sem"][i])
+                  for i in np.flatnonzero(c["runs"] > 0))
+
+
+def edited_table(directory, edit):
+    """The sweep's results.csv written into `directory` with its rows (dicts of text) passed through edit."""
+    with open(os.path.join(SWEEP, "results.csv"), newline="") as fh:
+        units, *lines = fh.read().splitlines()
+    rows = edit(list(csv.DictReader(lines)))
+    with open(os.path.join(directory, "results.csv"), "w", newline="") as fh:
+        fh.write(units + "\n")
+        table = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+        table.writeheader()
+        table.writerows(rows)
+    return directory
+
+
 class Pictures(unittest.TestCase):
-    def test_every_picture_is_made(self):
-        with tempfile.TemporaryDirectory() as out:
+    def assertPoints(self, got, want):
+        self.assertEqual(len(got), len(want))
+        for g, w in zip(got, want):
+            self.assertEqual(g[0], w[0])
+            self.assertTrue(np.allclose(g[1:], w[1:], rtol=1e-12, atol=0), (g, w))
+
+    def test_a_sweep_of_one_depth_draws_every_row_against_V_and_says_it_draws_none_against_D(self):
+        with tempfile.TemporaryDirectory() as out, figures_drawn() as figs, \
+                contextlib.redirect_stderr(io.StringIO()) as said:
             made = plot.plot_sweep(SWEEP, out)
-            rep = sorted(glob.glob(os.path.join(SWEEP, "results", "*.h5")))[0]
-            made += plot.plot_replica(rep, out, "svg")
-            self.assertGreaterEqual(len(made), 4 + 3)
+            self.assertEqual(sorted(os.listdir(out)), ["drag_vs_speed.png", "lift_vs_speed.png"])
+        self.assertEqual(sorted(made), sorted(os.path.join(out, f) for f in ("drag_vs_speed.png", "lift_vs_speed.png")))
+        for q in ("drag", "lift"):
+            self.assertPoints(points(figs[f"{q}_vs_speed"]), table_points(SWEEP, q, "speed"))
+        self.assertEqual(said.getvalue(), "graindrag plot: drag_vs_depth and lift_vs_depth not drawn: every row has "
+                                          "D = 3.50 cm\n")
+
+    def test_a_series_of_one_point_is_drawn(self):
+        # The last row again 1 cm deeper: one speed has two depths, the other one; one depth has two speeds, the
+        # other one.
+        with tempfile.TemporaryDirectory() as sweep, tempfile.TemporaryDirectory() as out, figures_drawn() as figs:
+            edited_table(sweep, lambda rows: rows + [{**rows[-1], "depth": "0.045", "drag_mean": "0.5"}])
+            self.assertEqual(len(plot.plot_sweep(sweep, out)), 4)
+            for against in ("speed", "depth"):
+                for q in ("drag", "lift"):
+                    self.assertPoints(points(figs[f"{q}_vs_{against}"]), table_points(sweep, q, against))
+            self.assertEqual(len(figs["drag_vs_depth"].axes[0].containers), 2)  # a series per speed
+
+    def test_a_replica_is_drawn_with_its_data(self):
+        with tempfile.TemporaryDirectory() as out, figures_drawn() as figs:
+            made = plot.plot_replica(Made.files().result, out, "svg")
+            self.assertEqual(sorted(figs), ["fields", "profiles", "snapshot-0", "snapshot-1", "timeseries"])
             for m in made:
                 with open(m, "rb") as fh:
-                    head = fh.read(8)
-                self.assertTrue(head.startswith(b"\x89PNG") or b"<?xml" in head or head.startswith(b"<svg"), m)
+                    self.assertTrue(fh.read(100).startswith(b"<?xml"), m)
+        r = graindrag.load_replica(Made.files().result)
+        series = figs["timeseries"].axes
+        for ax, key in zip(series, ("drag", "lift")):
+            self.assertTrue(np.array_equal(ax.lines[0].get_ydata(), r.timeseries[key]), key)
+        self.assertTrue(np.allclose(series[0].lines[0].get_xdata(),
+                                    (r.timeseries["x"] - r.config["intruder.start_x"]) * 100))
+        for ax, key in zip(figs["profiles"].axes, ("lift", "drag", "contacts")):
+            self.assertTrue(np.array_equal(ax.lines[0].get_ydata(), r.profiles[key]), key)
+            self.assertTrue(np.array_equal(ax.lines[0].get_xdata(), r.profiles["phi"]), key)
+        packing = figs["fields"].axes[0].collections[0].get_array()
+        self.assertTrue(np.array_equal(np.ravel(packing), np.ravel(r.fields["packing_fraction"])))
+        for k, s in enumerate(r.snapshots):
+            grains = figs[f"snapshot-{k}"].axes[0].collections[0]
+            self.assertTrue(np.array_equal(grains.get_offsets(), np.column_stack([s.x, s.y])))
+            self.assertTrue(np.array_equal(grains.get_facecolor(), np.where((s.species == "large")[:, None],
+                                                                            [plot.LARGE], [plot.SMALL])))
 
-    def test_a_bed_is_drawn_and_other_files_are_refused(self):
-        bed = sorted(glob.glob(os.path.join(SWEEP, "beds", "*.h5")))[0]
-        with tempfile.TemporaryDirectory() as out:
+    def test_a_bed_is_drawn_with_its_grains(self):
+        bed = bed_file()
+        with tempfile.TemporaryDirectory() as out, figures_drawn() as figs, \
+                contextlib.redirect_stdout(io.StringIO()) as printed:
             self.assertEqual(plot.main([bed, "--out", out]), 0)
+            self.assertEqual(printed.getvalue(), os.path.join(out, "bed.png") + "\n")
             with open(os.path.join(out, "bed.png"), "rb") as fh:
                 self.assertTrue(fh.read(8).startswith(b"\x89PNG"))
-            other = os.path.join(out, "other.h5")
-            with h5py.File(other, "w") as f:
-                f["x"] = [1.0]
-            self.assertEqual(plot.main([other, "--out", out]), 2)
-            with open(other, "w") as fh:
+        g = graindrag.load_bed(bed).grains
+        self.assertTrue(np.array_equal(figs["bed"].axes[0].collections[0].get_offsets(),
+                                       np.column_stack([g["x"], g["y"]])))
+
+    def test_bad_input_is_one_line_naming_it_and_status_2_with_nothing_written(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            def at(name):
+                return os.path.join(tmp, name)
+            for name in ("unaggregated", "plain", "unfinished", "pictures"):
+                os.mkdir(at(name))
+            shutil.copy(os.path.join(SWEEP, "manifest.tsv"), at("unaggregated"))
+            edited_table(at("unfinished"), lambda rows: [{**r, "runs": "0"} for r in rows])
+            with open(at("text.h5"), "w") as fh:
                 fh.write("not HDF5")
-            self.assertEqual(plot.main([other, "--out", out]), 2)
+            with h5py.File(at("other.h5"), "w") as f:
+                f["x"] = [1.0]
+            shutil.copy(replica_files()[0], at("no-settle.h5"))
+            with h5py.File(at("no-settle.h5"), "r+") as f:
+                del f["settle"]
+            rep = replica_files()[0]
+            cases = {  # argv: what the line names, and what else it must say
+                (at("missing.h5"),): (at("missing.h5"), "no such file"),
+                (at("unaggregated"),): (at("unaggregated"), f"graindrag aggregate {at('unaggregated')}"),
+                (at("plain"),): (at("plain"), "not a sweep directory"),
+                (at("unfinished"),): (os.path.join(at("unfinished"), "results.csv"), "no row has a finished replica"),
+                (at("text.h5"),): (at("text.h5"), "not an HDF5 file"),
+                (at("other.h5"),): (at("other.h5"), "graindrag did not write"),
+                (Made.files().checkpoint,): (Made.files().checkpoint, "a checkpoint"),
+                (at("no-settle.h5"),): (at("no-settle.h5"), "settle"),
+                (rep, "--format", "xyz"): ("'xyz'", "--format"),
+                (rep, "--color-by", "mood"): ("'mood'", "--color-by"),
+            }
+            for argv, (named, says) in cases.items():
+                self.assertRefused([*argv, "--out", at("pictures/new")], named, says)
+                self.assertFalse(os.path.exists(at("pictures/new")), argv)
+            shutil.copy(SMALL, at("pictures/a-file"))
+            for out in ("a-file", "a-file/below"):
+                self.assertRefused([rep, "--out", at(f"pictures/{out}")], at(f"pictures/{out}"), "not a directory")
+            self.assertEqual(os.listdir(at("pictures")), ["a-file"])
+            with open(at("pictures/a-file")) as fh, open(SMALL) as original:
+                self.assertEqual(fh.read(), original.read())
+            self.assertRefused([rep], "--out", "required")
+
+    def assertRefused(self, argv, named, says):
+        with contextlib.redirect_stderr(io.StringIO()) as said, contextlib.redirect_stdout(io.StringIO()) as printed:
+            self.assertEqual(plot.main(argv), 2, argv)
+        line = said.getvalue()
+        self.assertTrue(line.startswith("graindrag plot: ") and line.count("\n") == 1, line)
+        self.assertIn(named, line)
+        self.assertIn(says, line)
+        self.assertEqual(printed.getvalue(), "")
 
     def test_outline_of_each_shape(self):
         for shape, (lo, hi) in {"circle": (-1, 1), "half-circle": (0, 1), "inverted-half-circle": (-1, 0)}.items():
@@ -240,6 +469,36 @@ class Pictures(unittest.TestCase):
             self.assertAlmostEqual(min(y), lo, places=3)
             self.assertAlmostEqual(max(y), hi, places=3)
             self.assertTrue(all(math.hypot(a, b) <= 1 + 1e-12 for a, b in zip(x, y)))
+
+
+class Documented(unittest.TestCase):
+    def test_docs_name_every_group_dataset_and_attribute_of_every_file(self):
+        """Each name in the files (each component of a path, each attribute) is in docs/results.md's `code`, as a
+        whole word or a component of a path, numbered names (frame3, c0000) and <q>_mean, <q>_sem by their pattern.
+        H5DS's own attributes are left out."""
+        with open(os.path.join(HERE, "..", "docs", "results.md")) as fh:
+            doc = re.sub(r"```.*?```", "", fh.read(), flags=re.S)
+        spans = re.findall(r"`([^`\n]+)`", doc)
+        h5ds = {"CLASS", "NAME", "REFERENCE_LIST", "DIMENSION_LIST"}
+        for path in (Made.files().result, Made.files().checkpoint, bed_file(), os.path.join(SWEEP, "results.h5")):
+            named = set()
+            with h5py.File(path, "r") as f:
+                named.update(f.attrs)
+                f.visititems(lambda name, node: named.update(name.split("/"), set(node.attrs) - h5ds))
+            missing = [n for n in sorted(named) if not re.fullmatch(r"\d+|frame\d+|c\d{4}|.*_(mean|sem)", n)
+                       and not any(re.search(rf"(?<![\w.<]){re.escape(n)}(?![\w.>])", s) for s in spans)]
+            self.assertEqual(missing, [], path)
+
+
+class Installed(unittest.TestCase):
+    def test_import_graindrag_finds_this_tree_without_a_path_set(self):
+        # scripts/setup.sh puts graindrag.pth, naming this tree's python/, in Debian's site directory: no
+        # PYTHONPATH, no sys.path edit, and a working directory away from the tree.
+        found = subprocess.run(["/usr/bin/python3", "-c", "import graindrag; print(graindrag.__file__)"], env={},
+                               cwd="/", capture_output=True, text=True)
+        self.assertEqual(found.returncode, 0, found.stderr + "(scripts/setup.sh installs graindrag.pth)")
+        self.assertEqual(os.path.realpath(found.stdout.strip()),
+                         os.path.realpath(os.path.join(HERE, "..", "python", "graindrag", "__init__.py")))
 
 
 if __name__ == "__main__":

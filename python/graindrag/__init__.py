@@ -7,6 +7,8 @@
     t = graindrag.load_results("runs/demo")
     t.columns["drag_mean"][t.rows(shape="circle", depth=0.045)]
 """
-from .files import Bed, Replica, Results, Snapshot, checkpoint_summary, load_bed, load_replica, load_results
+from .files import (Bed, CheckpointSummary, Replica, Results, Snapshot, checkpoint_summary, load_bed, load_replica,
+                    load_results)
 
-__all__ = ["Bed", "Replica", "Results", "Snapshot", "checkpoint_summary", "load_bed", "load_replica", "load_results"]
+__all__ = ["Bed", "CheckpointSummary", "Replica", "Results", "Snapshot", "checkpoint_summary", "load_bed",
+           "load_replica", "load_results"]

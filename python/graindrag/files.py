@@ -78,8 +78,11 @@ def _config(root):
 
 @dataclass
 class Snapshot:
-    """One frame: every grain's position, velocity, radius and angular velocity (grains in the order of their id),
-    and the intruder's centre. Results written before frames held the last three have None there."""
+    """One frame of /particles/all: every grain, in the order of its id, and the intruder's centre. Units (also in
+    Replica.units under "particles/<name>"): time s, x and y m (the container's corner at 0, y upwards), vx and vy
+    m s-1, radius m, omega rad s-1 (counter-clockwise positive), mass kg; step, id and species have none.
+    id, species and mass are the same in every frame (H5MD's time-independent elements); species is each grain's
+    name in the file's enumeration ("small", "large"). Results written before frames held them have None there."""
     time: float
     step: int
     x: np.ndarray
@@ -87,9 +90,45 @@ class Snapshot:
     vx: np.ndarray
     vy: np.ndarray
     radius: np.ndarray
-    omega: np.ndarray | None = None   # rad s-1, counter-clockwise positive
+    omega: np.ndarray | None = None
     intruder_x: float | None = None   # m
     intruder_y: float | None = None   # m
+    id: np.ndarray | None = None
+    species: np.ndarray | None = None
+    mass: np.ndarray | None = None
+
+
+def _species(dataset):
+    """An HDF5 enumeration per grain as the names it stands for."""
+    code = h5py.check_enum_dtype(dataset.dtype)   # {"small": 0, "large": 1}
+    values = dataset[()]
+    names = np.empty(values.shape, dtype=f"U{max(map(len, code))}")
+    for name, c in code.items():
+        names[values == c] = name
+    return names
+
+
+def _snapshots(f, units):
+    """The frames of /particles (none in a result without snapshots), their units into `units`."""
+    if "particles/all/position" not in f:
+        return []
+    p = f["particles/all"]
+    frames = {name: p[name]["value"][:] if name in p else None for name in ("position", "velocity", "radius", "omega")}
+    grains = {name: p[name][()] if name in p else None for name in ("id", "mass")}
+    grains["species"] = _species(p["species"]) if "species" in p else None
+    for name in (*frames, *grains):
+        if name in p:  # a time-dependent element's unit is on its value
+            units[f"particles/{name}"] = _unit(p[name]["value"] if name in frames else p[name])
+    intruder = f["particles/intruder/position/value"][:] if "particles/intruder/position" in f else None
+    if intruder is not None:
+        units["particles/intruder/position"] = _unit(f["particles/intruder/position/value"])
+    pos, vel, omega = frames["position"], frames["velocity"], frames["omega"]
+    times, steps = p["position/time"][:], p["position/step"][:]
+    return [Snapshot(float(times[k]), int(steps[k]), pos[k, :, 0], pos[k, :, 1], vel[k, :, 0], vel[k, :, 1],
+                     frames["radius"][k], None if omega is None else omega[k],
+                     None if intruder is None else float(intruder[k, 0, 0]),
+                     None if intruder is None else float(intruder[k, 0, 1]), **grains)
+            for k in range(len(times))]
 
 
 @dataclass
@@ -116,7 +155,7 @@ class Replica:
 
     def intruder_at(self, time):
         """The intruder centre (x, y) in m at drag time `time`: it starts at intruder.start_x and moves at V."""
-        return (self.config.get("intruder.start_x", 0.0381) + self.summary["speed"] * time,
+        return (self.config["intruder.start_x"] + self.summary["speed"] * time,
                 self.summary["intruder_height"])
 
     def window(self):
@@ -126,7 +165,8 @@ class Replica:
 
 def load_replica(path):
     """Reads a replica result (graindrag run --out PATH). `units` has the summary's names as they are ("drag_mean")
-    and the others under their group ("settle/time", "timeseries/drag", "profiles/lift", "fields/vx")."""
+    and the others under their group ("settle/time", "timeseries/drag", "profiles/lift", "fields/vx"), the
+    snapshots' under "particles/" ("particles/position", "particles/mass"; Snapshot)."""
     with h5py.File(path, "r") as f:
         summary = _scalars(f["summary"])
         settle = _scalars(f["settle"])
@@ -137,23 +177,7 @@ def load_replica(path):
         fields = _arrays(f["fields"], "fields/", units) if "fields" in f else {}
         if "fields" in f:
             fields["frames"] = int(f["fields"].attrs.get("frames", 0))
-        snaps = []
-        if "particles/all/position" in f:
-            p = f["particles/all"]
-            pos, vel, rad = p["position/value"][:], p["velocity/value"][:], p["radius/value"][:]
-            times, steps = p["position/time"][:], p["position/step"][:]
-            omega = p["omega/value"][:] if "omega" in p else None
-            intruder = f["particles/intruder/position/value"][:] if "particles/intruder/position" in f else None
-            for name in ("position", "velocity", "radius", "omega"):
-                if name in p:
-                    units[f"particles/{name}"] = _unit(p[name]["value"])
-            if intruder is not None:
-                units["particles/intruder/position"] = _unit(f["particles/intruder/position/value"])
-            for k in range(len(times)):
-                snaps.append(Snapshot(float(times[k]), int(steps[k]), pos[k, :, 0], pos[k, :, 1], vel[k, :, 0],
-                                      vel[k, :, 1], rad[k], None if omega is None else omega[k],
-                                      None if intruder is None else float(intruder[k, 0, 0]),
-                                      None if intruder is None else float(intruder[k, 0, 1])))
+        snaps = _snapshots(f, units)
         prov = {k: _text(v) if isinstance(v, bytes) else v for k, v in f["provenance"].attrs.items()}
         return Replica(path, summary, settle, ts, profiles, fields, snaps, _config(f), prov, units)
 
@@ -171,6 +195,10 @@ class Bed:
 
 
 def load_bed(path):
+    """Reads a settled bed (graindrag settle --out PATH). `grains` maps each array of /bed/grains to one value per
+    grain in memory order (x, y, vx, vy, omega, fx, fy, torque, radius, mass, inertia, and `id`, which grain it is);
+    `intruder` the held intruder's x, y, radius, vx, vy and shape; `settle` the settling report. `units` has them
+    under their group: "grains/x" is "m", "intruder/vx" "m s-1", "settle/ke_per_grain" "J"."""
     with h5py.File(path, "r") as f:
         units = {}
         g = _arrays(f["bed/grains"], "grains/", units)
@@ -183,15 +211,28 @@ def load_bed(path):
         return Bed(path, g, intruder, settle, _config(f), units)
 
 
+@dataclass
+class CheckpointSummary:
+    """Where a run's checkpoint (graindrag run --checkpoint PATH) stands."""
+    path: str
+    phase: str            # "settle" or "drag"
+    time: float           # s into the phase
+    steps: int            # steps of the phase
+    wall_seconds: float   # s spent on the phase
+    grains: int
+    awake: int | None     # grains awake in a drag with sleeping grains (sleep.enabled), else None
+    units: dict = field(default_factory=dict)   # each of the above but path and phase -> its unit
+
+
 def checkpoint_summary(path):
-    """Where a checkpoint stands: phase (0 settle, 1 drag), time, steps, grains and how many are awake."""
+    """Reads where a checkpoint stands (docs/results.md lists all it holds)."""
     with h5py.File(path, "r") as f:
         c = f["checkpoint"]
-        out = {"phase": ["settle", "drag", "done"][int(c.attrs["phase"])], "time": float(c.attrs["time"]),
-               "steps": int(c.attrs["steps"]), "grains": int(c["grains/x"].shape[0])}
-        if "sleep" in c:
-            out["awake"] = int(np.count_nonzero(c["sleep/mobile"][:]))
-        return out
+        units = {**_units(c), "grains": "1", "awake": "1"}
+        awake = int(np.count_nonzero(c["sleep/mobile"][:])) if "sleep" in c else None
+        return CheckpointSummary(path, ["settle", "drag"][int(c.attrs["phase"])], float(c.attrs["time"]),
+                                 int(c.attrs["steps"]), float(c.attrs["wall_seconds"]), int(c["grains/x"].shape[0]),
+                                 awake, units)
 
 
 @dataclass

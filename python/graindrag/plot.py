@@ -15,6 +15,17 @@ import h5py
 from .files import load_bed, load_replica, load_results
 
 SHAPE_LABEL = {"circle": "circle", "half-circle": "half-circle", "inverted-half-circle": "inverted half-circle"}
+SMALL, LARGE = [0.25, 0.45, 0.75, 1], [0.80, 0.45, 0.20, 1]
+SWEPT = {"speed": "V = {:.1f} cm/s", "depth": "D = {:.2f} cm"}  # a sweep's axes, and how a value (cm) reads
+
+
+class BadInput(Exception):
+    """A path or option the pictures cannot be made from; main prints it on one line and exits with status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse's usage block would bury the one line that says what is wrong
+        raise BadInput(message)
 
 
 def _plt():
@@ -115,6 +126,12 @@ def plot_fields(rep, out, fmt):
     return _save(fig, out, "fields", fmt)
 
 
+def species_colors(radius, species=None):
+    """Small grains blue, large orange: by the species the file names, else (beds, older results) by radius."""
+    large = species == "large" if species is not None else radius > radius.mean()
+    return np.where(large[:, None], [LARGE], [SMALL])
+
+
 def draw_grains(ax, x, y, radius, colors):
     from matplotlib.collections import EllipseCollection
     ax.add_collection(EllipseCollection(2 * radius, 2 * radius, np.zeros_like(radius), units="xy",
@@ -126,7 +143,8 @@ def plot_snapshots(rep, out, fmt, color_by="species", window=None):
     plt = _plt()
     paths = []
     for k, s in enumerate(rep.snapshots):
-        ix, iy = rep.intruder_at(s.time)
+        # Where the frame saw the intruder; older files kept no position: where V t puts it.
+        ix, iy = (s.intruder_x, s.intruder_y) if s.intruder_x is not None else rep.intruder_at(s.time)
         fig, ax = plt.subplots(figsize=(12, 4.5) if window is None else (7, 7))
         if color_by == "speed":
             speed = np.hypot(s.vx, s.vy)
@@ -136,9 +154,7 @@ def plot_snapshots(rep, out, fmt, color_by="species", window=None):
             draw_grains(ax, s.x, s.y, s.radius, cols)
             fig.colorbar(cm.ScalarMappable(norm=norm, cmap="viridis"), ax=ax, label="grain speed (m/s)")
         else:
-            large = s.radius > s.radius.mean()
-            draw_grains(ax, s.x, s.y, s.radius, np.where(large[:, None], [[0.80, 0.45, 0.20, 1]],
-                                                         [[0.25, 0.45, 0.75, 1]]))
+            draw_grains(ax, s.x, s.y, s.radius, species_colors(s.radius, s.species))
         ox, oy = intruder_outline(rep.shape, rep.intruder_radius, ix, iy)
         ax.fill(ox, oy, color="k", zorder=3)
         if window:
@@ -156,8 +172,16 @@ def plot_snapshots(rep, out, fmt, color_by="species", window=None):
     return paths
 
 
+def _read(load, path):
+    """load(path), or BadInput naming the file when it is not whole (cut short, damaged, missing a group)."""
+    try:
+        return load(path)
+    except (OSError, KeyError, ValueError, IndexError) as e:
+        raise BadInput(f"{path}: cannot be read: {e}") from None
+
+
 def plot_replica(path, out, fmt="png", color_by="species"):
-    rep = load_replica(path)
+    rep = _read(load_replica, path)
     os.makedirs(out, exist_ok=True)
     made = [plot_timeseries(rep, out, fmt)] if rep.timeseries else []  # a digest keeps none
     if rep.profiles:
@@ -171,13 +195,11 @@ def plot_replica(path, out, fmt="png", color_by="species"):
 def plot_bed(path, out, fmt="png"):
     """The settled bed: grains by species, the held intruder (a shared bed, bed.shared, has none), the surface."""
     plt = _plt()
-    bed = load_bed(path)
+    bed = _read(load_bed, path)
     g = bed.grains
     os.makedirs(out, exist_ok=True)
     fig, ax = plt.subplots(figsize=(12, 4.5))
-    large = g["radius"] > g["radius"].mean()
-    draw_grains(ax, g["x"], g["y"], g["radius"],
-                np.where(large[:, None], [[0.80, 0.45, 0.20, 1]], [[0.25, 0.45, 0.75, 1]]))
+    draw_grains(ax, g["x"], g["y"], g["radius"], species_colors(g["radius"]))
     what = "a shared bed (no intruder)"
     if bed.intruder is not None:
         shape = bed.intruder["shape"]
@@ -198,30 +220,65 @@ def plot_bed(path, out, fmt="png"):
 
 
 def kind_of(path):
-    """'replica', 'bed', or None for an HDF5 file graindrag did not write as either (or not HDF5 at all)."""
+    """'sweep', 'replica' or 'bed'; BadInput, naming the path, for anything graindrag plot cannot draw."""
+    if os.path.isdir(path):
+        if os.path.isfile(os.path.join(path, "results.csv")):
+            return "sweep"
+        if os.path.isfile(os.path.join(path, "manifest.tsv")):
+            raise BadInput(f"{path}: no results.csv yet: run `graindrag aggregate {path}` to write the table so far")
+        raise BadInput(f"{path}: not a sweep directory (it has neither results.csv nor manifest.tsv)")
+    if not os.path.exists(path):
+        raise BadInput(f"{path}: no such file or directory")
     try:
         with h5py.File(path, "r") as f:
-            return "bed" if "bed/grains" in f else "replica" if "summary" in f else None
+            if "bed/grains" in f:
+                return "bed"
+            if "summary" in f:
+                return "replica"
+            what = "a checkpoint (its run writes the result to draw)" if "checkpoint" in f else \
+                "an HDF5 file graindrag did not write"
     except OSError:
-        return None
+        what = "not an HDF5 file"
+    raise BadInput(f"{path}: {what}; graindrag plot draws a replica result, a bed or a sweep directory")
+
+
+def check_out(out):
+    """BadInput unless `out` is a directory, or one can be made there (it is made only when the pictures are)."""
+    if not out:
+        raise BadInput("--out is empty")
+    there = os.path.abspath(out)
+    while not os.path.exists(there):
+        there = os.path.dirname(there)
+    if not os.path.isdir(there):
+        raise BadInput(f"--out {out}: {there} is a file, not a directory")
+    if not os.access(there, os.W_OK | os.X_OK):
+        raise BadInput(f"--out {out}: {there} is not writable")
 
 
 def plot_sweep(directory, out, fmt="png"):
-    """Drag and lift against V (one series per depth) and against D (one per speed), one panel per shape."""
+    """Drag and lift against V (one series per depth) and against D (one per speed), one panel per shape. A series
+    of one point is drawn as its marker; a picture whose abscissa has one value in the whole table (a sweep of one
+    depth) is not drawn, and stderr says so."""
     plt = _plt()
-    res = load_results(directory)
+    res = _read(load_results, directory)
     c = res.columns
+    done = c["runs"] > 0
+    if not done.any():
+        raise BadInput(f"{res.path}: no row has a finished replica yet: nothing to draw")
     os.makedirs(out, exist_ok=True)
     made = []
-    shapes = [s for s in SHAPE_LABEL if s in set(c["shape"][c["runs"] > 0])] or list(SHAPE_LABEL)[:1]
+    shapes = [s for s in SHAPE_LABEL if s in set(c["shape"][done])]
     extra = [k for k in c if "." in k]  # the grids' own keys (docs/sweep.md), numeric
-    for against, series, unit_x, unit_s in (("speed", "depth", "V (cm/s)", "D = {:.2f} cm"),
-                                            ("depth", "speed", "D (cm)", "V = {:.1f} cm/s")):
+    for against, series, unit_x in (("speed", "depth", "V (cm/s)"), ("depth", "speed", "D (cm)")):
+        if len(np.unique(c[against][done])) < 2:
+            print(f"graindrag plot: drag_vs_{against} and lift_vs_{against} not drawn: every row has "
+                  f"{SWEPT[against].format(c[against][done][0] * 100)}", file=sys.stderr)
+            continue
         for q in ("drag", "lift"):
             fig, axes = plt.subplots(1, len(shapes), figsize=(5 * len(shapes), 4), squeeze=False)
             for ax, shape in zip(axes[0], shapes):
                 rows = res.rows(shape=shape)
-                rows = rows[c["runs"][rows] > 0]
+                rows = rows[done[rows]]
                 # A sweep of several grids (the figures preset: two beds) has extra key columns, such as
                 # bed.grains; a series is one value of each, so the grids' points never join in one line.
                 groups = sorted({tuple(c[k][r] for k in extra) for r in rows})
@@ -230,10 +287,10 @@ def plot_sweep(directory, out, fmt="png"):
                 for i, (g, v) in enumerate((g, v) for g in groups for v in sorted(set(c[series][rows]))):
                     r = rows[np.isclose(c[series][rows], v) & np.all([np.isclose(c[k][rows], x)
                                                                        for k, x in zip(extra, g)], axis=0)]
-                    if len(r) < 2:
+                    if len(r) == 0:
                         continue
                     r = r[np.argsort(c[against][r])]
-                    label = unit_s.format(v * 100) + "".join(f", {extra[i]} = {g[i]:g}" for i in told)
+                    label = SWEPT[series].format(v * 100) + "".join(f", {extra[i]} = {g[i]:g}" for i in told)
                     ax.errorbar(c[against][r] * 100, c[f"{q}_mean"][r], yerr=c[f"{q}_sem"][r], marker="os^vD<>"[i % 7],
                                 ms=4, capsize=2, label=label)
                 ax.axhline(0, color="k", lw=0.5)
@@ -241,31 +298,28 @@ def plot_sweep(directory, out, fmt="png"):
                 ax.set_xlabel(unit_x)
                 ax.set_ylabel(f"{'drag <R>' if q == 'drag' else 'lift <L>'} (N)")
                 ax.grid(alpha=0.3)
-                if ax.get_legend_handles_labels()[0]:
-                    ax.legend(fontsize=7)
+                ax.legend(fontsize=7)
             made.append(_save(fig, out, f"{q}_vs_{against}", fmt))
     return made
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="graindrag plot", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    """graindrag plot: the pictures' paths on stdout, 0; or one line on stderr and 2, with nothing written, for a
+    path or an option it cannot use."""
+    ap = _Parser(prog="graindrag plot", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("path", help="a replica result (.h5), a bed (.h5) or a sweep directory")
     ap.add_argument("--out", required=True, help="directory for the pictures")
     ap.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
     ap.add_argument("--color-by", default="species", choices=["species", "speed"], help="snapshots' colours")
-    a = ap.parse_args(argv)
-    if os.path.isdir(a.path):
-        made = plot_sweep(a.path, a.out, a.format)
-    elif os.path.isfile(a.path):
+    try:
+        a = ap.parse_args(argv)
         kind = kind_of(a.path)
-        if kind is None:
-            print(f"graindrag plot: {a.path}: not a replica result or a bed written by graindrag", file=sys.stderr)
-            return 2
-        made = (plot_bed(a.path, a.out, a.format) if kind == "bed" else
+        check_out(a.out)
+        made = (plot_sweep(a.path, a.out, a.format) if kind == "sweep" else
+                plot_bed(a.path, a.out, a.format) if kind == "bed" else
                 plot_replica(a.path, a.out, a.format, a.color_by))
-    else:
-        print(f"graindrag plot: {a.path}: no such file or directory", file=sys.stderr)
+    except BadInput as e:
+        print(f"graindrag plot: {e}", file=sys.stderr)
         return 2
     for m in made:
         print(m)
