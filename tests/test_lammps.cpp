@@ -10,7 +10,9 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "io/h5.hpp"
 #include "store/bed_file.hpp"
@@ -30,14 +32,17 @@ std::string read(const std::filesystem::path& p) {
 
 // Rows of the paper's two species under the held intruder of small.toml, every grain moving and spinning: not
 // settled, but a valid bed (no overlap, inside the container).
-Particles lattice() {
+// `rows` rows of 40 grains, without those that would touch `hole` (where a run's config holds its intruder).
+Particles lattice(int rows = 6, const std::optional<Intruder>& hole = std::nullopt) {
   Particles p;
   const double d1 = 0.003, d2 = 0.0034, m1 = 34.9e-6, m2 = 50.8e-6;
-  for (int row = 0; row < 6; ++row)
+  for (int row = 0; row < rows; ++row)
     for (int col = 0; col < 40; ++col) {
       const bool large = (row + col) % 3 == 0;
       const double d = large ? d2 : d1, m = large ? m2 : m1, a = 0.5 * d;
-      p.add(0.002 + col * 0.0036 + 0.0003 * (row % 2), 0.0018 + row * 0.0035, a, m, 0.4 * m * a * a);
+      const double x = 0.002 + col * 0.0036 + 0.0003 * (row % 2), y = 0.0018 + row * 0.0035;
+      if (hole && std::hypot(x - hole->x, y - hole->y) < hole->radius + a) continue;
+      p.add(x, y, a, m, 0.4 * m * a * a);
       p.vx.back() = 1e-3 * std::sin(row + 0.1 * col);
       p.vy.back() = -2e-3 * std::cos(0.3 * row * col);
       p.omega.back() = 0.7 * std::sin(col * 1.3);
@@ -164,6 +169,25 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"too_few_atoms", 3, "3 atoms", "section Atoms has 2 lines", 14}),
     [](const ::testing::TestParamInfo<BadFile>& i) { return i.param.name; });
 
+// The config places the intruder, not the file: a file whose grains lie below it, or on it, is refused naming the
+// file (it ran a drag through nothing and reported drag 0 +- 0).
+TEST(LammpsBed, AnIntruderTheFileHasNoRoomForIsRefused) {
+  const auto dir = scratch("lammps-no-room");
+  for (const auto& [name, grains, mention] : std::vector<std::tuple<std::string, Particles, std::string>>{
+           {"shallow", lattice(6), "not under the file's surface"}, {"on it", lattice(22), "overlaps the intruder"}}) {
+    SCOPED_TRACE(name);
+    std::vector<int> types(grains.size());
+    for (std::size_t i = 0; i < grains.size(); ++i) types[i] = grains.radius[i] < 0.0016 ? 1 : 2;
+    const std::filesystem::path bed = dir / "bed.data";
+    write(bed, store::lammps_data_text(grains, types, 2, {0, 0.15, 0, 0.1, -0.0034, 0.0034}, name));
+    const Outcome o = graindrag("run " + small + " --bed " + bed.string() + " --out " + (dir / "out.h5").string());
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_NE(o.err.find(bed.string()), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find(mention), std::string::npos) << o.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.h5"));
+  }
+}
+
 // The numbers of a deck's lines that start with `head`, as words.
 std::vector<std::vector<std::string>> lines_of(const std::string& deck, const std::string& head) {
   std::vector<std::vector<std::string>> out;
@@ -186,7 +210,9 @@ class Exported : public ::testing::Test {
     dir = scratch("lammps-export-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 
     spec = to_spec(config, "small.toml");
-    bed = bed_from_grains(spec, lattice());
+    // Rows up to the config's expected surface, with room for its intruder: a bed a run from its data file can use.
+    bed = bed_from_grains(spec, lattice(22, Intruder{spec.shape, 0.5 * spec.intruder_diameter, spec.start_x,
+                                                     spec.intruder_height()}));
     store::write_bed(dir / "bed.h5", bed, config);
     const Outcome o = graindrag("export-lammps " + (dir / "bed.h5").string() + " --out " + (dir / "lmp").string());
     ASSERT_EQ(o.status, 0) << o.err;
