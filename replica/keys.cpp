@@ -130,15 +130,15 @@ Keys declare() {
   k.real("intruder.start_x", 0.0381, "m", "starting position of the centre (1.5 d_I)", Range::above(0),
          MEMBER(start_x));
 
-  k.real("time.dt", 1.749e-5, "s", "time step: 1e-3 sqrt(d1/g) (docs/model.md)", {0.0, 1e-3, false, true},
+  k.real("time.dt", 1.749e-5, "s", "time step: 1e-3 sqrt(d1/g) (docs/model.md)", Range::between(1e-9, 1e-3),
          MEMBER(system.dt));
-  k.real("neighbours.skin", 1.2e-3, "m", "Verlet skin", Range::above(0), MEMBER(system.skin));
+  k.real("neighbours.skin", 1.2e-3, "m", "Verlet skin", {0.0, 0.05, false, true}, MEMBER(system.skin));
   k.real("safety.max_overlap", 0.3, "", "blow-up: largest overlap / sum of radii before the run stops",
          {0.0, 1.0, false, true}, MEMBER(system.max_overlap));
 
   k.real("settle.min_time", 0.5, "s", "settling lasts at least this long", Range::at_least(0),
          MEMBER(settle.min_time));
-  k.real("settle.max_time", 8.0, "s", "time-out: a bed not at rest by then is an error", Range::above(0),
+  k.real("settle.max_time", 8.0, "s", "time-out: a bed not at rest by then is an error", {0.0, 1000.0, false, true},
          MEMBER(settle.max_time));
   k.real("settle.check_interval", 0.01, "s", "how often the rest criterion is tested", Range::above(0),
          MEMBER(settle.check_interval));

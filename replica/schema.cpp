@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "config/error.hpp"
 
@@ -64,36 +65,44 @@ ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
                    std::string(key) + " = " + num(d) + " m is more than a tenth of bed.width = " + num(b.width) +
                        " m: not a bed of grains");
   const double h = expected_surface_height(b);
-  // What the replica will hold in memory, estimated before anything is allocated: ~400 bytes per grain (state,
-  // lists, kernel records; docs/performance.md measures 324-348), the fields' sums, the profiles, the time series
-  // and the snapshots. Refused beyond half of this machine's memory, naming the key that weighs most.
+  // What the replica will hold in memory, estimated before anything is allocated: ~300 bytes per grain (state,
+  // kernel records; docs/performance.md measures 324-348 with the lists), ~16 bytes per listed neighbour (the
+  // skin decides how many), the fields' sums, the profiles, and, for a drag, its time series and snapshots.
+  // Refused beyond half of this machine's memory, naming the key that weighs most.
   {
-    const double grains = 400.0 * static_cast<double>(b.grains);
+    const double n = static_cast<double>(b.grains);
+    const double grains = 300.0 * n;
+    const double a = 0.25 * (b.d_small + b.d_large), reach = 2.0 * a + p.skin;
+    const double listed = 16.0 * n * std::min(n, b.packing_fraction * reach * reach / (a * a));
     const double cells = static_cast<double>(s.measure.field_cells);
     const double fields = 9.0 * 8.0 * cells * cells;
     const double profiles = 4.0 * 8.0 * static_cast<double>(s.measure.phi_bins);
-    const double rows = 14.0 * 8.0 * (s.drag.distance / s.drag.speed) / s.drag.sample_interval;
+    const double duration = s.drag.distance / s.drag.speed;
+    const double rows = drag ? 14.0 * 8.0 * duration / s.drag.sample_interval : 0.0;
     // Counted rather than listed (frame_times()): an interval far too short must be refused, not allocated.
-    const double listed = 6.0 * 8.0 * static_cast<double>(b.grains) * static_cast<double>(s.measure.snapshot_times.size());
-    const double every = s.measure.snapshot_interval > 0
-                             ? 6.0 * 8.0 * static_cast<double>(b.grains) *
-                                   (std::floor(s.drag.distance / s.drag.speed / s.measure.snapshot_interval) + 1.0)
+    const double frame = 6.0 * 8.0 * n;
+    const double at_times = drag ? frame * static_cast<double>(s.measure.snapshot_times.size()) : 0.0;
+    const double every = drag && s.measure.snapshot_interval > 0
+                             ? frame * (std::floor(duration / s.measure.snapshot_interval) + 1.0)
                              : 0.0;
-    const double total = grains + fields + profiles + rows + listed + every;
+    const double total = grains + listed + fields + profiles + rows + at_times + every;
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
     if (memory > 0 && total > 0.5 * memory) {
-      const std::array<std::pair<const char*, double>, 6> parts{{{"bed.grains", grains},
-                                                                 {"fields.cells", fields},
-                                                                 {"profiles.bins", profiles},
-                                                                 {"drag.sample_interval", rows},
-                                                                 {"snapshots.times", listed},
-                                                                 {"snapshots.interval", every}}};
-      const auto worst = std::max_element(parts.begin(), parts.end(),
-                                          [](const auto& x, const auto& y) { return x.second < y.second; });
-      inconsistent(source, worst->first,
-                   std::string(worst->first) + " asks for about " + num(total / 1e9) + " GB of memory (" +
-                       num(worst->second / 1e9) + " GB of it for " + worst->first + "); this machine has " +
-                       num(memory / 1e9) + " GB");
+      // The drag's rows and frames are as many as its duration holds: a drag.speed far too slow is named with it.
+      const std::string drag_time = " over the drag's drag.distance / drag.speed = " + num(duration) + " s";
+      const std::array<std::tuple<const char*, double, std::string>, 7> parts{{
+          {"bed.grains", grains, ""},
+          {"neighbours.skin", listed, ""},
+          {"fields.cells", fields, ""},
+          {"profiles.bins", profiles, ""},
+          {"drag.sample_interval", rows, drag_time},
+          {"snapshots.times", at_times, ""},
+          {"snapshots.interval", every, drag_time}}};
+      const auto& [key, weight, why] = *std::max_element(
+          parts.begin(), parts.end(), [](const auto& x, const auto& y) { return std::get<1>(x) < std::get<1>(y); });
+      inconsistent(source, key,
+                   std::string(key) + " asks for about " + num(total / 1e9) + " GB of memory (" + num(weight / 1e9) +
+                       " GB of it for " + key + why + "); this machine has " + num(memory / 1e9) + " GB");
     }
   }
   // An intruder that does not fit in the bed at all is the diameter's or the start's fault, not the depth's or

@@ -71,6 +71,16 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"grains_wider_than_the_container", small_with("run", {"bed.d_large=1e6"}), "bed.d_large"},
                       Bad{"a_billion_grains", small_with("run", {"bed.grains=1000000000"}), "bed.grains asks for"},
                       Bad{"a_billion_bins", small_with("run", {"profiles.bins=1000000000"}), "profiles.bins asks for"},
+                      // 2e6 grains with a 5 cm skin list some 3600 neighbours each.
+                      Bad{"a_skin_that_lists_thousands_of_neighbours",
+                          small_with("run", {"bed.grains=2000000", "neighbours.skin=0.05", "bed.width=10"}),
+                          "neighbours.skin asks for"},
+                      Bad{"skin_beyond_its_range", small_with("run", {"neighbours.skin=10"}), "neighbours.skin"},
+                      Bad{"a_step_of_1e300th_of_a_second", small_with("run", {"time.dt=1e-300"}), "time.dt"},
+                      Bad{"a_time_out_of_1e300_seconds", small_with("settle", {"settle.max_time=1e300"}), "settle.max_time"},
+                      // Its rows are too many because the drag lasts 8e7 s: the message names the speed too.
+                      Bad{"a_drag_too_slow_to_end", small_with("run", {"drag.speed=1e-9"}),
+                          "drag.distance / drag.speed = 8e+07 s"},
                       Bad{"fields_of_1e5_cells", small_with("run", {"fields.cells=100000"}), "fields.cells asks for"},
                       Bad{"intruder_larger_than_the_bed", small_with("run", {"intruder.diameter=0.2"}),
                           "intruder.diameter = 0.2 m does not fit"},
@@ -156,9 +166,11 @@ TEST(Cli, BedWithDamagedContentsIsRefusedNamingWhatIsWrong) {
 // settle uses no drag key, so a drag that could not run does not stop it; --threads says what it accepts.
 TEST(Cli, SettleIgnoresTheDragKeysAndThreadsNamesItsRange) {
   const auto dir = scratch("cli-settle-drag");
-  const Outcome ok = graindrag("settle " + small + " --set drag.distance=5 --set drag.speed=1e4 --out " +
-                               (dir / "b.h5").string());
-  EXPECT_EQ(ok.status, 0) << ok.err;
+  for (const char* drag : {"--set drag.distance=5 --set drag.speed=1e4", "--set drag.speed=1e-9"}) {
+    const Outcome ok = graindrag("settle " + small + " " + drag + " --out " + (dir / "b.h5").string());
+    EXPECT_EQ(ok.status, 0) << drag << ": " << ok.err;
+    std::filesystem::remove(dir / "b.h5");
+  }
   for (const char* threads : {"0", "abc", "-2"}) {
     const Outcome o = graindrag("run " + small + " --threads " + threads + " --out " + (dir / "o.h5").string());
     EXPECT_EQ(o.status, 2) << o.err;
