@@ -63,8 +63,8 @@ void check_outputs(const ReplicaArgs& a, const std::vector<std::pair<fs::path, c
     const fs::path dir = out.has_parent_path() ? out.parent_path() : ".";
     if (!fs::is_directory(dir))
       throw cfg::Error(option, "", fmt::format("{}: directory {} does not exist", out.string(), dir.string()));
-    if (::access(dir.c_str(), W_OK) != 0)
-      throw cfg::Error(option, "", fmt::format("{}: directory {} is not writable", out.string(), dir.string()));
+    if (const std::string why = io::cannot_write_beside(out); !why.empty())
+      throw cfg::Error(option, "", fmt::format("{}: directory {} is not writable ({})", out.string(), dir.string(), why));
     if (fs::exists(out) && !fs::is_regular_file(out))
       throw cfg::Error(option, "", fmt::format("{} exists and is not a regular file", out.string()));
     for (const auto& [in, what] : inputs)

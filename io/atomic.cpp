@@ -82,6 +82,15 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
   sync(dir, O_RDONLY | O_DIRECTORY);
 }
 
+std::string cannot_write_beside(const fs::path& target) {
+  const fs::path probe = temporary_beside(target);
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return std::system_category().message(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return "";
+}
+
 void write_text_atomically(const fs::path& target, std::string_view text) {
   write_atomically(target, [&](const fs::path& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

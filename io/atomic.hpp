@@ -16,6 +16,10 @@ void write_atomically(const std::filesystem::path& target,
 
 void write_text_atomically(const std::filesystem::path& target, std::string_view text);
 
+// "" if write_atomically could make its temporary beside `target` (one is made and removed), else why not:
+// checked before a long run, since access(2) says yes to root on a read-only file system.
+std::string cannot_write_beside(const std::filesystem::path& target);
+
 // Whether `name` (a file name in target's directory) is one of write_atomically's temporaries for `target`.
 bool is_temporary_of(const std::filesystem::path& target, std::string_view name);
 

@@ -2,6 +2,7 @@
 // and the value, and no output file. A blow-up stops with status 3 naming the step and suggesting a smaller
 // dt; a bed that will not settle in time, status 4. Nothing half-written is left behind in any case.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -132,6 +133,32 @@ TEST(Cli, OutputsThatCannotBeWrittenOrWouldOverwriteAnInputAreRefused) {
   std::ifstream a(small), b(config);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);  // only the config
+}
+
+// A directory no file can be made in is found before the run, for the result and for the checkpoint: /proc/self
+// refuses even root, whom access(2) tells it may write anywhere (a read-only /sys ran the whole drag first); a
+// directory without write permission refuses everyone else.
+TEST(Cli, ADirectoryNoFileCanBeMadeInIsRefusedBeforeTheRun) {
+  const auto dir = scratch("cli-unwritable");
+  const std::filesystem::path locked = dir / "locked";
+  std::filesystem::create_directory(locked);
+  std::filesystem::permissions(locked, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  std::vector<std::string> places;
+  if (std::filesystem::is_directory("/proc/self")) places.push_back("/proc/self");
+  if (::geteuid() != 0) places.push_back(locked.string());
+  ASSERT_FALSE(places.empty()) << "neither /proc nor a user without root to test with";
+  for (const std::string& place : places)
+    for (const auto& [args, option] :
+         {std::pair{"run " + small + " --out " + place + "/r.h5", "--out"},
+          {"run " + small + " --out " + (dir / "r.h5").string() + " --checkpoint " + place + "/c.h5", "--checkpoint"}}) {
+      SCOPED_TRACE(args);
+      const Outcome o = graindrag(args);
+      EXPECT_EQ(o.status, 2) << o.err;
+      EXPECT_NE(o.err.find(option), std::string::npos) << o.err;
+      EXPECT_NE(o.err.find("not writable"), std::string::npos) << o.err;
+      EXPECT_FALSE(std::filesystem::exists(dir / "r.h5"));
+    }
+  std::filesystem::permissions(locked, std::filesystem::perms::owner_all);
 }
 
 // A bed whose contents are damaged is bad input like a config: exit 2 naming the file and what is wrong (damaged
