@@ -36,7 +36,7 @@ struct TimeSeries {
 // Profiles along the outline, in bins of phi over [-pi, pi) (phi from the leading point, about the
 // centre, of the grain's centre): sums over the window's steps of lift, drag and contact count per bin.
 struct Profiles {
-  int bins = 72;
+  int bins = 0;  // set by reset(), from profiles.bins
   std::vector<double> lift, drag, contacts;
   std::uint64_t steps = 0;
 
@@ -48,8 +48,8 @@ struct Profiles {
 // Fields on a square grid centred on the intruder (cells x cells over window x window), summed over
 // frames: grain count, velocity in the intruder's frame, grain area (for the packing fraction).
 struct Fields {
-  int cells = 60;
-  double window = 0.30;
+  int cells = 0;  // set by reset(), from fields.cells and fields.window
+  double window = 0.0;
   std::vector<double> count, vx, vy, area;  // row-major [y][x], y upwards
   std::uint64_t frames = 0;
 

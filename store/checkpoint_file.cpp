@@ -141,6 +141,7 @@ void check_measurements(const std::filesystem::path& path, const ReplicaState& s
     if (st.series.columns[c].size() != st.series.rows() || !finite(st.series.columns[c]))
       bad("the time series' column " + std::string(TimeSeries::name(c)) + " is not finite with one value per row");
   if (!finite(st.series.pending)) bad("the time series' open row is not finite");
+  if (st.phase == Phase::Settle) return;  // the drag's measurements start with the drag
   const std::size_t bins = static_cast<std::size_t>(run.measure.phi_bins);
   if (st.profiles.bins != run.measure.phi_bins) bad("the profiles do not have profiles.bins bins");
   for (const auto& [field, v] : kProfileSums)
