@@ -95,7 +95,11 @@ std::string intruder_collection(const std::vector<Snapshot>& frames,
 
 }  // namespace
 
-void write_xdmf_views(h5::Group root, std::size_t frames, std::size_t grains) {
+void write_xdmf_views(h5::Group root, std::size_t frames, const Grains& grains_by_id) {
+  if (frames == 0) return;
+  const std::size_t grains = grains_by_id.id.size();
+  const std::vector<std::int64_t> species(grains_by_id.species.begin(), grains_by_id.species.end());
+  root.group("xdmf").write("species", std::span<const std::int64_t>(species), {grains}, "");
   for (std::size_t f = 0; f < frames; ++f) {
     const h5::Group g = root.group(frame_group(f));
     g.write_view("position", {grains, 2}, value_of("position"), {f, 0, 0}, {1, grains, 2}, "m");
@@ -134,6 +138,8 @@ std::string xdmf_for_h5md(std::string_view h5_file_name, std::size_t grains, con
         heavy(fmt::format("{} 2", grains), "Float", frame_group(f) + "/position"));
     for (const PointScalar& s : kScalars)
       grids += attribute(s.name, heavy(points, "Float", frame_group(f) + "/" + std::string(s.name)));
+    grids += attribute("id", heavy(points, "Int", "/particles/all/id"));
+    grids += attribute("species", heavy(points, "Int", "/xdmf/species"));
     grids += "      </Grid>\n";
   }
   grids += "    </Grid>\n";

@@ -174,8 +174,9 @@ void write_replica(const std::filesystem::path& path, const Replica& r, const cf
     write_timeseries(root, r);
     write_profiles(root.group(result::group::profiles), r.profiles());
     write_fields(root.group(result::group::fields), r.fields());
-    io::write_h5md_snapshots(root, snaps, grains_of(r), r.spec().bed.width, top_of(r.frames()));
-    if (!snaps.empty()) io::write_xdmf_views(root, snaps.size(), snaps.front().x.size());
+    const io::Grains grains = grains_of(r);
+    io::write_h5md_snapshots(root, snaps, grains, r.spec().bed.width, top_of(r.frames()));
+    io::write_xdmf_views(root, snaps.size(), grains);
     f.close();
     // The sidecars before the result's rename, so that a result file (what marks a replica done) always has
     // them; sidecars left by a kill in between are rewritten by the replica's next attempt.

@@ -1,6 +1,6 @@
 """Opens a result's XDMF files with meshio (Debian's python3-meshio), as a meshio user would, and checks what it
 reads against the HDF5 file's H5MD snapshots: the frames and their times, every grain's position, velocity,
-radius and angular velocity in every frame, and the intruder's outline: a closed counter-clockwise loop of
+radius, angular velocity, id and species in every frame, and the intruder's outline: a closed counter-clockwise loop of
 points at distance R from the intruder's centre of that frame. Exit status 0 and "ok" when all hold.
     /usr/bin/python3 tests/check_xdmf_meshio.py RESULT.h5 SCENE.xdmf INTRUDER.xdmf R
 """
@@ -19,6 +19,8 @@ with h5py.File(h5_path, "r") as f:
     velocity = f["particles/all/velocity/value"][()]
     radius = f["particles/all/radius/value"][()]
     omega = f["particles/all/omega/value"][()]
+    ids = f["particles/all/id"][()]
+    species = f["particles/all/species"][()]
     centre = f["particles/intruder/position/value"][()][:, 0, :]
 F, N = position.shape[:2]
 assert F >= 2, "the check needs frames that differ"
@@ -32,10 +34,11 @@ with meshio.xdmf.TimeSeriesReader(scene) as r:
     for k in range(F):
         t, point_data, cell_data = r.read_data(k)
         assert t == times[k], (k, t, times[k])
-        assert sorted(point_data) == ["omega", "radius", "vx", "vy", "x", "y"], sorted(point_data)
+        assert sorted(point_data) == ["id", "omega", "radius", "species", "vx", "vy", "x", "y"], sorted(point_data)
         assert not cell_data, cell_data
         for name, want in (("x", position[k, :, 0]), ("y", position[k, :, 1]), ("vx", velocity[k, :, 0]),
-                           ("vy", velocity[k, :, 1]), ("radius", radius[k]), ("omega", omega[k])):
+                           ("vy", velocity[k, :, 1]), ("radius", radius[k]), ("omega", omega[k]), ("id", ids),
+                           ("species", species)):
             got = point_data[name]
             assert got.shape == (N,) and np.array_equal(got, want), (k, name)
 assert not np.array_equal(position[0], position[-1]), "the grains moved: the frames are told apart"

@@ -151,13 +151,18 @@ for k, grid in enumerate(grids):
     xy = view(geometry.find('DataItem'))
     check(np.array_equal(xy[:, 0], expected['x'][k]) and np.array_equal(xy[:, 1], expected['y'][k]), 'xy %d' % k)
     attributes = {a.get('Name'): a for a in grid.findall('Attribute')}
-    check(sorted(attributes) == ['omega', 'radius', 'vx', 'vy', 'x', 'y'], 'attributes')
+    check(sorted(attributes) == ['id', 'omega', 'radius', 'species', 'vx', 'vy', 'x', 'y'], 'attributes')
     for name, a in attributes.items():
         check(a.get('Center') == 'Node' and a.get('AttributeType') == 'Scalar', name + ' on the points')
-        check(np.array_equal(view(a.find('DataItem')), expected[name][k]), '%s of frame %d' % (name, k))
+        if name in ('id', 'species'):  # the same every frame: the datasets themselves, as numbers
+            want = all_['id'][()] if name == 'id' else all_['species'][()].astype(np.int64)
+            check(np.array_equal(hdf_dataset(a.find('DataItem'), 'i')[()], want), '%s of frame %d' % (name, k))
+        else:
+            check(np.array_equal(view(a.find('DataItem')), expected[name][k]), '%s of frame %d' % (name, k))
 check(heavy_items_read == sum(1 for d in root.iter('DataItem') if d.get('Format') == 'HDF'), 'all refs read')
-check(heavy_items_read == 8 * F, 'eight references per frame')
-check(sorted(h5['xdmf']) == ['frame%d' % k for k in range(F)], 'a group of views per frame, no more')
+check(heavy_items_read == 10 * F, 'ten references per frame')
+check(sorted(h5['xdmf']) == sorted(['frame%d' % k for k in range(F)] + ['species']),
+      'a group of views per frame and the species as numbers, no more')
 outline = np.array([[0.5, 0.0], [0.0, 0.5], [-0.5, 0.0], [0.0, -0.5]])
 frames = collections[0].findall('Grid')
 check(len(frames) == F, 'one outline per frame')
@@ -217,7 +222,7 @@ fs::path write_replica(const fs::path& dir) {
     setenv("GRAINDRAG_AUTHOR", "Ada Lovelace", 1);
     io::write_h5md_metadata(f.root());
     io::write_h5md_snapshots(f.root(), s, grains(kGrains), kWidth, kHeight);
-    io::write_xdmf_views(f.root(), kFrames, kGrains);
+    io::write_xdmf_views(f.root(), kFrames, grains(kGrains));
     f.close();
   });
   io::write_text_atomically(dir / "replica.xdmf", io::xdmf_for_h5md("replica.h5", kGrains, s, kOutline));
