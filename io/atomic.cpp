@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -70,6 +71,10 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
   const fs::path tmp = temporary_beside(target);
   try {
     write(tmp);
+    // Fault injection for the tests (tests/test_sweep_kill.cpp): the process writing a target whose path ends in
+    // this text dies with its temporary written and not renamed, as a kill at the worst moment of the write would.
+    if (const char* end = std::getenv("GRAINDRAG_TEST_KILL_WRITING"); end && *end && target.string().ends_with(end))
+      ::raise(SIGKILL);
     sync(tmp, O_RDONLY);
     if (::rename(tmp.c_str(), target.c_str()) != 0)
       fail("write_atomically: cannot rename " + tmp.string() + " to", target);

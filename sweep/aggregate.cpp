@@ -255,6 +255,7 @@ void write_table(const io::h5::Group& table, const PlanTable& t, const std::vect
 }  // namespace
 
 TableReport aggregate(const Layout& layout, const PlanTable& t) {
+  layout.remove_dead_writers_temporaries();
   std::vector<Row> rows(t.cells);
   for (std::size_t i = 0; i < t.replicas.size(); ++i) rows[t.replicas[i].cell].replicas.push_back(i);
   TableReport report;

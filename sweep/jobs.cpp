@@ -171,8 +171,9 @@ Outcome run_replica(const Context& ctx, std::size_t i, std::size_t threads) {
   const std::optional<Lock> lock = Lock::try_acquire(ctx.layout.lock(id));
   if (!lock) return Outcome::Busy;
   if (is_result_of(result, planned)) return Outcome::Done;
-  remove_stale_temporaries(result);
-  remove_stale_temporaries(checkpoint);
+  // The result's own temporaries and its sidecars' (written inside the result's write: store/replica_file.hpp).
+  for (const fs::path& f : {result, store::xdmf_path(result), store::intruder_xdmf_path(result), checkpoint})
+    remove_stale_temporaries(f);
 
   const cfg::Config& config = ctx.plan.configs[i];
   const std::string who = describe(ctx.plan.table, i);

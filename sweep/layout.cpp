@@ -32,6 +32,10 @@ bool Layout::has_foreign_entries() const {
   return false;
 }
 
+void Layout::remove_dead_writers_temporaries() const {
+  for (const fs::path& f : {manifest(), base(), table_csv(), table_h5()}) io::remove_temporaries_of_dead_writers(f);
+}
+
 void remove_stale_temporaries(const fs::path& target) {
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(target.parent_path(), ec))

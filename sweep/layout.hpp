@@ -36,6 +36,9 @@ class Layout {
   void create_directories() const;
   // True when the directory holds something a sweep does not write (so it is not one of ours).
   bool has_foreign_entries() const;
+  // Removes what killed writers left of the directory's own files (manifest, base, tables): their temporaries
+  // whose writer is no longer running (another process may be writing the same file meanwhile).
+  void remove_dead_writers_temporaries() const;
 
  private:
   std::filesystem::path dir_;

@@ -189,6 +189,7 @@ bool check_directory(const Layout& layout, const Plan& plan, const fs::path& sou
 }
 
 void create_or_check(const Layout& layout, const Plan& plan, const fs::path& source) {
+  if (fs::is_directory(layout.dir())) layout.remove_dead_writers_temporaries();
   if (check_directory(layout, plan, source)) return;
   layout.create_directories();
   // base.toml first: a manifest in place means the directory is complete. Two processes making the same

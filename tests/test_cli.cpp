@@ -229,6 +229,23 @@ TEST(Cli, AFullFileSystemIsAnErrorNotACrashAndLeavesNothingHalfWritten) {
     for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
       EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
   }
+  // The table: the sweep finished, then aggregated again on a full disk leaves the tables it had.
+  const std::filesystem::path sweep = dir / "sweep";
+  ASSERT_EQ(graindrag("sweep " + source_path("tests/sweep/small.toml").string() + " --dir " + sweep.string() +
+                      " --threads 1 --retry-failed").status, 0);
+  const auto bytes = [](const std::filesystem::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string csv = bytes(sweep / "results.csv"), h5 = bytes(sweep / "results.h5");
+  const auto [status, err] = shell("sh -c \"trap '' XFSZ; ulimit -f 4; exec " + bin + "aggregate " + sweep.string() +
+                                   "\" 2>&1 >/dev/null");
+  ASSERT_NE(status, -1) << "killed by a signal: " << err;
+  EXPECT_EQ(status, 1) << err;
+  EXPECT_EQ(bytes(sweep / "results.csv"), csv);
+  EXPECT_EQ(bytes(sweep / "results.h5"), h5);
+  for (const auto& e : std::filesystem::directory_iterator(sweep))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 
 // keys --json is valid JSON (read by Debian's python3) and holds the keys of the Markdown table, in its order.

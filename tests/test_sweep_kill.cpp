@@ -193,5 +193,42 @@ TEST(SweepKill, ResumesAfterSigkillsToTheReferenceTable) {
   }
 }
 
+// A kill in the middle of every kind of file a sweep writes, one after another in one directory, each run resuming
+// the last: GRAINDRAG_TEST_KILL_WRITING (io/atomic.cpp) makes the process die with that file's temporary written and
+// not renamed. Every run must die there (a write that stops being atomic, or moves, fails this test), and the last
+// run ends with the reference's table and not one temporary left anywhere in the directory.
+TEST(SweepKill, AKillDuringEveryKindOfWriteLeavesNoTrace) {
+  const fs::path dir = scratch("sweep-kill-writes") / "run";
+  const std::string sweep = "sweep " + kSmallSweep.string() + " --dir " + dir.string() + " --threads 1";
+  const auto temporaries = [&] {
+    std::size_t n = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      n += e.path().filename().string().find(".tmp.") != std::string::npos;
+    return n;
+  };
+  for (const auto& [command, file] : std::vector<std::pair<std::string, std::string>>{
+           {sweep, "base.toml"},
+           {sweep, "manifest.tsv"},
+           {sweep, "checkpoints/b0000.h5"},
+           {sweep, "beds/b0000.h5"},
+           {sweep, "checkpoints/r0000.h5"},
+           {sweep, "results/r0000.h5"},
+           {sweep, "results.h5"},
+           {"aggregate " + dir.string(), "results.csv"}}) {
+    SCOPED_TRACE(command + ", killed writing " + file);
+    setenv("GRAINDRAG_TEST_KILL_WRITING", file.c_str(), 1);
+    const Outcome o = graindrag(command);
+    unsetenv("GRAINDRAG_TEST_KILL_WRITING");
+    EXPECT_TRUE(o.status == -1 || o.status == 128 + SIGKILL) << "not killed: " << o.status << " " << o.err;
+    EXPECT_GE(temporaries(), 1u) << "no temporary left by the kill";
+  }
+  const Outcome last = graindrag(sweep);
+  ASSERT_EQ(last.status, 0) << last.err;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  for (const char* event : {"completed", "settled"})
+    for (const auto& [id, n] : journal_count(dir, event)) EXPECT_EQ(n, 1) << event << " twice: " << id;
+  EXPECT_EQ(temporaries(), 0u);
+}
+
 }  // namespace
 }  // namespace gd::test
