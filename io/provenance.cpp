@@ -1,5 +1,6 @@
 #include "io/provenance.hpp"
 
+#include <array>
 #include <sys/utsname.h>
 
 #include <ctime>
@@ -52,6 +53,8 @@ void write_provenance(h5::Group root, const Provenance& p, std::string_view reso
   g.set_attr("date_utc", p.date_utc);
   g.set_attr("host", p.host);
   g.set_attr("seed", seed);
+  const std::array<h5::Group::NamedUnit, 1> units{{{"seed", "1"}}};
+  g.set_units(units);
   root.write_string("/config", resolved_config_toml);
 }
 

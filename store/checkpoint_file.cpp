@@ -31,15 +31,16 @@ using result::Field;
 using result::Kind;
 
 // /checkpoint: the phase (a Phase as an integer) and its clock.
-constexpr std::string_view kPhase = "phase";
+constexpr Field kPhase{"phase", "1"};
 constexpr Field kTime{"time", "s"}, kSteps{"steps", "1", Kind::count}, kWallSeconds{"wall_seconds", "s"};
 
 // /checkpoint/series: the columns (result::kSeries), and the sums of every column over the open row (no one
 // unit) with the number of steps in them.
-constexpr std::string_view kPending = "pending", kPendingSteps = "pending_steps";
+constexpr std::string_view kPending = "pending";
+constexpr Field kPendingSteps{"pending_steps", "1", Kind::count};
 
 // /checkpoint/profiles: the number of bins and of steps summed, and the sums per bin.
-constexpr std::string_view kBins = "bins", kProfileSteps = "steps";
+constexpr Field kBins{"bins", "1", Kind::count}, kProfileSteps{"steps", "1", Kind::count};
 constexpr std::array<Bound<Profiles, std::vector<double>>, 3> kProfileSums{{{{"lift", "N"}, &Profiles::lift},
                                                                             {{"drag", "N"}, &Profiles::drag},
                                                                             {{"contacts", "1"}, &Profiles::contacts}}};
@@ -52,7 +53,7 @@ constexpr std::array<Bound<Fields, std::vector<double>>, 4> kFieldSums{{{{"count
                                                                         {{"area", "m+2"}, &Fields::area}}};
 
 // /checkpoint/frames/<k>, `count` of them: the frames taken so far.
-constexpr std::string_view kFrameCount = "count";
+constexpr Field kFrameCount{"count", "1", Kind::count};
 constexpr Field kFrameTime{"time", "s"}, kFrameStep{"step", "1"}, kIntruderX{"intruder_x", "m"},
     kIntruderY{"intruder_y", "m"};
 constexpr std::array<Bound<Frame, std::vector<double>>, 6> kFrameArrays{{{{"x", "m"}, &Frame::x},
@@ -77,7 +78,8 @@ void write_series(const io::h5::Group& g, const TimeSeries& s) {
   for (int c = 0; c < TimeSeries::kColumns; ++c)
     g.write(TimeSeries::name(c), std::span<const double>(s.columns[c]), {s.columns[c].size()}, TimeSeries::unit(c));
   g.write(kPending, std::span<const double>(s.pending), {s.pending.size()}, "");
-  g.set_attr(kPendingSteps, static_cast<std::uint64_t>(s.pending_steps));
+  g.set_attr(kPendingSteps.name, static_cast<std::uint64_t>(s.pending_steps));
+  set_units(g, {kPendingSteps});
 }
 
 TimeSeries read_series(const io::h5::Group& g) {
@@ -86,12 +88,13 @@ TimeSeries read_series(const io::h5::Group& g) {
   const std::vector<double> pending = g.read<double>(kPending);
   if (pending.size() != s.pending.size()) throw std::runtime_error(g.path() + "/pending has the wrong length");
   std::copy(pending.begin(), pending.end(), s.pending.begin());
-  s.pending_steps = g.attr_u64(kPendingSteps);
+  s.pending_steps = g.attr_u64(kPendingSteps.name);
   return s;
 }
 
 void write_frames(const io::h5::Group& g, const std::vector<Frame>& frames) {
-  g.set_attr(kFrameCount, static_cast<std::uint64_t>(frames.size()));
+  g.set_attr(kFrameCount.name, static_cast<std::uint64_t>(frames.size()));
+  set_units(g, {kFrameCount});
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Frame& f = frames[k];
     const io::h5::Group fg = g.group(std::to_string(k));
@@ -105,7 +108,7 @@ void write_frames(const io::h5::Group& g, const std::vector<Frame>& frames) {
 }
 
 std::vector<Frame> read_frames(const io::h5::Group& g) {
-  std::vector<Frame> frames(g.attr_u64(kFrameCount));
+  std::vector<Frame> frames(g.attr_u64(kFrameCount.name));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const io::h5::Group fg = g.open_group(std::to_string(k));
     Frame& f = frames[k];
@@ -167,18 +170,19 @@ void write_checkpoint(const std::filesystem::path& path, const ReplicaState& st,
     const io::h5::Group root = f.root();
     io::write_provenance(root, io::current_provenance(), config.to_toml(), spec_of(config).seed);
     const io::h5::Group c = root.group("checkpoint");
-    c.set_attr(kPhase, static_cast<std::int64_t>(st.phase));
+    c.set_attr(kPhase.name, static_cast<std::int64_t>(st.phase));
     c.set_attr(kTime.name, st.time);
     c.set_attr(kSteps.name, static_cast<std::uint64_t>(st.steps));
     c.set_attr(kWallSeconds.name, st.wall_seconds);
-    set_units(c, {kTime, kSteps, kWallSeconds});
+    set_units(c, {kPhase, kTime, kSteps, kWallSeconds});
     write_particles(c.group("grains"), st.grains);
     if (st.intruder) write_intruder(c.group("intruder"), *st.intruder);
     write_settle(c.group("settle"), st.settle);
     write_series(c.group("series"), st.series);
     const io::h5::Group pr = c.group("profiles");
-    pr.set_attr(kBins, static_cast<std::int64_t>(st.profiles.bins));
-    pr.set_attr(kProfileSteps, static_cast<std::uint64_t>(st.profiles.steps));
+    pr.set_attr(kBins.name, static_cast<std::int64_t>(st.profiles.bins));
+    pr.set_attr(kProfileSteps.name, static_cast<std::uint64_t>(st.profiles.steps));
+    set_units(pr, {kBins, kProfileSteps});
     for (const auto& [field, v] : kProfileSums) write_field(pr, field, st.profiles.*v, {(st.profiles.*v).size()});
     const io::h5::Group fi = c.group("fields");
     fi.set_attr(kCells.name, static_cast<std::int64_t>(st.fields.cells));
@@ -211,7 +215,7 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
                      ": remove it to start over");
     const io::h5::Group c = root.open_group("checkpoint");
     ReplicaState st;
-    st.phase = static_cast<Phase>(c.attr_i64(kPhase));
+    st.phase = static_cast<Phase>(c.attr_i64(kPhase.name));
     st.time = c.attr_f64(kTime.name);
     st.steps = c.attr_u64(kSteps.name);
     st.wall_seconds = c.attr_f64(kWallSeconds.name);
@@ -220,8 +224,8 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     st.settle = read_settle(c.open_group("settle"));
     st.series = read_series(c.open_group("series"));
     const io::h5::Group pr = c.open_group("profiles");
-    st.profiles.bins = static_cast<int>(pr.attr_i64(kBins));
-    st.profiles.steps = pr.attr_u64(kProfileSteps);
+    st.profiles.bins = static_cast<int>(pr.attr_i64(kBins.name));
+    st.profiles.steps = pr.attr_u64(kProfileSteps.name);
     for (const auto& [field, v] : kProfileSums) st.profiles.*v = pr.read<double>(field.name);
     const io::h5::Group fi = c.open_group("fields");
     st.fields.cells = static_cast<int>(fi.attr_i64(kCells.name));

@@ -158,6 +158,22 @@ class Readers(unittest.TestCase):
                 del f["checkpoint/sleep"]
             self.assertIsNone(graindrag.checkpoint_summary(awake).awake)
 
+    def test_every_numeric_attribute_of_every_file_kind_has_its_unit(self):
+        """A unit per value: each group's `unit` compound names every numeric attribute it holds (H5MD's own
+        /h5md metadata and the dimension scales' bookkeeping aside)."""
+        for path in (Made.files().checkpoint, bed_file(), replica_files()[0], os.path.join(SWEEP, "results.h5")):
+            with h5py.File(path, "r") as f:
+                def check(name, node):
+                    if not isinstance(node, h5py.Group) or name.startswith("h5md"):
+                        return
+                    numeric = [k for k, v in node.attrs.items() if k != "unit" and
+                               np.asarray(v).dtype.kind in "iuf" and np.asarray(v).ndim == 0]
+                    if numeric:
+                        self.assertIn("unit", node.attrs, f"{path}:/{name}")
+                        self.assertEqual(sorted(set(numeric) - set(node.attrs["unit"].dtype.names)), [],
+                                         f"{path}:/{name}")
+                f.visititems(check)
+
     def test_a_bed_has_its_grains_and_intruder_with_units(self):
         b = graindrag.load_bed(bed_file())
         self.assertEqual(len(b.grains["x"]), b.config["bed.grains"])

@@ -228,7 +228,7 @@ def checkpoint_summary(path):
     """Reads where a checkpoint stands (docs/results.md lists all it holds)."""
     with h5py.File(path, "r") as f:
         c = f["checkpoint"]
-        units = {**_units(c), "grains": "1", "awake": "1"}
+        units = {k: u for k, u in _units(c).items() if k != "phase"} | {"grains": "1", "awake": "1"}  # phase: text
         awake = int(np.count_nonzero(c["sleep/mobile"][:])) if "sleep" in c else None
         return CheckpointSummary(path, ["settle", "drag"][int(c.attrs["phase"])], float(c.attrs["time"]),
                                  int(c.attrs["steps"]), float(c.attrs["wall_seconds"]), int(c["grains/x"].shape[0]),
