@@ -219,6 +219,18 @@ TEST(SweepRun, JournalCreditsAddUpToEachFilesParticleSteps) {
 
 // Damaged results (truncated, emptied, garbage, a file of another kind) are not trusted: status does not count
 // them done, the sweep runs them again, and the table is the reference's byte for byte.
+// A copy of the reference with `damaged` of its 4 results spoilt: status does not count those done, and a sweep
+// runs them again to the reference's table and results.
+void expect_run_again(const fs::path& dir, int damaged) {
+  const Outcome status = graindrag("status " + dir.string());
+  EXPECT_EQ(status.status, 0) << status.err;
+  EXPECT_NE(status.out.find(std::to_string(4 - damaged) + " done"), std::string::npos) << status.out;
+  const std::string out = sweep_into(dir);
+  EXPECT_NE(out.find(std::to_string(damaged) + " to run"), std::string::npos) << out;
+  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
+  expect_same_results(dir, reference());
+}
+
 TEST(SweepRun, DamagedResultsAreRunAgain) {
   const fs::path dir = scratch("sweep-damaged") / "run";
   fs::copy(reference(), dir, fs::copy_options::recursive);
@@ -227,13 +239,7 @@ TEST(SweepRun, DamagedResultsAreRunAgain) {
   std::ofstream(dir / "results" / "r0002.h5") << "not a result";
   fs::copy_file(dir / "beds" / fs::directory_iterator(dir / "beds")->path().filename(), dir / "results" / "r0003.h5",
                 fs::copy_options::overwrite_existing);
-  const Outcome status = graindrag("status " + dir.string());
-  EXPECT_EQ(status.status, 0) << status.err;
-  EXPECT_EQ(status.out.find("4 done"), std::string::npos) << status.out;
-  const std::string out = sweep_into(dir);
-  EXPECT_NE(out.find("4 to run"), std::string::npos) << out;
-  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
-  expect_same_results(dir, reference());
+  expect_run_again(dir, 4);
 }
 
 // Results that are whole files but not whole results of their replica: another replica's result in its place, a
@@ -247,13 +253,7 @@ TEST(SweepRun, ResultsOfAnotherReplicaOrWithPartsMissingAreRunAgain) {
     ASSERT_EQ(std::system(("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + (dir / "results" / id).string() +
                            ".h5', 'r+'); " + edit + "; f.close()\"").c_str()),
               0);
-  const Outcome status = graindrag("status " + dir.string());
-  EXPECT_EQ(status.status, 0) << status.err;
-  EXPECT_NE(status.out.find("1 done"), std::string::npos) << status.out;
-  const std::string out = sweep_into(dir);
-  EXPECT_NE(out.find("3 to run"), std::string::npos) << out;
-  EXPECT_EQ(text_of(dir / "results.csv"), text_of(reference() / "results.csv"));
-  expect_same_results(dir, reference());
+  expect_run_again(dir, 3);
 }
 
 // A manifest cut short (its last line gone), emptied or edited is refused by every command, naming it, and the
