@@ -9,8 +9,11 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <system_error>
+
+#include "io/provenance.hpp"  // host_name
 
 namespace gd::io {
 
@@ -35,9 +38,17 @@ void sync(const fs::path& path, int flags) {
 
 std::string temporary_prefix(const fs::path& target) { return fmt::format(".{}.tmp.", target.filename().string()); }
 
+// The writer's machine, short: a pid says whether a writer is alive only on the machine that runs it (shards of
+// one sweep directory on several nodes).
+std::string machine_tag() {
+  static const std::string tag = fmt::format("{:08x}", std::hash<std::string>{}(host_name()) & 0xffffffffu);
+  return tag;
+}
+
 fs::path temporary_beside(const fs::path& target) {
   static std::atomic<unsigned long> counter{0};
-  return target.parent_path() / fmt::format("{}{}.{}", temporary_prefix(target), ::getpid(), counter++);
+  return target.parent_path() /
+         fmt::format("{}{}.{}.{}", temporary_prefix(target), ::getpid(), counter++, machine_tag());
 }
 
 }  // namespace
@@ -54,7 +65,9 @@ std::size_t remove_temporaries_of_dead_writers(const fs::path& target) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     if (!name.starts_with(prefix)) continue;
-    const std::string rest = name.substr(prefix.size());  // "<pid>.<n>"
+    const std::string rest = name.substr(prefix.size());  // "<pid>.<n>.<machine>"
+    const std::size_t machine = rest.find('.', rest.find('.') + 1);
+    if (machine == std::string::npos || rest.substr(machine + 1) != machine_tag()) continue;  // not ours to judge
     long pid = 0;
     try {
       pid = std::stol(rest.substr(0, rest.find('.')));

@@ -7,7 +7,7 @@
 
 namespace gd::io {
 
-// `write` fills a temporary file beside `target` (".<name>.tmp.<pid>.<n>") and must have closed it on return;
+// `write` fills a temporary file beside `target` (".<name>.tmp.<pid>.<n>.<machine>") and must have closed it on return;
 // it is then synced to disk and renamed over `target`, and the directory is synced so the rename persists.
 // If `write` throws, the temporary file is removed, `target` is untouched and the exception propagates.
 // A process killed mid-write leaves only its temporary file behind.
@@ -23,8 +23,9 @@ std::string cannot_write_beside(const std::filesystem::path& target);
 // Whether `name` (a file name in target's directory) is one of write_atomically's temporaries for `target`.
 bool is_temporary_of(const std::filesystem::path& target, std::string_view name);
 
-// Removes the temporaries of `target` that killed writers left: those whose writer (the pid in the name) is no
-// longer running on this machine. Returns how many. (A sweep, which locks each target, removes them all.)
+// Removes the temporaries of `target` that killed writers left: those made on this machine whose writer (the pid
+// in the name) is no longer running (another machine's are left to it). Returns how many. (A sweep, which
+// locks each target, removes them all.)
 std::size_t remove_temporaries_of_dead_writers(const std::filesystem::path& target);
 
 }  // namespace gd::io

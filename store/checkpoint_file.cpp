@@ -107,8 +107,12 @@ void write_frames(const io::h5::Group& g, const std::vector<Frame>& frames) {
   }
 }
 
-std::vector<Frame> read_frames(const io::h5::Group& g) {
-  std::vector<Frame> frames(g.attr_u64(kFrameCount.name));
+// At most `planned` frames (the config's snapshot times): a count beyond them is damage, not an allocation.
+template <class Damaged>
+std::vector<Frame> read_frames(const io::h5::Group& g, std::size_t planned, Damaged damaged) {
+  const std::uint64_t count = g.attr_u64(kFrameCount.name);
+  if (count > planned) damaged("frames/count = " + std::to_string(count) + " is more than the config's snapshots");
+  std::vector<Frame> frames(count);
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const io::h5::Group fg = g.open_group(std::to_string(k));
     Frame& f = frames[k];
@@ -137,14 +141,21 @@ void check_measurements(const std::filesystem::path& path, const ReplicaState& s
   const auto finite = [](const auto& values) {
     return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
   };
-  if (st.phase != Phase::Settle && st.phase != Phase::Drag) bad("phase " + std::to_string(int(st.phase)) + " is unknown");
   if (!(std::isfinite(st.time) && st.time >= 0 && std::isfinite(st.wall_seconds) && st.wall_seconds >= 0))
     bad("the phase's time or wall time is not finite and non-negative");
+  // The clock is its steps: the time summed step by step, to well within a step.
+  const double dt = st.phase == Phase::Drag ? run.drag_dt() : run.system.dt;
+  if (std::fabs(st.time - static_cast<double>(st.steps) * dt) > 0.5 * dt)
+    bad("steps = " + std::to_string(st.steps) + " is not the phase's time = " + std::to_string(st.time) + " s in steps");
   for (int c = 0; c < TimeSeries::kColumns; ++c)
     if (st.series.columns[c].size() != st.series.rows() || !finite(st.series.columns[c]))
       bad("the time series' column " + std::string(TimeSeries::name(c)) + " is not finite with one value per row");
   if (!finite(st.series.pending)) bad("the time series' open row is not finite");
   if (st.phase == Phase::Settle) return;  // the drag's measurements start with the drag
+  // A row per drag.sample_interval's steps of the drag so far (replica.cpp closes them so).
+  if (st.series.rows() != st.steps / run.drag_steps_per(run.drag.sample_interval))
+    bad("the time series has " + std::to_string(st.series.rows()) + " rows, not one per drag.sample_interval of its " +
+        std::to_string(st.steps) + " steps");
   const std::size_t bins = static_cast<std::size_t>(run.measure.phi_bins);
   if (st.profiles.bins != run.measure.phi_bins) bad("the profiles do not have profiles.bins bins");
   for (const auto& [field, v] : kProfileSums)
@@ -214,8 +225,16 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
                      ", but this run has " + key + " = " + cfg::to_toml(config.value(key)) +
                      ": remove it to start over");
     const io::h5::Group c = root.open_group("checkpoint");
+    const ReplicaSpec run = spec_of(config);
+    const auto damaged = [&](const std::string& what) {
+      throw Mismatch(path.string() + ": " + what + ": the checkpoint is damaged or was not written by graindrag");
+    };
     ReplicaState st;
-    st.phase = static_cast<Phase>(c.attr_i64(kPhase.name));
+    // Checked before the cast: Phase is a byte, and 256 would read as settling.
+    const std::int64_t phase = c.attr_i64(kPhase.name);
+    if (phase != static_cast<std::int64_t>(Phase::Settle) && phase != static_cast<std::int64_t>(Phase::Drag))
+      damaged("phase " + std::to_string(phase) + " is unknown");
+    st.phase = static_cast<Phase>(phase);
     st.time = c.attr_f64(kTime.name);
     st.steps = c.attr_u64(kSteps.name);
     st.wall_seconds = c.attr_f64(kWallSeconds.name);
@@ -232,7 +251,7 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     st.fields.window = fi.attr_f64(kWindow.name);
     st.fields.frames = fi.attr_u64(kFrames.name);
     for (const auto& [field, v] : kFieldSums) st.fields.*v = fi.read<double>(field.name);
-    st.frames = read_frames(c.open_group("frames"));
+    st.frames = read_frames(c.open_group("frames"), run.frame_times().size(), damaged);
     if (c.exists("sleep")) {
       const io::h5::Group s = c.open_group("sleep");
       for (const auto& [field, v] : kSleepArrays) {
@@ -244,7 +263,6 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
         if ((st.sleep.*v).size() != st.grains.size() || st.sleep.anchor_step.size() != st.grains.size())
           throw io::h5::Error(s.path() + "/" + std::string(field.name) + " does not hold one value per grain");
     }
-    const ReplicaSpec run = spec_of(config);
     // Only a shared bed settles without its intruder (bed.shared).
     if (!st.intruder && !(run.shared_bed && st.phase == Phase::Settle)) no_intruder(path);
     check_contents(path, st.grains, st.intruder, st.phase == Phase::Settle ? nullptr : &st.settle, run.bed.width,

@@ -25,10 +25,11 @@ void check_intruder_fits(const std::filesystem::path& path, const Bed& b, double
                                path.string(), in.y, b.settle.surface_height));
   const Particles& p = b.grains;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double overlap = (p.radius[i] - closest_point(in.shape, in.radius, p.x[i] - in.x, p.y[i] - in.y).s) /
-                           (p.radius[i] + in.radius);
+    // As the run measures it (engine/forces_reference.cpp): the overlap over the grain's diameter.
+    const double overlap =
+        (p.radius[i] - closest_point(in.shape, in.radius, p.x[i] - in.x, p.y[i] - in.y).s) / (2.0 * p.radius[i]);
     if (overlap > max_overlap)
-      throw Mismatch(fmt::format("{}: atom {} overlaps the intruder by {:.3g} of their radii's sum "
+      throw Mismatch(fmt::format("{}: atom {} overlaps the intruder by {:.3g} of its diameter "
                                  "(safety.max_overlap = {:g}): the file's bed has no room where the config places the "
                                  "intruder (intruder.depth, intruder.start_x)",
                                  path.string(), p.id[i] + 1, overlap, max_overlap));

@@ -72,9 +72,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"grains_wider_than_the_container", small_with("run", {"bed.d_large=1e6"}), "bed.d_large"},
                       Bad{"a_billion_grains", small_with("run", {"bed.grains=1000000000"}), "bed.grains asks for"},
                       Bad{"a_billion_bins", small_with("run", {"profiles.bins=1000000000"}), "profiles.bins asks for"},
-                      // 2e6 grains with a 5 cm skin list some 3600 neighbours each.
+                      // 2e8 grains with a 5 cm skin list some 3600 neighbours each: 3 TB of lists, 60 GB of grains.
                       Bad{"a_skin_that_lists_thousands_of_neighbours",
-                          small_with("run", {"bed.grains=2000000", "neighbours.skin=0.05", "bed.width=10"}),
+                          small_with("run", {"bed.grains=200000000", "neighbours.skin=0.05", "bed.width=1000"}),
                           "neighbours.skin asks for"},
                       Bad{"skin_beyond_its_range", small_with("run", {"neighbours.skin=10"}), "neighbours.skin"},
                       Bad{"a_step_of_1e300th_of_a_second", small_with("run", {"time.dt=1e-300"}), "time.dt"},

@@ -196,7 +196,8 @@ TEST(IoAtomic, KilledMidWriteLeavesTheLastWholeFileAndReadersNeverSeeHalfOfOne) 
   EXPECT_LT(left.front().second, block * blocks);
 }
 
-// Temporaries left by killed writers (their pid no longer runs) are removed; a running writer's are not.
+// Temporaries left by killed writers (their pid no longer runs) are removed; a running writer's are not, nor
+// another machine's (a pid names a process on its own machine only: shards on several nodes share a directory).
 TEST(Atomic, TemporariesOfDeadWritersAreRemovedThoseOfLiveOnesKept) {
   const auto dir = std::filesystem::temp_directory_path() / ("graindrag-test-stale-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
@@ -205,13 +206,22 @@ TEST(Atomic, TemporariesOfDeadWritersAreRemovedThoseOfLiveOnesKept) {
   pid_t dead = fork();
   if (dead == 0) _exit(0);
   waitpid(dead, nullptr, 0);  // a pid that ran and is gone
-  const auto stale = dir / (".r.h5.tmp." + std::to_string(dead) + ".0");
-  const auto live = dir / (".r.h5.tmp." + std::to_string(getpid()) + ".3");
-  const auto other = dir / (".q.h5.tmp." + std::to_string(dead) + ".0");
-  for (const auto& f : {stale, live, other}) std::ofstream(f) << "x";
+  std::string machine;  // this machine's tag, the last part of a temporary's name
+  io::write_atomically(dir / "seen", [&](const std::filesystem::path& tmp) {
+    machine = tmp.filename().string().substr(tmp.filename().string().rfind('.') + 1);
+    std::ofstream(tmp) << "x";
+  });
+  ASSERT_EQ(machine.size(), 8u);
+  const std::string elsewhere = machine == "00000000" ? "00000001" : "00000000";
+  const auto stale = dir / (".r.h5.tmp." + std::to_string(dead) + ".0." + machine);
+  const auto live = dir / (".r.h5.tmp." + std::to_string(getpid()) + ".3." + machine);
+  const auto other_machine = dir / (".r.h5.tmp." + std::to_string(dead) + ".1." + elsewhere);
+  const auto other = dir / (".q.h5.tmp." + std::to_string(dead) + ".0." + machine);
+  for (const auto& f : {stale, live, other_machine, other}) std::ofstream(f) << "x";
   EXPECT_EQ(io::remove_temporaries_of_dead_writers(target), 1u);
   EXPECT_FALSE(std::filesystem::exists(stale));
   EXPECT_TRUE(std::filesystem::exists(live));
+  EXPECT_TRUE(std::filesystem::exists(other_machine));
   EXPECT_TRUE(std::filesystem::exists(other));
   std::filesystem::remove_all(dir);
 }

@@ -173,8 +173,18 @@ INSTANTIATE_TEST_SUITE_P(
 // file (it ran a drag through nothing and reported drag 0 +- 0).
 TEST(LammpsBed, AnIntruderTheFileHasNoRoomForIsRefused) {
   const auto dir = scratch("lammps-no-room");
+  const ReplicaSpec spec = to_spec(small_config(), "small.toml");
+  const Intruder in{spec.shape, 0.5 * spec.intruder_diameter, spec.start_x, spec.intruder_height()};
+  // One grain 0.4 of its diameter into the intruder (safety.max_overlap is 0.3), the others clear of it: as
+  // the run measures overlaps, not as a fraction of the radii's sum (0.08 here).
+  Intruder room = in;  // a hole 4 mm wider than the intruder, so the grain put into it touches no other
+  room.radius += 0.004;
+  Particles one_in = lattice(22, room);
+  one_in.add(in.x + in.radius + 0.0015 - 0.4 * 0.003, in.y, 0.0015, 34.9e-6, 0.4 * 34.9e-6 * 0.0015 * 0.0015);
   for (const auto& [name, grains, mention] : std::vector<std::tuple<std::string, Particles, std::string>>{
-           {"shallow", lattice(6), "not under the file's surface"}, {"on it", lattice(22), "overlaps the intruder"}}) {
+           {"shallow", lattice(6), "not under the file's surface"},
+           {"on it", lattice(22), "overlaps the intruder"},
+           {"one grain in it", one_in, "overlaps the intruder by 0.4 of its diameter"}}) {
     SCOPED_TRACE(name);
     std::vector<int> types(grains.size());
     for (std::size_t i = 0; i < grains.size(); ++i) types[i] = grains.radius[i] < 0.0016 ? 1 : 2;

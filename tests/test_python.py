@@ -469,6 +469,8 @@ class Pictures(unittest.TestCase):
             with open(at("pictures/a-file")) as fh, open(SMALL) as original:
                 self.assertEqual(fh.read(), original.read())
             self.assertRefused([rep], "--out", "required")
+            if os.path.isdir("/proc/self"):  # no file can be made there, even by root, whom os.access lets write
+                self.assertRefused([rep, "--out", "/proc/self/pictures"], "/proc/self", "not writable")
 
     def assertRefused(self, argv, named, says):
         with contextlib.redirect_stderr(io.StringIO()) as said, contextlib.redirect_stdout(io.StringIO()) as printed:

@@ -271,7 +271,13 @@ TEST(Replica, DamagedCheckpointIsRefusedNamingWhatIsWrong) {
            {truncate("profiles/lift"), "profiles/lift"},
            {"c['profiles'].attrs['bins'] = np.int64(10)", "profiles.bins"},
            {"c['fields/count'][0] = float('nan')", "fields/count"},
-           {truncate("frames/0/x"), "frames/0/x"}}) {
+           {truncate("frames/0/x"), "frames/0/x"},
+           {"c.attrs['phase'] = np.int64(256)", "phase 256"},  // Phase is a byte: it would wrap to settling
+           {"c.attrs['steps'] = np.uint64(10**12)", "steps = 1000000000000"},
+           {"c['frames'].attrs['count'] = np.uint64(2**40)", "frames/count"},  // was an allocation of 2^40 frames
+           {"s = c['series']; [(s.__delitem__(k), s.create_dataset(k, data=d)) for k, d in "
+            "[(k, s[k][:-1]) for k in list(s) if k != 'pending']]",
+            "rows"}}) {  // every column cut alike
     SCOPED_TRACE(edit);
     ASSERT_TRUE(edited(edit));
     try {

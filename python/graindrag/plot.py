@@ -7,6 +7,7 @@
 import argparse
 import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -251,8 +252,12 @@ def check_out(out):
         there = os.path.dirname(there)
     if not os.path.isdir(there):
         raise BadInput(f"--out {out}: {there} is a file, not a directory")
-    if not os.access(there, os.W_OK | os.X_OK):
-        raise BadInput(f"--out {out}: {there} is not writable")
+    try:  # a file made and removed, not os.access, which says yes to root on a read-only file system
+        fd, probe = tempfile.mkstemp(dir=there, prefix=".graindrag-plot-probe.")
+        os.close(fd)
+        os.remove(probe)
+    except OSError as e:
+        raise BadInput(f"--out {out}: {there} is not writable ({e.strerror})") from None
 
 
 def plot_sweep(directory, out, fmt="png"):
