@@ -50,9 +50,10 @@ std::vector<JournalEntry> read_journal(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     if (e.path().extension() != ".log") continue;
     std::ifstream in(e.path());
-    for (std::string line; std::getline(in, line);) {
+    // Only lines the newline ends: a line a crash cut short may still split into six fields.
+    for (std::string line; std::getline(in, line) && !in.eof();) {
       const std::vector<std::string> f = split_tabs(line);
-      if (f.size() != 6) continue;  // a line cut short by a crash
+      if (f.size() != 6) continue;  // a damaged line
       try {
         all.push_back({std::stod(f[0]), e.path().stem().string(), f[1], f[2], parse_real(f[3]), std::stod(f[4]), f[5]});
       } catch (const std::exception&) {

@@ -253,6 +253,18 @@ TEST(SweepJournal, ReadsBackWhatWasRecorded) {
   EXPECT_EQ(e[1].wall_seconds, 12.25);
   EXPECT_EQ(e[2].note, "blow-up at step 3 see above");
   EXPECT_GE(e[2].time, e[0].time);
+  // A last line a crash cut short is no event, even where what is left still splits into six fields (a completion
+  // whose particle-steps lost their last digits would credit a process with work it did not do).
+  const std::filesystem::path log = std::filesystem::directory_iterator(dir)->path();
+  std::string text;
+  {
+    std::ifstream in(log);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string whole = text.substr(text.rfind('\n', text.size() - 2) + 1);  // the last line, "\n" included
+  const std::string cut = whole.substr(0, whole.size() - 4);  // its six fields, the note's end and newline gone
+  std::ofstream(log, std::ios::app) << whole << cut;
+  EXPECT_EQ(sweep::read_journal(dir).size(), 4u) << cut;
 }
 
 }  // namespace
