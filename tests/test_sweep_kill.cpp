@@ -230,5 +230,32 @@ TEST(SweepKill, AKillDuringEveryKindOfWriteLeavesNoTrace) {
   EXPECT_EQ(temporaries(), 0u);
 }
 
+// The same for a result's XDMF sidecars, written inside the result's own write: killed there, the result and the
+// sidecar are both left as temporaries, and the next run removes both and writes all three.
+TEST(SweepKill, AKillWhileWritingASidecarLeavesNoTrace) {
+  const fs::path work = scratch("sweep-kill-sidecar"), dir = work / "run", file = work / "snapshots.toml";
+  std::ofstream(file) << "base = \"" << source_path("tests/data/replica/small.toml").string()
+                      << "\"\n[axes]\nseed = [3]\n\"drag.speed\" = [1.0]\n[set]\n\"snapshots.times\" = [0.02]\n";
+  const std::string sweep = "sweep " + file.string() + " --dir " + dir.string() + " --threads 1";
+  std::size_t left = 0;
+  for (const char* sidecar : {"results/r0000.xdmf", "results/r0000.intruder.xdmf"}) {
+    SCOPED_TRACE(sidecar);
+    setenv("GRAINDRAG_TEST_KILL_WRITING", sidecar, 1);
+    const Outcome o = graindrag(sweep);
+    unsetenv("GRAINDRAG_TEST_KILL_WRITING");
+    EXPECT_TRUE(o.status == -1 || o.status == 128 + SIGKILL) << "not killed: " << o.status << " " << o.err;
+    EXPECT_FALSE(fs::exists(dir / "results/r0000.h5"));
+    left = 0;
+    for (const auto& e : fs::directory_iterator(dir / "results"))
+      left += e.path().filename().string().find(".tmp.") != std::string::npos;
+    EXPECT_GE(left, 2u) << "the result's and the sidecar's temporaries";
+  }
+  const Outcome last = graindrag(sweep);
+  ASSERT_EQ(last.status, 0) << last.err;
+  for (const char* f : {"r0000.h5", "r0000.xdmf", "r0000.intruder.xdmf"}) EXPECT_TRUE(fs::exists(dir / "results" / f)) << f;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
 }  // namespace
 }  // namespace gd::test
