@@ -14,4 +14,4 @@ add_library(graindrag_engine STATIC
   system.cpp
 )
 target_include_directories(graindrag_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(graindrag_engine PRIVATE hwy::hwy)
+target_link_libraries(graindrag_engine PRIVATE hwy::hwy Eigen3::Eigen)  # Eigen: the intruder geometry (shape.cpp)

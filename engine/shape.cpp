@@ -1,5 +1,7 @@
 #include "engine/shape.hpp"
 
+#include <Eigen/Core>
+
 #include <cmath>
 #include <numbers>
 
@@ -7,24 +9,31 @@ namespace gd {
 
 namespace {
 
-SurfacePoint circle(double R, double qx, double qy) {
-  const double r = std::hypot(qx, qy);
-  const double nx = r > 0.0 ? qx / r : 1.0, ny = r > 0.0 ? qy / r : 0.0;
-  return {r - R, nx, ny, R * nx, R * ny, Feature::Arc};
+using Vec = Eigen::Vector2d;
+
+SurfacePoint at(double s, const Vec& n, const Vec& p, Feature feature) {
+  return {s, n.x(), n.y(), p.x(), p.y(), feature};
+}
+
+// Distances by std::hypot, not Vec::norm(): their rounding is the intruder's forces' and so every result's bits.
+SurfacePoint circle(double R, const Vec& q) {
+  const double r = std::hypot(q.x(), q.y());
+  const Vec n = r > 0.0 ? Vec(q / r) : Vec(1.0, 0.0);
+  return at(r - R, n, R * n, Feature::Arc);
 }
 
 // Half-circle with the arc in y >= 0 and the flat side on y = 0, x in [-R, R].
-SurfacePoint half_circle(double R, double qx, double qy) {
-  if (qy >= 0.0) {
-    const SurfacePoint arc = circle(R, qx, qy);
-    if (arc.s >= 0.0 || qy >= -arc.s) return arc;              // outside, or inside and nearer the arc
-    return {-qy, 0.0, -1.0, qx, 0.0, Feature::Flat};             // inside, nearer the flat side
+SurfacePoint half_circle(double R, const Vec& q) {
+  const SurfacePoint flat = at(-q.y(), Vec(0.0, -1.0), Vec(q.x(), 0.0), Feature::Flat);
+  if (q.y() >= 0.0) {
+    const SurfacePoint arc = circle(R, q);
+    return arc.s >= 0.0 || q.y() >= -arc.s ? arc : flat;  // outside, or inside and nearer the arc; else the flat side
   }
-  if (std::fabs(qx) <= R) return {-qy, 0.0, -1.0, qx, 0.0, Feature::Flat};
-  const double cx = std::copysign(R, qx);
-  const double dx = qx - cx, dy = qy;
-  const double d = std::hypot(dx, dy);
-  return {d, dx / d, dy / d, cx, 0.0, Feature::Corner};
+  if (std::fabs(q.x()) <= R) return flat;
+  const Vec corner(std::copysign(R, q.x()), 0.0);
+  const Vec d = q - corner;
+  const double distance = std::hypot(d.x(), d.y());
+  return at(distance, d / distance, corner, Feature::Corner);
 }
 
 }  // namespace
@@ -32,17 +41,17 @@ SurfacePoint half_circle(double R, double qx, double qy) {
 SurfacePoint closest_point(Shape shape, double R, double qx, double qy) {
   switch (shape) {
     case Shape::Circle:
-      return circle(R, qx, qy);
+      return circle(R, {qx, qy});
     case Shape::HalfCircle:
-      return half_circle(R, qx, qy);
-    case Shape::InvertedHalfCircle: {
-      SurfacePoint p = half_circle(R, qx, -qy);
+      return half_circle(R, {qx, qy});
+    case Shape::InvertedHalfCircle: {  // the half-circle mirrored in its flat side
+      SurfacePoint p = half_circle(R, {qx, -qy});
       p.ny = -p.ny;
       p.py = -p.py;
       return p;
     }
   }
-  return circle(R, qx, qy);
+  return circle(R, {qx, qy});
 }
 
 double lever_arm(const SurfacePoint& p, double R, double a) {
