@@ -598,6 +598,11 @@ class Claims:
                  "centre line, corners included (the paper says the fast flow touches the flat side only at its "
                  "leading point; `lift_flat` in the table is the flat segment alone). Fig. 1 is a schematic in the "
                  "paper, a frame of our bed here.", "",
+                 "Magnitudes carry the regularisation of friction at zero slip, which the paper does not state (its "
+                 "law is the literal sign law): per factor of two of the slip cap's fraction eta our drag moves "
+                 "by 1-3 % 7.5 cm deep and by 4 % (2.47 m/s) to 10 % (0.206 m/s) 30 cm deep, the deep lift by "
+                 "~0.01 N (docs/accuracy.md, \"The seventh session\": 3-5 paired seeds per point). Every number "
+                 "here is at eta = 0.2; the claims test shapes, orders and signs, and the shapes share the law.", "",
                  self.tally(), "",
                  "| claim | figure | test | our numbers | verdict |", "|---|---|---|---|---|"]
         for row in self.rows:
