@@ -202,8 +202,10 @@ class Figures:
         ax.set_xticks(np.linspace(-np.pi, np.pi, 5), ["-π", "-π/2", "0", "π/2", "π"])
         what = {"lift": "lift L(φ) (N per 5° bin)", "contacts": "contact number C(φ) (per 5° bin)"}[key]
         at = f"D = {fixed * 100:.1f} cm" if over == "speed" else f"V = {fixed * 100:.1f} cm/s"
-        if inset is not None:
-            sub = ax.inset_axes([0.62, 0.55, 0.36, 0.4])
+        if inset is not None:  # above the main curves, which the axis is stretched to leave room for
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(lo, lo + 1.9 * (hi - lo))
+            sub = ax.inset_axes([0.57, 0.6, 0.41, 0.33])
             draw(sub, values, inset, small=True)
             sub.set_xlim(-np.pi, np.pi)
             sub.set_xticks([-np.pi, 0, np.pi], ["-π", "0", "π"])
