@@ -107,11 +107,15 @@ void write_frames(const io::h5::Group& g, const std::vector<Frame>& frames) {
   }
 }
 
+[[noreturn]] void damaged(const std::filesystem::path& path, const std::string& what) {
+  throw Mismatch(path.string() + ": " + what + ": the checkpoint is damaged or was not written by graindrag");
+}
+
 // At most `planned` frames (the config's snapshot times): a count beyond them is damage, not an allocation.
-template <class Damaged>
-std::vector<Frame> read_frames(const io::h5::Group& g, std::size_t planned, Damaged damaged) {
+std::vector<Frame> read_frames(const io::h5::Group& g, std::size_t planned, const std::filesystem::path& path) {
   const std::uint64_t count = g.attr_u64(kFrameCount.name);
-  if (count > planned) damaged("frames/count = " + std::to_string(count) + " is more than the config's snapshots");
+  if (count > planned)
+    damaged(path, "frames/count = " + std::to_string(count) + " is more than the config's snapshots");
   std::vector<Frame> frames(count);
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const io::h5::Group fg = g.open_group(std::to_string(k));
@@ -131,13 +135,11 @@ std::vector<Frame> read_frames(const io::h5::Group& g, std::size_t planned, Dama
   return frames;
 }
 
-// What the run adds to the grains (contents_check.cpp checks those): a known phase, a finite clock, and
+// What the run adds to the grains (contents_check.cpp checks those): a finite clock that its steps make, and
 // measurements of the config's shape with finite sums, so that a damaged checkpoint is refused instead of
 // resuming into a crash or a result with other numbers in it.
 void check_measurements(const std::filesystem::path& path, const ReplicaState& st, const ReplicaSpec& run) {
-  const auto bad = [&](const std::string& what) {
-    throw Mismatch(path.string() + ": " + what + ": the checkpoint is damaged or was not written by graindrag");
-  };
+  const auto bad = [&](const std::string& what) { damaged(path, what); };
   const auto finite = [](const auto& values) {
     return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
   };
@@ -226,14 +228,11 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
                      ": remove it to start over");
     const io::h5::Group c = root.open_group("checkpoint");
     const ReplicaSpec run = spec_of(config);
-    const auto damaged = [&](const std::string& what) {
-      throw Mismatch(path.string() + ": " + what + ": the checkpoint is damaged or was not written by graindrag");
-    };
     ReplicaState st;
     // Checked before the cast: Phase is a byte, and 256 would read as settling.
     const std::int64_t phase = c.attr_i64(kPhase.name);
     if (phase != static_cast<std::int64_t>(Phase::Settle) && phase != static_cast<std::int64_t>(Phase::Drag))
-      damaged("phase " + std::to_string(phase) + " is unknown");
+      damaged(path, "phase " + std::to_string(phase) + " is unknown");
     st.phase = static_cast<Phase>(phase);
     st.time = c.attr_f64(kTime.name);
     st.steps = c.attr_u64(kSteps.name);
@@ -251,7 +250,7 @@ ReplicaState read_checkpoint(const std::filesystem::path& path, const cfg::Confi
     st.fields.window = fi.attr_f64(kWindow.name);
     st.fields.frames = fi.attr_u64(kFrames.name);
     for (const auto& [field, v] : kFieldSums) st.fields.*v = fi.read<double>(field.name);
-    st.frames = read_frames(c.open_group("frames"), run.frame_times().size(), damaged);
+    st.frames = read_frames(c.open_group("frames"), run.frame_times().size(), path);
     if (c.exists("sleep")) {
       const io::h5::Group s = c.open_group("sleep");
       for (const auto& [field, v] : kSleepArrays) {
