@@ -107,10 +107,6 @@ void write_frames(const io::h5::Group& g, const std::vector<Frame>& frames) {
   }
 }
 
-[[noreturn]] void damaged(const std::filesystem::path& path, const std::string& what) {
-  throw Mismatch(path.string() + ": " + what + ": the checkpoint is damaged or was not written by graindrag");
-}
-
 // At most `planned` frames (the config's snapshot times): a count beyond them is damage, not an allocation.
 std::vector<Frame> read_frames(const io::h5::Group& g, std::size_t planned, const std::filesystem::path& path) {
   const std::uint64_t count = g.attr_u64(kFrameCount.name);

@@ -4,6 +4,7 @@
 // writing a result with NaN in it.
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include "engine/intruder.hpp"
 #include "engine/particles.hpp"
@@ -19,5 +20,8 @@ void check_contents(const std::filesystem::path& path, const Particles& p, const
 
 // A checkpoint without the intruder it must hold (only a shared bed, bed.shared, settles without one).
 [[noreturn]] void no_intruder(const std::filesystem::path& path);
+
+// The Mismatch for a bed or checkpoint whose contents are wrong: names the file and `what`.
+[[noreturn]] void damaged(const std::filesystem::path& path, const std::string& what);
 
 }  // namespace gd::store
