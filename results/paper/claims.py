@@ -70,7 +70,7 @@ class Claims:
     # ---- drag ----
     def drag_quadratic(self):
         for shape in ("circle",) + HALVES:
-            numbers, ok, runs = [], [], []
+            numbers, ok, runs, short = [], [], [], []
             for depth in (0.0375, 0.075, 0.15):
                 v, m, s, n = self.t.series(shape, SPEED_BED, "speed", "drag", depth=depth)
                 if len(v) < 5:
@@ -78,13 +78,18 @@ class Claims:
                 runs += list(n)
                 q, lin = eigen_fit(v, m, s, 2), eigen_fit(v, m, s, 1)
                 a2, e2 = q["coefficients"][2], q["errors"][2]
+                if not (a2 > 3 * e2 and q["r2"] > 0.99):
+                    short.append(f"D = {depth * 100:.2f} cm (R² {q['r2']:.4f}, V² term {a2 / e2:.1f} s.e.)")
                 numbers.append(f"D = {depth * 100:.2f} cm: R = {q['coefficients'][0]:.3g} + {q['coefficients'][1]:.3g} V"
                                f" + ({a2:.3g} ± {e2:.2g}) V², R² = {q['r2']:.4f} (linear: {lin['r2']:.4f})")
                 ok.append(a2 > 3 * e2 and q["r2"] > 0.99)
             verdict = verdict_of(ok)
             self.add(f"Drag on the {shape} is approximately quadratic in V at every depth", "3-5",
                      "degree-2 fit over the 16 speeds: V² coefficient > 3 s.e. and R² > 0.99", "; ".join(numbers),
-                     verdict, runs, series=(len(ok), 3))
+                     verdict, runs, series=(len(ok), 3), discussion=(
+                         "Short of the test at " + "; ".join(short) + ": a quadratic still explains the drag better "
+                         "than a line there, and the paper itself notes that the deep curves depart from the "
+                         "quadratic at low V (the next claim); its fits are to the 3.75 cm curves.") if short else None)
 
     def drag_low_speed_deviation(self):
         numbers, runs, dev, r2 = [], [], {}, {}
@@ -228,9 +233,9 @@ class Claims:
             text = (f"The first regime ends at {', '.join(f'{100 * v:.1f}' for v in first)} cm/s (D = "
                     f"{', '.join(f'{100 * d:.2f}' for d in depths)} cm), against the paper's 61.8 cm/s when shallow "
                     "and 82.4 cm/s at 15 cm: ")
-            text += ("later when deeper, as in the paper, " if first == sorted(first) and first[-1] > first[0] else
-                     "not later when deeper, ")
-            text += ("and a grid speed or more later than the paper's. " if min(first) > 0.7 else "")
+            text += ("later when deeper, as in the paper" if first == sorted(first) and first[-1] > first[0] else
+                     "not later when deeper")
+            text += (", and a grid speed or more later than the paper's. " if min(first) > 0.7 else ". ")
             text += ("The fast regime's rise is resolved at every depth." if all(rising) else
                      f"The fast regime's rise is not resolved at D = "
                      f"{', '.join(f'{100 * d:.2f}' for d, r in zip(depths, rising) if not r)} cm.")
@@ -493,7 +498,7 @@ class Claims:
                      "reproduced" if q["r2"] > 0.95 else "not reproduced", n)
         else:
             self.add("Top lift on the circle is roughly quadratic in V", "17", "", "", None, [])
-        numbers, runs, ok = [], [], []
+        numbers, runs, ok, slopes = [], [], [], []
         for speed in (0.618, 1.648, 2.472):
             d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift_bottom", speed=speed)
             if len(d) >= 5:
@@ -501,9 +506,16 @@ class Claims:
                 runs += list(n)
                 numbers.append(f"V = {speed * 100:.1f}: R² = {f['r2']:.4f}, slope {f['coefficients'][1]:.3g} N/m")
                 ok.append(f["r2"] > 0.98)
+                slopes.append((speed, f["r2"], f["coefficients"][1]))
+        falling = all(a[2] > b[2] for a, b in zip(slopes, slopes[1:]))
         self.add("Bottom lift on the circle is linear in D at every speed, with a smaller slope when fast", "23",
                  "linear fit R² > 0.98 at each speed", "; ".join(numbers),
-                 verdict_of(ok), runs, series=(len(ok), 3))
+                 verdict_of(ok), runs, series=(len(ok), 3), discussion=(
+                     "Below R² = 0.98 at " + ", ".join(f"{100 * v:.1f} cm/s ({r2:.3f})" for v, r2, _ in slopes
+                                                       if r2 <= 0.98) +
+                     f"; the slope {'falls' if falling else 'does not fall'} with the speed at every step ("
+                     + ", ".join(f"{b:.3g}" for _, _, b in slopes) + " N/m), the paper's second point; "
+                     f"{seeds(runs)} per depth so far.") if slopes else None)
 
     def drag_size(self, table):
         """Beyond the paper: drag against d_I (config/sweep-paper-drag-size.toml)."""
