@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string_view>
 
 #include "config/load.hpp"
@@ -147,8 +148,8 @@ void aggregate_cell(const Layout& layout, const PlanTable& t, Row& row, const io
   std::vector<Result> runs;
   for (std::size_t i : row.replicas) {
     const PlannedReplica& r = t.replicas[i];
-    if (is_result_of(layout.result(r.id), r)) {  // a damaged one is not counted: sweep reruns it
-      runs.push_back(read_result(layout.result(r.id), r));
+    if (std::optional<Result> whole = whole_result(layout.result(r.id), r)) {  // a damaged one is not counted:
+      runs.push_back(std::move(*whole));                                        // sweep reruns it
       ++builds[runs.back().build];
       row.found.push_back(i);
     } else if (fs::exists(layout.failure(r.id))) {

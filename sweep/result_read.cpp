@@ -51,14 +51,13 @@ Result read_result(const fs::path& file, const PlannedReplica& planned) {
   return r;
 }
 
-bool is_result_of(const fs::path& file, const PlannedReplica& planned) {
+std::optional<Result> whole_result(const fs::path& file, const PlannedReplica& planned) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) return false;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
   try {
-    read_result(file, planned);
-    return true;
+    return read_result(file, planned);
   } catch (const std::runtime_error&) {  // io::h5::Error included: not an HDF5 file, or not one of ours
-    return false;
+    return std::nullopt;
   }
 }
 

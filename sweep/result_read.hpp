@@ -5,6 +5,7 @@
 // reported done and then refused by the aggregate.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,12 @@ struct Result {
 // The result `file` of `planned`; a std::runtime_error naming the file if it is not one, whole.
 Result read_result(const std::filesystem::path& file, const PlannedReplica& planned);
 
+// The result, or nullopt if `file` is not a whole result of `planned`.
+std::optional<Result> whole_result(const std::filesystem::path& file, const PlannedReplica& planned);
+
 // Whether `file` is a whole result of `planned`: what marks a replica done.
-bool is_result_of(const std::filesystem::path& file, const PlannedReplica& planned);
+inline bool is_result_of(const std::filesystem::path& file, const PlannedReplica& planned) {
+  return whole_result(file, planned).has_value();
+}
 
 }  // namespace gd::sweep
