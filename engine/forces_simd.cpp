@@ -230,14 +230,17 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   out.worst_slot = 0;
   for (const TaskWorst& w : worst) note_overlap(out, w.pairs.overlap, w.pairs.slot);
   for (const TaskWorst& w : worst) note_overlap(out, w.walls.overlap, w.walls.slot);
-  out.floor = out.left = out.right = Vec2{};
-  walls_.add_loads(out);
   add_intruder_forces(setup, p, nl, intruder, out);
   if (then_kick)
     for (std::size_t b = 0; b < blocks; ++b)
       if (intruder_block_[b])
         half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes),
                   mobile);
+}
+
+void SimdForces::add_wall_loads(ForceResult& out) const {
+  out.floor = out.left = out.right = Vec2{};
+  walls_.add_loads(out);
 }
 
 std::size_t SimdForces::bytes() const {

@@ -36,7 +36,8 @@ class SimdForces {
   GrainRecords& records() { return records_; }
   const LaneList& lanes() const { return lanes_; }
 
-  // Overwrites p.fx, p.fy, p.torque and out, as forces_reference does, from the records. With then_kick,
+  // Overwrites p.fx, p.fy, p.torque and out, as forces_reference does, from the records, except the walls'
+  // loads (out.floor, out.left, out.right): add_wall_loads sums them when they are wanted (no drag reads them). With then_kick,
   // also applies half_kick(p, then_kick->dt, then_kick->g) (the end of a step) while the forces are in
   // registers: the same bits as calling half_kick afterwards, one pass over memory fewer. With `sleep`, only its
   // active blocks are evaluated and the kick keeps sleepers still.
@@ -45,6 +46,9 @@ class SimdForces {
   };
   void evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
                 ForceResult& out, Executor& exec, const HalfKick* then_kick = nullptr, const Sleep* sleep = nullptr);
+
+  // The walls' loads of the last evaluation, as forces_reference sums them.
+  void add_wall_loads(ForceResult& out) const;
 
   std::size_t bytes() const;
 

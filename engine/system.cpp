@@ -77,7 +77,16 @@ void System::evaluate_forces(const SimdForces::HalfKick* kick) {
     if (kick) half_kick(p_, kick->dt, kick->g, mobile);
   } else {
     simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), kick, params_.sleep.enabled ? &sleep_ : nullptr);
+    wall_loads_due_ = true;
   }
+}
+
+const ForceResult& System::forces() const {
+  if (wall_loads_due_) {
+    simd_.add_wall_loads(result_);
+    wall_loads_due_ = false;
+  }
+  return result_;
 }
 
 void System::check_overlap() const {

@@ -73,7 +73,8 @@ class System {
   const Particles& grains() const { return p_; }
   Intruder* intruder() { return intruder_ ? &*intruder_ : nullptr; }
   const Intruder* intruder() const { return intruder_ ? &*intruder_ : nullptr; }
-  const ForceResult& forces() const { return result_; }
+  // The walls' loads in it are summed on the first call after a step (SimdForces::add_wall_loads).
+  const ForceResult& forces() const;
   const NeighbourList& neighbours() const { return nl_; }
   const SystemParams& params() const { return params_; }
   // Runs the pieces of a step (Kernel::Simd) through exec, e.g. a oneTBB arena (parallel/); nullptr: in
@@ -105,7 +106,10 @@ class System {
   SimdForces simd_;
   Sleep sleep_;
   Executor* exec_ = nullptr;  // nullptr: serial
-  ForceResult result_;
+  // The walls' loads are only summed when forces() is called (a serial pass over the walls' grains, whose
+  // forces another thread wrote, that costs 3-6 % of a step on two threads and that no drag needs).
+  mutable ForceResult result_;
+  mutable bool wall_loads_due_ = false;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   bool rebuild_requested_ = false;

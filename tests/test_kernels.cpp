@@ -26,6 +26,7 @@ ForceResult simd(const ForceSetup& s, Particles& p, const NeighbourList& nl, con
   kernel.rebuild(p, nl, serial);
   ForceResult r;
   kernel.evaluate(s, p, nl, in, r, serial);
+  kernel.add_wall_loads(r);
   return r;
 }
 
