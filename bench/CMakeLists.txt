@@ -8,4 +8,4 @@ add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE graindrag_bench_scene graindrag_parallel benchmark::benchmark)
 
 add_executable(bench_kernels bench_kernels.cpp)
-target_link_libraries(bench_kernels PRIVATE graindrag_bench_scene benchmark::benchmark)
+target_link_libraries(bench_kernels PRIVATE graindrag_bench_scene graindrag_parallel benchmark::benchmark)

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/scene.hpp"
+#include "parallel/tbb_executor.hpp"
 #include "engine/forces_simd.hpp"
 #include "engine/integrator.hpp"
 
@@ -83,11 +84,12 @@ BENCHMARK(BM_IntruderContacts)->Unit(benchmark::kMicrosecond);
 void BM_NeighbourBuild(benchmark::State& state) {
   const System& sys = scene();
   NeighbourList nl(sys.params().skin);
-  for (auto _ : state) nl.build(sys.grains(), sys.intruder());
+  parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) nl.build(sys.grains(), sys.intruder(), exec);
   state.counters["neighbours_per_grain"] =
       static_cast<double>(nl.neighbours().size()) / static_cast<double>(sys.grains().size());
 }
-BENCHMARK(BM_NeighbourBuild)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NeighbourBuild)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_CellBuild(benchmark::State& state) {
   const System& sys = scene();

@@ -38,24 +38,38 @@ void NeighbourList::search(const Particles& p, std::size_t begin, std::size_t en
 
 void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec) {
   const std::size_t n = p.size();
-  const double a_max = n ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
-  const double reach = 2.0 * a_max + skin_;
+  const Split split = split_for(n, exec);
+  // The serial parts of a build are kept serial: on two cores, a pass in pieces costs more than it saves on
+  // loops of n (docs/performance.md, "Threads").
+  double a_max = 0.0;
   slot_of_id_.assign(n, static_cast<std::uint32_t>(n));
   for (std::size_t s = 0; s < n; ++s) {
+    a_max = std::max(a_max, p.radius[s]);
     if (p.id[s] >= n || slot_of_id_[p.id[s]] != n)
       throw std::invalid_argument("grain ids must be 0 .. n-1, each once (grain " + std::to_string(p.id[s]) + ")");
     slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
   }
+  const double reach = 2.0 * a_max + skin_;
   cells_.build(p.x.data(), p.y.data(), n, reach, slot_of_id_.data());
 
-  offsets_.assign(n + 1, 0);
-  const Split split = split_for(n, exec);
+  // The pieces' lists, one after the other, in the pass that copies them: each piece's offsets are its own
+  // counts summed from the sizes of the pieces before it, and the positions of the build are copied with them.
+  offsets_.resize(n + 1);
+  offsets_[0] = 0;
   pieces_.resize(split.pieces);
   exec.run(split.pieces, [&](std::size_t t) { search(p, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1); });
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  neighbours_.resize(offsets_[n]);
+  std::vector<std::uint32_t> piece_start(split.pieces + 1, 0);
+  for (std::size_t t = 0; t < split.pieces; ++t)
+    piece_start[t + 1] = piece_start[t] + static_cast<std::uint32_t>(pieces_[t].size());
+  neighbours_.resize(piece_start[split.pieces]);
+  x0_.resize(n);
+  y0_.resize(n);
   exec.run(split.pieces, [&](std::size_t t) {
-    std::copy(pieces_[t].begin(), pieces_[t].end(), neighbours_.begin() + offsets_[split.begin(t)]);
+    std::uint32_t at = piece_start[t];
+    for (std::size_t i = split.begin(t); i < split.end(t); ++i) offsets_[i + 1] = at += offsets_[i + 1];
+    std::copy(pieces_[t].begin(), pieces_[t].end(), neighbours_.begin() + piece_start[t]);
+    std::copy(p.x.begin() + split.begin(t), p.x.begin() + split.end(t), x0_.begin() + split.begin(t));
+    std::copy(p.y.begin() + split.begin(t), p.y.begin() + split.end(t), y0_.begin() + split.begin(t));
   });
 
   intruder_candidates_.clear();
@@ -77,8 +91,6 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
     ix0_ = intruder->x;
     iy0_ = intruder->y;
   }
-  x0_.assign(p.x.begin(), p.x.end());
-  y0_.assign(p.y.begin(), p.y.end());
   ++builds_;
 }
 

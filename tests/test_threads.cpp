@@ -3,6 +3,10 @@
 // and against the reference kernel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+
 #include "parallel/tbb_executor.hpp"
 #include "tests/kernel_scenes.hpp"
 
@@ -35,6 +39,54 @@ TEST(Threads, ResultsDoNotDependOnTheThreadCount) {
       EXPECT_EQ(sys.list_builds(), ref.list_builds());
       expect_same_grains(sys.grains(), ref.grains());
       expect_same_result(sys.forces(), ref.forces());
+    }
+  }
+}
+
+// The lists built in pieces are the serial build's, entry for entry: the pieces search their own grains and
+// are put together, with their offsets, in piece order. The grains are in a scrambled order, so that the
+// cells' fill order and the slots' descents are exercised too.
+TEST(Threads, ListsDoNotDependOnTheThreadCount) {
+  const Intruder in = moving_intruder(Shape::Circle);
+  Particles p = random_dense(7, 800, 0.12, 0.09, Exclusion{in.x, in.y, in.radius});
+  std::vector<std::uint32_t> scramble(p.size());
+  for (std::size_t k = 0; k < scramble.size(); ++k) scramble[k] = static_cast<std::uint32_t>((k * 337) % p.size());
+  p.permute(scramble);
+  NeighbourList serial(0.2 * d1);
+  serial.build(p, &in);
+  ASSERT_GT(serial.cells().descents(), 100u);
+  ASSERT_FALSE(serial.intruder_candidates().empty());
+  for (const std::size_t threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    parallel::TbbExecutor exec(threads);
+    NeighbourList nl(0.2 * d1);
+    nl.build(p, &in, exec);
+    EXPECT_EQ(nl.offsets(), serial.offsets());
+    EXPECT_EQ(nl.neighbours(), serial.neighbours());
+    EXPECT_EQ(nl.intruder_candidates(), serial.intruder_candidates());
+    EXPECT_EQ(nl.cells().items(), serial.cells().items());
+    EXPECT_EQ(nl.cells().descents(), serial.cells().descents());
+    EXPECT_TRUE(std::equal(nl.built_x().begin(), nl.built_x().end(), p.x.begin()));
+    EXPECT_TRUE(std::equal(nl.built_y().begin(), nl.built_y().end(), p.y.begin()));
+  }
+}
+
+// Ids that are not a permutation of 0 .. n-1 are refused: a repeated id or one out of range, early or late.
+TEST(Threads, ListsRefuseIdsThatAreNotAPermutation) {
+  parallel::TbbExecutor exec(2);
+  const Particles good = random_dense(7, 400, 0.12, 0.09, std::nullopt);
+  for (const std::size_t slot : {std::size_t{3}, good.size() - 2}) {
+    Particles repeated = good, too_large = good;
+    repeated.id[slot] = repeated.id[slot == 3 ? slot + 1 : 0];
+    too_large.id[slot] = static_cast<std::uint32_t>(good.size());
+    for (const Particles* p : {&repeated, &too_large}) {
+      NeighbourList nl(0.2 * d1);
+      try {
+        nl.build(*p, nullptr, exec);
+        ADD_FAILURE() << "accepted ids that are not a permutation (slot " << slot << ")";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("grain ids must be"), std::string::npos) << e.what();
+      }
     }
   }
 }
