@@ -51,7 +51,7 @@ void BM_ForcesReference(benchmark::State& state) {
 }
 BENCHMARK(BM_ForcesReference)->Unit(benchmark::kMicrosecond);
 
-// arg: index into simd_targets() (widest first).
+// args: index into simd_targets() (widest first); the pairs in float (1) or double (0).
 void BM_ForcesSimd(benchmark::State& state) {
   const auto targets = simd_targets();
   const auto t = static_cast<std::size_t>(state.range(0));
@@ -59,16 +59,20 @@ void BM_ForcesSimd(benchmark::State& state) {
   force_simd_target(targets[t]);
   state.SetLabel(simd_target());
   ForceScene f;
+  if (state.range(1)) f.s.law.precision = Precision::Float;
   SimdForces kernel;
   SerialExecutor serial;
-  kernel.rebuild(f.p, f.sys.neighbours(), serial);
+  kernel.rebuild(f.p, f.sys.neighbours(), serial, f.s.law.precision);
   for (auto _ : state) kernel.evaluate(f.s, f.p, f.sys.neighbours(), f.sys.intruder(), f.out, serial);
   pairs_counter(state, f.sys);
   state.counters["padded_slots_per_pair"] = static_cast<double>(kernel.lanes().padded_slots()) /
                                             static_cast<double>(f.sys.neighbours().neighbours().size());
   force_simd_target(0);
 }
-BENCHMARK(BM_ForcesSimd)->ArgName("target")->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForcesSimd)
+    ->ArgNames({"target", "float"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 4, 1), {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 // Walls and intruder as the reference does them (a pass over all grains for the walls), and the intruder
 // alone (scalar in every kernel): the walls cost the difference.

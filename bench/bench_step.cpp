@@ -165,6 +165,47 @@ void BM_TwoReplicasOverOne(benchmark::State& state) {
 }
 BENCHMARK(BM_TwoReplicasOverOne)->Unit(benchmark::kMillisecond)->MinTime(4.0);
 
+// The pairs in float (contact.precision = "float", issue 9) against double, turn by turn, from the same warmed-up
+// drag state; args: grains, threads.
+void BM_FloatOverDouble(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const System& warm = drag(n, Kernel::Simd, true).warm;
+  SystemParams in_float = warm.params();
+  in_float.law.precision = Precision::Float;
+  const System warm_float(warm.grains(), *warm.intruder(), in_float);
+  parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(1)));
+  System dbl = warm, flt = warm_float;
+  auto attach = [&] { dbl.set_executor(&exec), flt.set_executor(&exec); };
+  attach();
+  double t_double = 0.0, t_float = 0.0;
+  for (auto _ : state) {
+    t_double += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) dbl.step();
+    });
+    t_float += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) flt.step();
+    });
+    if (dbl.intruder()->x > far_x) {
+      state.PauseTiming();
+      dbl = warm, flt = warm_float;
+      attach();
+      state.ResumeTiming();
+    }
+  }
+  dbl.set_executor(nullptr), flt.set_executor(nullptr);
+  const double particle_steps = static_cast<double>(state.iterations() * steps_per_turn) * static_cast<double>(n);
+  state.counters["ratio"] = t_double / t_float;
+  state.counters["double_particle_steps_per_s"] = particle_steps / t_double;
+  state.counters["float_particle_steps_per_s"] = particle_steps / t_float;
+}
+BENCHMARK(BM_FloatOverDouble)
+    ->ArgNames({"grains", "threads"})
+    ->Args({31276, 1})
+    ->Args({31276, 2})
+    ->Args({46900, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(4.0);
+
 // Sleeping grains (engine/sleep.hpp, issue 9): the drag step with sleep on against the same scene with every
 // grain awake, turn by turn, after 0.1 s of drag (the bed away from the intruder has had five sleep windows to
 // fall asleep). The awake count beside the ratio is the abscissa of the step time against the awake grains.

@@ -25,6 +25,11 @@ class CellList {
     const double c = (y - y0_) * inv_size_;
     return c < 1.0 ? 0 : c >= ny_ ? ny_ - 1 : static_cast<int>(c);
   }
+  // The grid: its lower corner, its cell size, and the cell (cy * cells_x() + cx) each slot was binned in.
+  double x_origin() const { return x0_; }
+  double y_origin() const { return y0_; }
+  double size() const { return 1.0 / inv_size_; }
+  std::uint32_t cell_of(std::size_t slot) const { return cell_of_[slot]; }
   // Slots of the grains in cell (cx, cy).
   const std::uint32_t* begin(int cx, int cy) const { return items_.data() + start_[cy * nx_ + cx]; }
   const std::uint32_t* end(int cx, int cy) const { return items_.data() + start_[cy * nx_ + cx + 1]; }

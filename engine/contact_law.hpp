@@ -28,6 +28,11 @@ enum class FrictionModel {
 };
 
 // The paper's values are the config's defaults (replica/keys.cpp): no member has a default here.
+// The arithmetic of the grain-grain pairs (the walls, the intruder and the integration are double either way).
+// Float evaluates the law in single precision from positions relative to the grains' cells (float_frame.hpp):
+// twice the lanes and half the bytes per neighbour, at a rounding measured in docs/accuracy.md.
+enum class Precision { Double, Float };
+
 struct ContactLaw {
   double kappa;        // N / m^{3/2}
   double sigma;        // N s / m^{3/2}
@@ -39,6 +44,7 @@ struct ContactLaw {
   double cap_fraction;  // SlipCap: eta (docs/model.md: the measured choice)
   double cap_time;      // SlipCap: if > 0, a step removes at most dt / cap_time of the slip (not cap_fraction), s
   double slip_speed;    // Viscous: v0, m/s
+  Precision precision = Precision::Double;  // of the grain-grain pairs (the config sets it for the drag only)
   bool operator==(const ContactLaw&) const = default;
 };
 

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <optional>
 
+#include "engine/float_frame.hpp"
 #include "engine/forces.hpp"
 #include "engine/shape.hpp"
 
@@ -30,6 +31,43 @@ void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, c
     p.fx[i] = fx;
     p.fy[i] = fy;
     p.torque[i] = tau;
+  }
+}
+
+// Precision::Float: the same pairs in float, from positions relative to the grains' cells (float_frame.hpp).
+// Each grain sums its even and its odd list entries apart, then adds the two: the SIMD kernel's order, which
+// takes two rows of neighbours per vector of floats.
+template <FrictionModel FM>
+void grain_grain_float(const LawTerms<float>& k, float mu, Particles& p, const NeighbourList& nl, ForceResult& out) {
+  const CellList& cells = nl.cells();
+  const FloatFrame frame(cells);
+  const auto& off = nl.offsets();
+  const auto& nb = nl.neighbours();
+  auto f32 = [](double v) { return static_cast<float>(v); };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::uint32_t ci = cells.cell_of(i);
+    const float xi = frame.rel_x(p.x[i], ci), yi = frame.rel_y(p.y[i], ci);
+    float fx[2] = {0.0f, 0.0f}, fy[2] = {0.0f, 0.0f}, tau[2] = {0.0f, 0.0f}, worst = 0.0f;
+    for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
+      const std::uint32_t j = nb[e], cj = cells.cell_of(j);
+      const std::uint8_t code = frame.code(ci, cj);
+      const float dx = (xi - frame.rel_x(p.x[j], cj)) + frame.offset_x(code);
+      const float dy = (yi - frame.rel_y(p.y[j], cj)) + frame.offset_y(code);
+      const float ai = f32(p.radius[i]), aj = f32(p.radius[j]);
+      const BodyForce<float> f = grain_grain<FM>(
+          k, mu, dx, dy, f32(p.vx[i]) - f32(p.vx[j]), f32(p.vy[i]) - f32(p.vy[j]), ai, aj, f32(p.omega[i]),
+          f32(p.omega[j]), f32(p.inv_mass[i]), f32(p.inv_mass[j]), f32(p.inv_inertia[i]), f32(p.inv_inertia[j]));
+      const std::size_t parity = (e - off[i]) % 2;
+      fx[parity] = fx[parity] + f.fx;
+      fy[parity] = fy[parity] + f.fy;
+      tau[parity] = tau[parity] + f.torque;
+      const float a_sum = ai + aj;
+      worst = Max(worst, (a_sum - Sqrt(dx * dx + dy * dy)) / a_sum);
+    }
+    p.fx[i] = fx[0] + fx[1];
+    p.fy[i] = fy[0] + fy[1];
+    p.torque[i] = tau[0] + tau[1];
+    note_overlap(out, worst, static_cast<std::uint32_t>(i));
   }
 }
 
@@ -119,8 +157,13 @@ void forces_reference(const ForceSetup& setup, Particles& p, const NeighbourList
   const LawTerms<double> k = make_terms(setup.law, setup.dt);
   out.worst_overlap = 0.0;
   out.worst_slot = 0;
-  with_friction(setup.law.friction,
-                [&](auto fm) { grain_grain_reference<fm.value>(k, setup.law.mu_pp, p, nl, out); });
+  with_friction(setup.law.friction, [&](auto fm) {
+    if (setup.law.precision == Precision::Float)
+      grain_grain_float<fm.value>(make_terms<float>(setup.law, setup.dt, [](double v) { return static_cast<float>(v); }),
+                                  static_cast<float>(setup.law.mu_pp), p, nl, out);
+    else
+      grain_grain_reference<fm.value>(k, setup.law.mu_pp, p, nl, out);
+  });
   add_boundary_forces(setup, p, nl, intruder, out);
 }
 

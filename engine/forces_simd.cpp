@@ -4,6 +4,7 @@
 #include <hwy/foreach_target.h>  // must precede highway.h
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "engine/forces_simd.hpp"
 #include "engine/integrator.hpp"
@@ -35,6 +36,9 @@ struct KernelArgs {
   const SimdForces::HalfKick* kick;  // nullptr: forces only
   const double* mobile;              // sleeping grains: 0 keeps a sleeper still at the kick; nullptr: none sleep
   const std::uint8_t* active;        // sleeping grains: per block, evaluate it; nullptr: every block
+  const FloatRecord* float_records;  // Precision::Float: the records in float, and per lane entry its cell offset
+  const std::uint8_t* codes;
+  FloatFrame frame;
 };
 }  // namespace
 }  // namespace gd
@@ -47,10 +51,13 @@ namespace {
 
 using namespace simd;
 
-// The constants of one evaluation, broadcast once.
+// The constants of one evaluation, broadcast once (the float ones for Precision::Float).
 struct Broadcast {
   LawTerms<V> k;
   V mu_pp, mu_pw, width, two, half_dt, g;
+  LawTerms<VF> k_float;
+  VF mu_pp_float;
+  float offset_x[16], offset_y[16];  // by cell-offset code (FloatFrame: 0 .. 8 used)
 };
 
 // Grains i against their neighbours j, lane by lane: the force on i and the overlap / (sum of radii).
@@ -78,9 +85,75 @@ struct Sums {
   }
 };
 
+// The grain-grain sums of the part's grains i, in list order.
+template <FrictionModel FM>
+HWY_INLINE Sums double_pairs(const KernelArgs& a, const Broadcast& c, const Records& i, std::size_t b, std::size_t part) {
+  Sums s{zero(), zero(), zero(), zero()};
+  const std::int32_t* slot = a.lanes->row(b) + part * lanes;
+  const std::uint32_t rows = a.lanes->rows(b);
+  for (std::uint32_t row = 0; row < rows; ++row, slot += LaneList::lanes) {
+    const PairForce f = pair_force<FM>(c.k, c.mu_pp, i, load_records(a.records, slot));
+    s.add(f.force.fx, f.force.fy, f.force.torque, f.overlap);
+  }
+  return s;
+}
+
+// A grain's float sums of its even and its odd rows, added, in double: with two rows per vector, the halves of
+// `even` (`odd` is zero); with one (a target of one lane), the two vectors.
+#if HWY_TARGET == HWY_SCALAR
+HWY_INLINE V even_plus_odd(VF even, VF odd) { return hn::PromoteTo(D(), even + odd); }
+HWY_INLINE V largest_of_rows(VF v) { return hn::PromoteTo(D(), v); }
+#else
+HWY_INLINE V even_plus_odd(VF even, VF) {
+  const hn::Half<DF> dh;
+  return hn::PromoteTo(D(), hn::LowerHalf(dh, even) + hn::UpperHalf(dh, even));
+}
+HWY_INLINE V largest_of_rows(VF v) {
+  const hn::Half<DF> dh;
+  return hn::PromoteTo(D(), Max(hn::LowerHalf(dh, v), hn::UpperHalf(dh, v)));
+}
+#endif
+
+// The same in float (grain_grain_float in forces_reference.cpp): two rows per vector, each grain's even and odd
+// rows summed apart and then added, the positions relative to the grains' cells.
+template <FrictionModel FM>
+HWY_INLINE Sums float_pairs(const KernelArgs& a, const Broadcast& c, std::size_t b, std::size_t part, std::size_t base,
+                            std::size_t count) {
+  const DF df;
+  const auto n = static_cast<std::int32_t>(a.p->size());
+  HWY_ALIGN std::int32_t own[lanes], pad_slot[lanes];
+  std::uint8_t pad_code[lanes];
+  for (std::size_t l = 0; l < lanes; ++l)
+    own[l] = l < count ? static_cast<std::int32_t>(base + l) : n + 1, pad_slot[l] = n, pad_code[l] = FloatFrame::code(0, 0);
+  const FloatFields i = load_float_records(a.float_records, own, own);
+  VF sx[2] = {hn::Zero(df), hn::Zero(df)}, sy[2] = {sx[0], sx[0]}, st[2] = {sx[0], sx[0]}, worst = sx[0];
+  const std::int32_t* slot = a.lanes->row(b) + part * lanes;
+  const std::uint8_t* code = a.codes + (slot - a.lanes->row(0));
+  const std::uint32_t rows = a.lanes->rows(b);
+  for (std::uint32_t row = 0; row < rows; row += float_rows) {
+    const bool second = float_rows == 2 && row + 1 < rows;
+    const std::int32_t* hi = second ? slot + LaneList::lanes : pad_slot;
+    const std::uint8_t* hi_code = second ? code + LaneList::lanes : pad_code;
+    const FloatFields j = load_float_records(a.float_records, slot, hi);
+    const VF dx = (i.x - j.x) + offsets(c.offset_x, code, hi_code);
+    const VF dy = (i.y - j.y) + offsets(c.offset_y, code, hi_code);
+    const BodyForce<VF> f = grain_grain<FM>(c.k_float, c.mu_pp_float, dx, dy, i.vx - j.vx, i.vy - j.vy, i.radius, j.radius,
+                                            i.omega, j.omega, i.inv_mass, j.inv_mass, i.inv_inertia, j.inv_inertia);
+    const std::size_t parity = float_rows == 2 ? 0 : row % 2;
+    sx[parity] = sx[parity] + f.fx;
+    sy[parity] = sy[parity] + f.fy;
+    st[parity] = st[parity] + f.torque;
+    const VF a_sum = i.radius + j.radius;
+    worst = Max(worst, (a_sum - Sqrt(dx * dx + dy * dy)) / a_sum);
+    slot += float_rows * LaneList::lanes;
+    code += float_rows * LaneList::lanes;
+  }
+  return {even_plus_odd(sx[0], sx[1]), even_plus_odd(sy[0], sy[1]), even_plus_odd(st[0], st[1]), largest_of_rows(worst)};
+}
+
 // Grains [base, base + lanes) of block b (part `part` of it): their grain-grain sums, in list order, then
 // the walls, in wall order; exactly the reference's operations, lane by lane.
-template <FrictionModel FM>
+template <Precision P, FrictionModel FM>
 void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std::size_t part, TaskWorst& worst) {
   Particles& p = *a.p;
   const std::size_t base = b * LaneList::lanes + part * lanes;
@@ -96,13 +169,7 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
                   field(p.vy.data(), 0.0),     field(p.omega.data(), 0.0),    field(p.radius.data(), 1.0),
                   field(p.inv_mass.data(), 0.0), field(p.inv_inertia.data(), 0.0)};
 
-  Sums s{zero(), zero(), zero(), zero()};
-  const std::int32_t* slot = a.lanes->row(b) + part * lanes;
-  const std::uint32_t rows = a.lanes->rows(b);
-  for (std::uint32_t row = 0; row < rows; ++row, slot += LaneList::lanes) {
-    const PairForce f = pair_force<FM>(c.k, c.mu_pp, i, load_records(a.records, slot));
-    s.add(f.force.fx, f.force.fy, f.force.torque, f.overlap);
-  }
+  const Sums s = P == Precision::Float ? float_pairs<FM>(a, c, b, part, base, count) : double_pairs<FM>(a, c, i, b, part);
   V fx = s.fx, fy = s.fy, tau = s.torque, pair_worst = s.worst;
 
   // Only lanes that touch a wall change (the others add +-0), so a block far from the walls skips them.
@@ -151,22 +218,35 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
 
 void evaluate_blocks(const KernelArgs& a, std::size_t b0, std::size_t b1, TaskWorst& worst) {
   const ForceSetup& s = *a.setup;
-  const Broadcast c{terms(s.law, s.dt),
-                    set(s.law.mu_pp),
-                    set(s.law.mu_pw),
-                    set(s.box.width),
-                    set(2.0),
-                    set(a.kick ? 0.5 * a.kick->dt : 0.0),
-                    set(a.kick ? a.kick->g : 0.0)};
-  with_friction(s.law.friction, [&](auto fm) {
+  const DF df;
+  Broadcast c{terms(s.law, s.dt),
+              set(s.law.mu_pp),
+              set(s.law.mu_pw),
+              set(s.box.width),
+              set(2.0),
+              set(a.kick ? 0.5 * a.kick->dt : 0.0),
+              set(a.kick ? a.kick->g : 0.0),
+              make_terms<VF>(s.law, s.dt, [&](double v) { return hn::Set(df, static_cast<float>(v)); }),
+              hn::Set(df, static_cast<float>(s.law.mu_pp)),
+              {},
+              {}};
+  for (std::uint8_t code = 0; code < 9; ++code)
+    c.offset_x[code] = a.frame.offset_x(code), c.offset_y[code] = a.frame.offset_y(code);
+  auto blocks = [&](auto precision, auto fm) {
     for (std::size_t b = b0; b < b1; ++b) {
       // A block of sleepers with sleeping neighbours is skipped: its forces, and its walls' share of the loads,
       // stand as last evaluated (nothing around it has moved).
       if (a.active && !a.active[b]) continue;
       std::fill_n(a.walls->touching.begin() + b * walls.size(), walls.size(), 0);
       for (std::size_t part = 0; part < LaneList::lanes / lanes; ++part)
-        grains_in_lanes<fm.value>(a, c, b, part, worst);
+        grains_in_lanes<precision.value, fm.value>(a, c, b, part, worst);
     }
+  };
+  with_friction(s.law.friction, [&](auto fm) {
+    if (s.law.precision == Precision::Float)
+      blocks(std::integral_constant<Precision, Precision::Float>{}, fm);
+    else
+      blocks(std::integral_constant<Precision, Precision::Double>{}, fm);
   });
 }
 
@@ -183,9 +263,30 @@ namespace gd {
 HWY_EXPORT(evaluate_blocks);
 HWY_EXPORT(target_name);
 
-void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& exec) {
-  lanes_.build(nl, static_cast<std::uint32_t>(p.size()), exec);
+void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision) {
+  const auto n = static_cast<std::uint32_t>(p.size());
+  lanes_.build(nl, n, exec);
   pack_records(p, records_, exec);
+  codes_.clear();
+  if (precision == Precision::Float) {  // each lane entry's cell offset (FloatFrame::code; the padding's: none)
+    find_corners(nl.cells(), n, corners_, exec);
+    const int* cx = corners_.cx.data();
+    const int* cy = corners_.cy.data();
+    codes_.resize(lanes_.padded_slots());
+    const Split split = split_for(lanes_.blocks(), exec);
+    exec.run(split.pieces, [&](std::size_t t) {
+      for (std::size_t b = split.begin(t); b < split.end(t); ++b) {
+        const std::int32_t* slot = lanes_.row(b);
+        std::uint8_t* code = codes_.data() + (slot - lanes_.row(0));
+        for (std::size_t e = 0; e < std::size_t{lanes_.rows(b)} * LaneList::lanes; ++e) {
+          const std::size_t i = b * LaneList::lanes + e % LaneList::lanes;
+          const auto j = static_cast<std::uint32_t>(slot[e]);
+          code[e] = i < n && j < n ? FloatFrame::code(cx[i] - cx[j], cy[i] - cy[j]) : FloatFrame::code(0, 0);
+        }
+      }
+    });
+    pack_float_records(p, corners_, float_records_, exec);
+  }
   intruder_block_.assign(lanes_.blocks(), 0);
   for (const std::uint32_t i : nl.intruder_candidates()) intruder_block_[i / LaneList::lanes] = 1;
   walls_.resize(lanes_.blocks());
@@ -219,8 +320,21 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   const Split split = split_for(blocks, exec, 8);
   std::vector<TaskWorst> worst(split.pieces);
   const double* mobile = sleep ? sleep->state.mobile.data() : nullptr;
-  const KernelArgs args{&setup,           &p,        records_.data(), &lanes_, &walls_, intruder_block_.data(),
-                        then_kick,        mobile,    sleep ? sleep->active_blocks() : nullptr};
+  const bool in_float = setup.law.precision == Precision::Float;
+  if (in_float && codes_.size() != lanes_.padded_slots())
+    throw std::logic_error("SimdForces: Precision::Float needs the lists rebuilt with it");
+  const KernelArgs args{&setup,
+                        &p,
+                        records_.data(),
+                        &lanes_,
+                        &walls_,
+                        intruder_block_.data(),
+                        then_kick,
+                        mobile,
+                        sleep ? sleep->active_blocks() : nullptr,
+                        in_float ? float_records_.data() : nullptr,
+                        codes_.data(),
+                        FloatFrame(nl.cells())};
   exec.run(split.pieces, [&](std::size_t t) {
     HWY_DYNAMIC_DISPATCH(evaluate_blocks)(args, split.begin(t), split.end(t), worst[t]);
   });
@@ -247,7 +361,9 @@ std::size_t SimdForces::bytes() const {
   std::size_t wall_bytes = walls_.touching.capacity();
   for (std::size_t w = 0; w < walls.size(); ++w)
     wall_bytes += (walls_.fx[w].capacity() + walls_.fy[w].capacity()) * sizeof(double);
-  return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_bytes + intruder_block_.capacity();
+  return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_bytes + intruder_block_.capacity() +
+         float_records_.capacity() * sizeof(FloatRecord) + codes_.capacity() +
+         (corners_.x.capacity() + corners_.y.capacity()) * sizeof(double);
 }
 
 std::string simd_target() { return HWY_DYNAMIC_DISPATCH(target_name)(); }

@@ -30,13 +30,19 @@ struct WallForces {
 
 class SimdForces {
  public:
-  // After every neighbour-list build (the lanes follow the list; the records must then be repacked).
-  void rebuild(const Particles& p, const NeighbourList& nl, Executor& exec);
+  // After every neighbour-list build (the lanes follow the list; the records must then be repacked), for the
+  // precision of the pairs to come (Precision::Float also needs each lane entry's cell offset).
+  void rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision = Precision::Double);
   // The per-step copy of the grains the kernel reads; the drift fills it (pack_records fills it whole).
   GrainRecords& records() { return records_; }
+  // Precision::Float: the records in float (the drift fills them; rebuild packs them whole) and what they need.
+  FloatRecordsOut float_records() {
+    return {float_records_.data(), corners_.x.data(), corners_.y.data()};
+  }
   const LaneList& lanes() const { return lanes_; }
 
-  // Overwrites p.fx, p.fy, p.torque and out, as forces_reference does, from the records, except the walls'
+  // Overwrites p.fx, p.fy, p.torque and out, as forces_reference does, from the records (in float for
+  // Precision::Float: rebuild with it first), except the walls'
   // loads (out.floor, out.left, out.right): add_wall_loads sums them when they are wanted (no drag reads them). With then_kick,
   // also applies half_kick(p, then_kick->dt, then_kick->g) (the end of a step) while the forces are in
   // registers: the same bits as calling half_kick afterwards, one pass over memory fewer. With `sleep`, only its
@@ -57,6 +63,9 @@ class SimdForces {
   GrainRecords records_;
   WallForces walls_;
   std::vector<std::uint8_t> intruder_block_;  // per block: holds an intruder candidate (kicked after its forces)
+  FloatRecords float_records_;                // Precision::Float: the records in float (grain_record.hpp)
+  std::vector<std::uint8_t> codes_;           // and per lane entry, the cell offset of its pair (FloatFrame)
+  Corners corners_;                           // the corners of the grains' cells
 };
 
 // SIMD targets: the one the dispatch uses now, and all compiled ones the CPU supports (Highway's bits).

@@ -5,7 +5,9 @@
 #include <cstddef>
 
 #include "engine/aligned.hpp"
+#include "engine/cell_list.hpp"
 #include "engine/executor.hpp"
+#include "engine/float_frame.hpp"
 #include "engine/particles.hpp"
 
 namespace gd {
@@ -35,6 +37,59 @@ inline void pack_records(const Particles& p, GrainRecords& records, Executor& ex
     for (std::size_t i = split.begin(t); i < split.end(t); ++i) records[i] = record_of(p, i);
   });
   records[p.size()] = sentinel_record;
+}
+
+// Precision::Float: the same fields in float, half a cache line, the position relative to the grain's cell at
+// the last list build (float_frame.hpp). Written before every evaluation.
+struct alignas(32) FloatRecord {
+  float x, y, vx, vy, omega, radius, inv_mass, inv_inertia;
+};
+static_assert(sizeof(FloatRecord) == 32);
+using FloatRecords = AlignedVector<FloatRecord>;
+
+// The grains' cells at the last list build (FloatFrame), and their corners, for pack_float_records.
+struct Corners {
+  AlignedVector<double> x, y;
+  std::vector<int> cx, cy;
+};
+inline void find_corners(const CellList& cells, std::size_t n, Corners& corners, Executor& exec) {
+  const FloatFrame frame(cells);
+  corners.x.resize(n), corners.y.resize(n), corners.cx.resize(n), corners.cy.resize(n);
+  const Split split = split_for(n, exec);
+  exec.run(split.pieces, [&](std::size_t t) {
+    for (std::size_t i = split.begin(t); i < split.end(t); ++i) {
+      const std::uint32_t c = cells.cell_of(i);
+      corners.x[i] = frame.corner_x(c), corners.y[i] = frame.corner_y(c);
+      corners.cx[i] = frame.cx(c), corners.cy[i] = frame.cy(c);
+    }
+  });
+}
+
+// records = the grains, the sentinel (slot n: a massless point far away; its squares stay finite in float),
+// and the fill of the lanes past the last grain (slot n + 1: a unit disk at its cell corner, as the double kernel's).
+// Where the drift writes them (kick_drift_pack), with the corners of the last list build.
+struct FloatRecordsOut {
+  FloatRecord* records = nullptr;
+  const double* corner_x = nullptr;
+  const double* corner_y = nullptr;
+};
+
+inline FloatRecord float_record_of(const Particles& p, const double* corner_x, const double* corner_y, std::size_t i) {
+  return {FloatFrame::relative(p.x[i], corner_x[i]), FloatFrame::relative(p.y[i], corner_y[i]),
+          static_cast<float>(p.vx[i]),               static_cast<float>(p.vy[i]),
+          static_cast<float>(p.omega[i]),            static_cast<float>(p.radius[i]),
+          static_cast<float>(p.inv_mass[i]),         static_cast<float>(p.inv_inertia[i])};
+}
+inline void pack_float_records(const Particles& p, const Corners& corners, FloatRecords& records, Executor& exec) {
+  const std::size_t n = p.size();
+  records.resize(n + 2);
+  const Split split = split_for(n, exec);
+  exec.run(split.pieces, [&](std::size_t t) {
+    for (std::size_t i = split.begin(t); i < split.end(t); ++i)
+      records[i] = float_record_of(p, corners.x.data(), corners.y.data(), i);
+  });
+  records[n] = {-1e6f, -1e6f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+  records[n + 1] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f};
 }
 
 }  // namespace gd

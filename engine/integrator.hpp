@@ -23,9 +23,10 @@ void drift(Particles& p, double dt);
 // SIMD kernel, and the grains' displacements since the list was built (from (x0, y0); Motion::intruder_d2
 // is left 0; sum_d2 is summed in another order than NeighbourList::motion's, only its finiteness counts).
 // With sleeping grains: `mobile` as for half_kick, and blocks of LaneList::lanes slots whose `awake_blocks`
-// flag is 0 are skipped; both nullptr without.
+// flag is 0 are skipped; both nullptr without. With `floats`, it also writes the float records of
+// Precision::Float (grain_record.hpp), and the double ones only if `records` is not nullptr.
 Motion kick_drift_pack(Particles& p, double dt, double g, const double* x0, const double* y0, GrainRecord* records,
                        std::size_t begin, std::size_t end, const double* mobile = nullptr,
-                       const std::uint8_t* awake_blocks = nullptr);
+                       const std::uint8_t* awake_blocks = nullptr, const FloatRecordsOut& floats = {});
 
 }  // namespace gd

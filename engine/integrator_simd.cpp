@@ -46,7 +46,7 @@ HWY_INLINE Drifted<hn::Vec<DD>> kick_drift(DD dd, Particles& p, double dt, doubl
 template <bool Sleeping>
 Motion kick_drift_pack_blocks(Particles& p, double dt, double g, const double* x0, const double* y0,
                               GrainRecord* records, std::size_t begin, std::size_t end, const double* mobile,
-                              const std::uint8_t* awake_blocks) {
+                              const std::uint8_t* awake_blocks, const FloatRecordsOut& floats) {
   const D d;
   V max_d2 = zero(), sum_d2 = zero();
   std::size_t i = begin;
@@ -55,9 +55,10 @@ Motion kick_drift_pack_blocks(Particles& p, double dt, double g, const double* x
     const Drifted<V> m = kick_drift<Sleeping>(d, p, dt, g, x0, y0, mobile, i);
     max_d2 = hn::Max(max_d2, m.d2);
     sum_d2 = sum_d2 + m.d2;
-    store_records({m.x, m.y, m.vx, m.vy, m.omega, hn::LoadU(d, p.radius.data() + i),
-                   hn::LoadU(d, p.inv_mass.data() + i), hn::LoadU(d, p.inv_inertia.data() + i)},
-                  records + i);
+    const Records r{m.x, m.y, m.vx, m.vy, m.omega, hn::LoadU(d, p.radius.data() + i),
+                    hn::LoadU(d, p.inv_mass.data() + i), hn::LoadU(d, p.inv_inertia.data() + i)};
+    if (records) store_records(r, records + i);
+    if (floats.records) store_float_records(r, floats.corner_x + i, floats.corner_y + i, floats.records + i);
   }
   Motion m{hn::GetLane(hn::MaxOfLanes(d, max_d2)), hn::GetLane(hn::SumOfLanes(d, sum_d2)), 0.0};
   for (const hn::CappedTag<double, 1> one; i < end; ++i) {  // the last few grains, one at a time
@@ -65,16 +66,17 @@ Motion kick_drift_pack_blocks(Particles& p, double dt, double g, const double* x
     const double d2 = hn::GetLane(kick_drift<Sleeping>(one, p, dt, g, x0, y0, mobile, i).d2);
     m.max_d2 = std::max(m.max_d2, d2);
     m.sum_d2 += d2;
-    records[i] = record_of(p, i);
+    if (records) records[i] = record_of(p, i);
+    if (floats.records) floats.records[i] = float_record_of(p, floats.corner_x, floats.corner_y, i);
   }
   return m;
 }
 
 Motion kick_drift_pack_range(Particles& p, double dt, double g, const double* x0, const double* y0,
                              GrainRecord* records, std::size_t begin, std::size_t end, const double* mobile,
-                             const std::uint8_t* awake_blocks) {
-  return mobile ? kick_drift_pack_blocks<true>(p, dt, g, x0, y0, records, begin, end, mobile, awake_blocks)
-                : kick_drift_pack_blocks<false>(p, dt, g, x0, y0, records, begin, end, nullptr, nullptr);
+                             const std::uint8_t* awake_blocks, const FloatRecordsOut& floats) {
+  return mobile ? kick_drift_pack_blocks<true>(p, dt, g, x0, y0, records, begin, end, mobile, awake_blocks, floats)
+                : kick_drift_pack_blocks<false>(p, dt, g, x0, y0, records, begin, end, nullptr, nullptr, floats);
 }
 
 }  // namespace
@@ -88,8 +90,10 @@ namespace gd {
 HWY_EXPORT(kick_drift_pack_range);
 
 Motion kick_drift_pack(Particles& p, double dt, double g, const double* x0, const double* y0, GrainRecord* records,
-                       std::size_t begin, std::size_t end, const double* mobile, const std::uint8_t* awake_blocks) {
-  return HWY_DYNAMIC_DISPATCH(kick_drift_pack_range)(p, dt, g, x0, y0, records, begin, end, mobile, awake_blocks);
+                       std::size_t begin, std::size_t end, const double* mobile, const std::uint8_t* awake_blocks,
+                       const FloatRecordsOut& floats) {
+  return HWY_DYNAMIC_DISPATCH(kick_drift_pack_range)(p, dt, g, x0, y0, records, begin, end, mobile, awake_blocks,
+                                                     floats);
 }
 
 }  // namespace gd

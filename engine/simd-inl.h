@@ -123,6 +123,99 @@ inline void store_records(const Records& g, GrainRecord* rec) {
 }
 #endif
 
+// Precision::Float: a full vector of floats holds two rows of neighbours of a part's grains (rows r and r + 1 in
+// its lower and upper half), or one on a target of one lane.
+using DF = hn::ScalableTag<float>;
+using VF = hn::Vec<DF>;
+inline constexpr std::size_t float_rows = hn::MaxLanes(DF()) / lanes;
+static_assert(float_rows == 1 || float_rows == 2);
+
+struct FloatFields {
+  VF x, y, vx, vy, omega, radius, inv_mass, inv_inertia;
+};
+
+// The float records of grains lo[0 .. lanes) and (two rows) hi[0 .. lanes), one vector per field. Any exact
+// load gives the same bits; AVX-512 takes the records as 256-bit rows and transposes them in registers.
+inline FloatFields load_float_records(const FloatRecord* rec, const std::int32_t* lo, const std::int32_t* hi) {
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+  __m512 z[8];
+  for (int m = 0; m < 8; ++m)
+    z[m] = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_load_ps(&rec[lo[m]].x)), _mm256_load_ps(&rec[hi[m]].x), 1);
+  __m512 t[8], u[8];
+  for (int m = 0; m < 8; m += 2) t[m] = _mm512_unpacklo_ps(z[m], z[m + 1]), t[m + 1] = _mm512_unpackhi_ps(z[m], z[m + 1]);
+  for (int m = 0; m < 8; m += 4) {
+    u[m] = _mm512_shuffle_ps(t[m], t[m + 2], 0x44);
+    u[m + 1] = _mm512_shuffle_ps(t[m], t[m + 2], 0xEE);
+    u[m + 2] = _mm512_shuffle_ps(t[m + 1], t[m + 3], 0x44);
+    u[m + 3] = _mm512_shuffle_ps(t[m + 1], t[m + 3], 0xEE);
+  }
+  const __m512i first = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
+  const __m512i second = _mm512_setr_epi32(4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31);
+  VF f[8];
+  for (int m = 0; m < 4; ++m) {
+    f[m] = VF{_mm512_permutex2var_ps(u[m], first, u[m + 4])};
+    f[m + 4] = VF{_mm512_permutex2var_ps(u[m], second, u[m + 4])};
+  }
+  return {f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]};
+#else
+  constexpr std::size_t n = hn::MaxLanes(DF());
+  HWY_ALIGN float buf[8][n];
+  for (std::size_t l = 0; l < n; ++l) {
+    const float* r = &rec[l < lanes ? lo[l] : hi[l - lanes]].x;
+    for (std::size_t f = 0; f < 8; ++f) buf[f][l] = r[f];
+  }
+  const DF df;
+  return {hn::Load(df, buf[0]), hn::Load(df, buf[1]), hn::Load(df, buf[2]), hn::Load(df, buf[3]),
+          hn::Load(df, buf[4]), hn::Load(df, buf[5]), hn::Load(df, buf[6]), hn::Load(df, buf[7])};
+#endif
+}
+
+// The inverse for consecutive grains: the float records of Precision::Float, positions relative to the
+// corners (float_record_of's operations). AVX-512: the demoted fields transposed 8 x 8 in registers.
+inline void store_float_records(const Records& g, const double* corner_x, const double* corner_y, FloatRecord* rec) {
+  const D d;
+  const hn::Rebind<float, D> df;
+  const hn::Vec<decltype(df)> f[8] = {
+      hn::DemoteTo(df, g.x - hn::LoadU(d, corner_x)), hn::DemoteTo(df, g.y - hn::LoadU(d, corner_y)),
+      hn::DemoteTo(df, g.vx),     hn::DemoteTo(df, g.vy), hn::DemoteTo(df, g.omega), hn::DemoteTo(df, g.radius),
+      hn::DemoteTo(df, g.inv_mass), hn::DemoteTo(df, g.inv_inertia)};
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+  __m256 t[8], u[8];
+  for (int k = 0; k < 8; k += 2) t[k] = _mm256_unpacklo_ps(f[k].raw, f[k + 1].raw), t[k + 1] = _mm256_unpackhi_ps(f[k].raw, f[k + 1].raw);
+  for (int k = 0; k < 8; k += 4) {
+    u[k] = _mm256_shuffle_ps(t[k], t[k + 2], 0x44);
+    u[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], 0xEE);
+    u[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0x44);
+    u[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0xEE);
+  }
+  for (int k = 0; k < 4; ++k) {
+    _mm256_store_ps(&rec[k].x, _mm256_permute2f128_ps(u[k], u[k + 4], 0x20));
+    _mm256_store_ps(&rec[k + 4].x, _mm256_permute2f128_ps(u[k], u[k + 4], 0x31));
+  }
+#else
+  HWY_ALIGN float buf[8][lanes];
+  for (std::size_t k = 0; k < 8; ++k) hn::Store(f[k], df, buf[k]);
+  for (std::size_t l = 0; l < lanes; ++l) {
+    float* r = &rec[l].x;
+    for (std::size_t k = 0; k < 8; ++k) r[k] = buf[k][l];
+  }
+#endif
+}
+
+// table[code] (16 entries) for the codes lo[0 .. lanes) and (two rows) hi[0 .. lanes): the pairs' cell offsets.
+inline VF offsets(const float* table, const std::uint8_t* lo, const std::uint8_t* hi) {
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+  const __m128i codes = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(lo)),
+                                           _mm_loadl_epi64(reinterpret_cast<const __m128i*>(hi)));
+  return VF{_mm512_permutexvar_ps(_mm512_cvtepu8_epi32(codes), _mm512_loadu_ps(table))};
+#else
+  constexpr std::size_t n = hn::MaxLanes(DF());
+  HWY_ALIGN float buf[n];
+  for (std::size_t l = 0; l < n; ++l) buf[l] = table[l < lanes ? lo[l] : hi[l - lanes]];
+  return hn::Load(DF(), buf);
+#endif
+}
+
 }  // namespace simd
 }  // namespace HWY_NAMESPACE
 }  // namespace gd

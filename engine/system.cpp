@@ -62,7 +62,7 @@ void System::build_lists(bool sort) {
     nl_.renumber(order);
     if (params_.sleep.enabled) sleep_.state.permute(order);
   }
-  if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec);
+  if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec, params_.law.precision);
   if (params_.sleep.enabled) {
     sleep_.mark(nl_);
     if (sorting) sleep_.activate_all();
@@ -114,10 +114,14 @@ Motion System::kick_and_drift() {
   Executor& exec = executor();
   const Split split = grain_pieces(n, exec);
   std::vector<Motion> part(split.pieces);
+  // The float kernel reads only the float records; the sleep's tests read the double ones.
+  const bool in_float = params_.law.precision == Precision::Float;
+  GrainRecord* records = in_float && !sleeping ? nullptr : simd_.records().data();
+  const FloatRecordsOut floats = in_float ? simd_.float_records() : FloatRecordsOut{};
   exec.run(split.pieces, [&](std::size_t t) {
-    part[t] = kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), simd_.records().data(),
+    part[t] = kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), records,
                               grain_at(split.begin(t), n), grain_at(split.end(t), n), mobile,
-                              sleeping ? sleep_.awake_blocks() : nullptr);
+                              sleeping ? sleep_.awake_blocks() : nullptr, floats);
   });
   Motion motion;
   for (const Motion& m : part) {

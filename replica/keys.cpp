@@ -164,6 +164,12 @@ Keys declare() {
          "friction.cap_fraction, so the regularisation does not change with the step; 0 = off (docs/model.md)",
          Range::at_least(0), MEMBER(drag.cap_time));
   k.schema.later();  // the results of the campaign so far do not name it
+  k.choice("drag.precision", Precision::Double, {{"double", Precision::Double}, {"float", Precision::Float}},
+           "arithmetic of the grain-grain pairs during the drag (the settling is double): float evaluates them in "
+           "single precision from cell-relative positions, ~1.18x the step (docs/accuracy.md); walls, intruder and "
+           "integration stay double",
+           MEMBER(drag.precision));
+  k.schema.later();  // the results of the campaign so far do not name it
 
   k.integer("profiles.bins", 72, "angular bins of phi over [-pi, pi)", Range::at_least(1), MEMBER(measure.phi_bins));
   k.real("fields.window", 0.30, "m", "side of the square window centred on the intruder", Range::above(0),

@@ -32,6 +32,7 @@ struct DragSpec {
   double skip_end;         // m of travel excluded at the end
   double dt_factor;        // the drag's time step over the settling's (system.dt)
   double cap_time;         // s, the drag's slip cap as a time (ContactLaw::cap_time); 0: friction.cap_fraction
+  Precision precision;     // of the grain-grain pairs during the drag (ContactLaw::precision)
   bool operator==(const DragSpec&) const = default;
 };
 
@@ -66,10 +67,12 @@ struct ReplicaSpec {
   double froude() const { return drag.speed * drag.speed / (system.g * intruder_diameter); }
   // The time step of the drag phase; the settling steps by system.dt.
   double drag_dt() const { return system.dt * drag.dt_factor; }
-  // The contact law of the drag phase: the settling's, with the drag's own slip cap (drag.cap_time).
+  // The contact law of the drag phase: the settling's, with the drag's own slip cap (drag.cap_time) and
+  // arithmetic (drag.precision).
   ContactLaw drag_law() const {
     ContactLaw law = system.law;
     law.cap_time = drag.cap_time;
+    law.precision = drag.precision;
     return law;
   }
   std::uint64_t drag_steps() const;

@@ -4,7 +4,9 @@
 // (AVX-512, AVX2, SSE4, ..., forced one after the other); and whole runs with list rebuilds and sorting.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "engine/forces_simd.hpp"
 #include "engine/integrator.hpp"
@@ -23,7 +25,7 @@ ForceResult reference(const ForceSetup& s, Particles& p, const NeighbourList& nl
 ForceResult simd(const ForceSetup& s, Particles& p, const NeighbourList& nl, const Intruder* in) {
   SimdForces kernel;
   SerialExecutor serial;
-  kernel.rebuild(p, nl, serial);
+  kernel.rebuild(p, nl, serial, s.law.precision);
   ForceResult r;
   kernel.evaluate(s, p, nl, in, r, serial);
   kernel.add_wall_loads(r);
@@ -38,12 +40,18 @@ void expect_kernels_agree(Particles p, const Intruder* in, double width) {
   nl.build(p, in);
   EachTarget each;
   ASSERT_GE(each.targets.size(), 2u);
-  for (const FrictionModel fm : {FrictionModel::Sign, FrictionModel::SlipCap, FrictionModel::Viscous}) {
+  for (const auto& [fm, precision] : {std::pair{FrictionModel::Sign, Precision::Double},
+                                      {FrictionModel::SlipCap, Precision::Double},
+                                      {FrictionModel::Viscous, Precision::Double},
+                                      {FrictionModel::SlipCap, Precision::Float},
+                                      {FrictionModel::Viscous, Precision::Float}}) {
     setup.law.friction = fm;
+    setup.law.precision = precision;
     Particles by_reference = p;
     const ForceResult want = reference(setup, by_reference, nl, in);
     for (const std::int64_t target : each.targets) {
-      SCOPED_TRACE(simd_target_name(target) + " friction " + std::to_string(static_cast<int>(fm)));
+      SCOPED_TRACE(simd_target_name(target) + " friction " + std::to_string(static_cast<int>(fm)) +
+                   (precision == Precision::Float ? " float" : " double"));
       force_simd_target(target);
       ASSERT_EQ(simd_target(), simd_target_name(target));
       Particles by_simd = p;
@@ -97,22 +105,63 @@ TEST(Kernels, SettledBedAroundAnIntruder) {
   expect_kernels_agree(sys.grains(), &moving, spec.width);
 }
 
+// Precision::Float against double on a settled bed, pair by pair: a float separation formed from cell-relative
+// positions (float_frame.hpp) errs by a few ulp of the cell size (~5e-10 m for its 4.6 mm), so a contact's Hertz
+// force, ~delta^1.5, by 1.5 of that over its overlap, plus the law's own float rounding (~1e-6). From the
+// container's corner the separation would err by ~6e-8 m, beyond the bound for the surface's small overlaps.
+TEST(Kernels, FloatPairsErrByTheRoundingOfCellRelativePositions) {
+  BedSpec spec = default_spec().bed;
+  spec.grains = 500;
+  spec.width = 0.08;
+  System sys(generate_bed(spec, 3, std::nullopt), std::nullopt, box_params(spec.width));
+  for (int s = 0; s < 15000; ++s) sys.step();
+  sys.refresh();
+  Particles p = sys.grains();
+  ForceSetup setup{sys.params().law, sys.params().dt, sys.params().box};
+  setup.law.precision = Precision::Float;
+  ForceResult out;
+  forces_reference(setup, p, sys.neighbours(), nullptr, out);
+  const Particles& q = sys.grains();  // the forces in double
+  const NeighbourList& nl = sys.neighbours();
+  const double separation_error = 3 * 2.0 * std::ldexp(1.0, std::ilogb(nl.cells().size()) - 23);  // 3 ulp, twice
+  std::size_t contacts = 0, small = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    double bound = 0.0;
+    for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
+      const std::uint32_t j = nl.neighbours()[e];
+      const double delta = q.radius[i] + q.radius[j] - std::hypot(q.x[i] - q.x[j], q.y[i] - q.y[j]);
+      if (delta <= 0.0) continue;
+      ++contacts;
+      small += delta < 1e-6;
+      const double hertz = setup.law.kappa * std::pow(delta, 1.5);  // the pair's normal force, roughly
+      bound += hertz * (3e-6 + 1.5 * separation_error / delta) * (1.0 + setup.law.mu_pp);
+    }
+    EXPECT_LE(std::hypot(p.fx[i] - q.fx[i], p.fy[i] - q.fy[i]), bound + 1e-12) << "grain " << i;
+  }
+  EXPECT_GT(contacts, 2 * q.size());
+  EXPECT_GT(small, 10u);  // the bound is tested where float is weakest
+}
+
 // A whole run: the SIMD System (rebuilding its lists, sorting grains, packing records in the fused drift)
 // against the reference System, step after step.
 TEST(Kernels, WholeRunsGiveTheReferenceBits) {
   EachTarget each;
-  for (const Shape shape : {Shape::Circle, Shape::InvertedHalfCircle}) {
+  for (const auto& [shape, precision] : {std::pair{Shape::Circle, Precision::Double},
+                                         {Shape::InvertedHalfCircle, Precision::Double},
+                                         {Shape::Circle, Precision::Float}}) {
     const Intruder in = moving_intruder(shape);
     const Particles start = random_dense(21, 500, 0.12, 0.09, Exclusion{in.x, in.y, in.radius});
     SystemParams ref_params = box_params(0.12);
+    ref_params.law.precision = precision;
     ref_params.kernel = Kernel::Reference;
     System ref(start, in, ref_params);
     for (int s = 0; s < 1200; ++s) ref.step();
     ASSERT_GT(ref.list_builds(), 5u);
     for (const std::int64_t target : each.targets) {
-      SCOPED_TRACE(simd_target_name(target) + " " + std::string(shape_name(shape)));
+      SCOPED_TRACE(simd_target_name(target) + " " + std::string(shape_name(shape)) +
+                   (precision == Precision::Float ? " float" : ""));
       force_simd_target(target);
-      SystemParams params = box_params(0.12);
+      SystemParams params = ref_params;
       params.kernel = Kernel::Simd;
       System sys(start, in, params);
       for (int s = 0; s < 1200; ++s) sys.step();

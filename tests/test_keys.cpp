@@ -126,6 +126,7 @@ void expect_fidelity(const ReplicaSpec& s, const std::string& what) {
   EXPECT_EQ(s.system.dt, 1.749e-5) << what;  // 1e-3 sqrt(d1 / g), d1 = 3 mm
   EXPECT_EQ(s.drag_dt(), s.system.dt) << what;
   EXPECT_EQ(s.drag.cap_time, 0.0) << what;
+  EXPECT_EQ(s.drag.precision, Precision::Double) << what;
   EXPECT_FALSE(s.system.sleep.enabled) << what;
   EXPECT_FALSE(s.shared_bed) << what;
 }
@@ -170,6 +171,7 @@ TEST(Keys, EverySweepPresetHasAFidelityVariantAtThePapersModel) {
       ReplicaSpec shortcut = f;  // the fidelity replica with the preset's drag step and slip cap is the preset's
       shortcut.drag.dt_factor = p.drag.dt_factor;
       shortcut.drag.cap_time = p.drag.cap_time;
+      shortcut.drag.precision = p.drag.precision;
       ASSERT_TRUE(shortcut == p) << name << " replica " << i << " differs from its fidelity twin beyond the shortcut";
     }
   }

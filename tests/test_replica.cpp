@@ -351,6 +351,30 @@ TEST(Replica, DragCapTimeIsTheDragsOwnSlipCap) {
   EXPECT_NE(drag_with(2 * tau).at("drag_mean"), in.summary.at("drag_mean"));
 }
 
+// drag.precision = "float": the drag's pairs in float from the same bed (the key does not decide the bed). Another
+// trajectory, close to the double one over this short drag (the same steps, the drag within a few per cent, the
+// contacts within a few tenths); and resumed at every checkpoint (the float records are rebuilt from the state) it
+// finishes as the run that never stopped.
+TEST(Replica, DragInFloatIsAnotherCloseTrajectoryAndResumesBitIdentical) {
+  const Inline& in = inline_run();
+  const cfg::Config config = small_config({"drag.precision=float"});
+  const ReplicaSpec spec = to_spec(config, "small.toml");
+  ASSERT_EQ(spec.drag_law().precision, Precision::Float);
+  Replica straight = Replica::from_bed(spec, *in.bed);
+  run_to_end(straight);
+  const auto s = summary_of(straight);
+  EXPECT_EQ(s.at("steps"), in.summary.at("steps"));
+  EXPECT_NE(s.at("drag_mean"), in.summary.at("drag_mean"));
+  EXPECT_NEAR(s.at("drag_mean"), in.summary.at("drag_mean"), 0.05 * std::fabs(in.summary.at("drag_mean")));
+  EXPECT_NEAR(s.at("contacts_mean"), in.summary.at("contacts_mean"), 0.5);
+  store::write_replica(in.dir / "float-straight.h5", straight, config);
+  int resumes = 0;
+  const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "float-ckpt.h5",
+                                                     [&](const ReplicaState&) { ++resumes; });
+  EXPECT_GE(resumes, 2);
+  EXPECT_TRUE(same_result(in.dir / "float-straight.h5", in.dir / "float-resumed.h5", r, config));
+}
+
 // The sleep state (who sleeps, their anchors and rest forces) is part of a checkpoint: a drag with sleeping grains
 // resumed at every checkpoint finishes as the one that never stopped.
 TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "parallel/tbb_executor.hpp"
 #include "tests/kernel_scenes.hpp"
@@ -13,9 +14,11 @@
 namespace gd::test {
 namespace {
 
-System run(const Particles& start, const Intruder& in, Kernel kernel, Executor* exec, int steps) {
+System run(const Particles& start, const Intruder& in, Kernel kernel, Executor* exec, int steps,
+           Precision precision = Precision::Double) {
   SystemParams params = box_params(0.12);
   params.kernel = kernel;
+  params.law.precision = precision;
   params.sort_grains = true;
   System sys(start, in, params);
   sys.set_executor(exec);
@@ -25,17 +28,19 @@ System run(const Particles& start, const Intruder& in, Kernel kernel, Executor* 
 }
 
 TEST(Threads, ResultsDoNotDependOnTheThreadCount) {
-  for (const Shape shape : {Shape::Circle, Shape::HalfCircle}) {
-    SCOPED_TRACE(std::string(shape_name(shape)));
+  for (const auto& [shape, precision] : {std::pair{Shape::Circle, Precision::Double},
+                                         {Shape::HalfCircle, Precision::Double},
+                                         {Shape::Circle, Precision::Float}}) {
+    SCOPED_TRACE(std::string(shape_name(shape)) + (precision == Precision::Float ? " float" : ""));
     const Intruder in = moving_intruder(shape);
     const Particles start = random_dense(31, 800, 0.12, 0.09, Exclusion{in.x, in.y, in.radius});
-    const System ref = run(start, in, Kernel::Reference, nullptr, 1500);
+    const System ref = run(start, in, Kernel::Reference, nullptr, 1500, precision);
     ASSERT_GT(ref.list_builds(), 5u);
     for (const std::size_t threads : {1, 2, 3}) {
       SCOPED_TRACE(threads);
       parallel::TbbExecutor exec(threads);
       EXPECT_EQ(exec.concurrency(), threads);
-      const System sys = run(start, in, Kernel::Simd, &exec, 1500);
+      const System sys = run(start, in, Kernel::Simd, &exec, 1500, precision);
       EXPECT_EQ(sys.list_builds(), ref.list_builds());
       expect_same_grains(sys.grains(), ref.grains());
       expect_same_result(sys.forces(), ref.forces());

@@ -84,6 +84,10 @@ for eta in (0.1, 0.4):
     SETTINGS[f"eta-{eta:g}"] = ("slip cap at the paper's step", f"eta = {eta:g}",
                                 [f"drag.cap_time={1.749e-5 / eta:.6g}"])
 
+# The drag's grain-grain pairs in float from cell-relative positions (drag.precision; docs/accuracy.md, "The eighth
+# session"): a drag key, so paired on the reference's beds.
+SETTINGS["float"] = ("float arithmetic", "the drag's pairs in float", ["drag.precision=float"])
+
 # Shared beds (docs/model.md, "Shared beds"): the seed's bed settled once without an intruder, the point's intruder
 # placed into it and the bed settled again around it. Not paired with the reference's bed (another bed of the same
 # seed): the bias is the mean over seeds of independent differences, its standard error their scatter.
