@@ -7,9 +7,5 @@ target_compile_definitions(graindrag_bench_scene PRIVATE GRAINDRAG_BENCH_CACHE="
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE graindrag_bench_scene graindrag_parallel benchmark::benchmark)
 
-add_executable(bench_kernels bench_kernels.cpp probe_float.cpp)
-# The float probe is AVX-512 code throughout (the benchmark skips it on a CPU without); GCC's vector types
-# as template arguments and its own intrinsics' headers warn spuriously.
-set_source_files_properties(probe_float.cpp PROPERTIES COMPILE_OPTIONS
-  "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-ignored-attributes;-Wno-maybe-uninitialized")
+add_executable(bench_kernels bench_kernels.cpp)
 target_link_libraries(bench_kernels PRIVATE graindrag_bench_scene graindrag_parallel benchmark::benchmark)

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <vector>
 
-#include "bench/probe_float.hpp"
 #include "bench/scene.hpp"
 #include "parallel/tbb_executor.hpp"
 #include "engine/forces_simd.hpp"
@@ -76,37 +75,40 @@ BENCHMARK(BM_ForcesSimd)
 
 // Walls and intruder as the reference does them (a pass over all grains for the walls), and the intruder
 // alone (scalar in every kernel): the walls cost the difference.
-// The float probe (bench/probe_float.cpp) on the same scene, lists built afresh: its speed, against
-// BM_ForcesSimd/target:0 (which also does the walls, the intruder's candidates and the worst overlap), and its
-// forces against the same pairs summed in double. Counters: a grain's error in net force (torque) over the sum
-// of the magnitudes of its pair forces (torques), median and largest over the grains.
-void BM_ForcesFloatProbe(benchmark::State& state) {
-  if (!FloatProbe::supported()) return state.SkipWithError("the probe needs AVX-512");
+// How far the float drag's forces are from double's on the same state (drag.precision, docs/accuracy.md):
+// a grain's error in net force (torque), float kernel against double kernel (they differ in the pairs only), over
+// the sum of the magnitudes of its pair forces (torques) in double; the median and the largest over the grains.
+void BM_FloatForceError(benchmark::State& state) {
   ForceScene f;
-  const std::size_t n = f.p.size();
-  NeighbourList nl(f.sys.params().skin);
-  nl.build(f.p, f.sys.intruder());
-  LaneList lanes;
-  lanes.build(nl, static_cast<std::uint32_t>(n));
-  FloatProbe probe(f.p, nl, lanes);
-  for (auto _ : state) probe.evaluate(f.s.law, f.s.dt);
-  pairs_counter(state, f.sys);
-
+  const NeighbourList& nl = f.sys.neighbours();
+  SerialExecutor serial;
+  auto forces_in = [&](Precision precision) {
+    ForceSetup s = f.s;
+    s.law.precision = precision;
+    Particles p = f.p;
+    SimdForces kernel;
+    kernel.rebuild(p, nl, serial, precision);
+    ForceResult out;
+    kernel.evaluate(s, p, nl, f.sys.intruder(), out, serial);
+    return p;
+  };
+  Particles in_float, in_double;
+  for (auto _ : state) in_float = forces_in(Precision::Float), in_double = forces_in(Precision::Double);
   const LawTerms<double> k = make_terms(f.s.law, f.s.dt);
   const Particles& p = f.p;
   std::vector<double> force_error, torque_error;
-  for (std::size_t i = 0; i < n / LaneList::lanes * LaneList::lanes; ++i) {  // the probe skips a partial block
-    double fx = 0.0, fy = 0.0, tau = 0.0, size = 0.0, torque_size = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double size = 0.0, torque_size = 0.0;
     for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
       const std::uint32_t j = nl.neighbours()[e];
       const BodyForce<double> b = grain_grain<FrictionModel::SlipCap>(
           k, f.s.law.mu_pp, p.x[i] - p.x[j], p.y[i] - p.y[j], p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.radius[i],
           p.radius[j], p.omega[i], p.omega[j], p.inv_mass[i], p.inv_mass[j], p.inv_inertia[i], p.inv_inertia[j]);
-      fx += b.fx, fy += b.fy, tau += b.torque;
       size += std::hypot(b.fx, b.fy), torque_size += std::fabs(b.torque);
     }
-    if (size > 0.0) force_error.push_back(std::hypot(probe.fx()[i] - fx, probe.fy()[i] - fy) / size);
-    if (torque_size > 0.0) torque_error.push_back(std::fabs(probe.torque()[i] - tau) / torque_size);
+    if (size > 0.0)
+      force_error.push_back(std::hypot(in_float.fx[i] - in_double.fx[i], in_float.fy[i] - in_double.fy[i]) / size);
+    if (torque_size > 0.0) torque_error.push_back(std::fabs(in_float.torque[i] - in_double.torque[i]) / torque_size);
   }
   auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
@@ -117,7 +119,7 @@ void BM_ForcesFloatProbe(benchmark::State& state) {
   state.counters["torque_error_median"] = median(torque_error);
   state.counters["torque_error_max"] = *std::max_element(torque_error.begin(), torque_error.end());
 }
-BENCHMARK(BM_ForcesFloatProbe)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FloatForceError)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_BoundariesReference(benchmark::State& state) {
   ForceScene f;

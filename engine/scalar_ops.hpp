@@ -1,29 +1,30 @@
 #pragma once
 // The scalar twin of the SIMD layer: the handful of Highway operations the force evaluators use, for double
-// (and float).
+// (and float, Precision::Float's reference).
 // An evaluator written against these names compiles unchanged for double and for a Highway vector
 // (whose operations are found by argument-dependent lookup), and both perform the same IEEE operations
 // in the same order, so the scalar reference and every SIMD width give the same bits.
 #include <cmath>
+#include <concepts>
 
 namespace gd {
 
-inline double Sqrt(double v) { return std::sqrt(v); }
-inline double Max(double a, double b) { return a > b ? a : b; }
-inline double Min(double a, double b) { return a < b ? a : b; }
-inline double Abs(double v) { return std::fabs(v); }
-inline double Neg(double v) { return -v; }
-inline double CopySign(double magnitude, double sign) { return std::copysign(magnitude, sign); }
-inline double IfThenElse(bool m, double yes, double no) { return m ? yes : no; }
-inline double IfThenElseZero(bool m, double yes) { return m ? yes : 0.0; }
+template <std::floating_point R>
+inline R Sqrt(R v) { return std::sqrt(v); }
+template <std::floating_point R>
+inline R Max(R a, R b) { return a > b ? a : b; }
+template <std::floating_point R>
+inline R Min(R a, R b) { return a < b ? a : b; }
+template <std::floating_point R>
+inline R Abs(R v) { return std::fabs(v); }
+template <std::floating_point R>
+inline R Neg(R v) { return -v; }
+template <std::floating_point R>
+inline R CopySign(R magnitude, R sign) { return std::copysign(magnitude, sign); }
+template <std::floating_point R>
+inline R IfThenElse(bool m, R yes, R no) { return m ? yes : no; }
+template <std::floating_point R>
+inline R IfThenElseZero(bool m, R yes) { return m ? yes : R{0}; }
 inline bool And(bool a, bool b) { return a && b; }
-// The same for float (Precision::Float's reference).
-inline float Sqrt(float v) { return std::sqrt(v); }
-inline float Max(float a, float b) { return a > b ? a : b; }
-inline float Min(float a, float b) { return a < b ? a : b; }
-inline float Abs(float v) { return std::fabs(v); }
-inline float Neg(float v) { return -v; }
-inline float CopySign(float magnitude, float sign) { return std::copysign(magnitude, sign); }
-inline float IfThenElseZero(bool m, float yes) { return m ? yes : 0.0f; }
 
 }  // namespace gd
