@@ -147,6 +147,11 @@ Keys declare() {
   k.real("settle.median_speed", 1e-4, "m/s", "rest: median grain speed below", Range::above(0),
          MEMBER(settle.median_speed));
   k.real("settle.max_speed", 1e-2, "m/s", "rest: every grain slower than", Range::above(0), MEMBER(settle.max_speed));
+  k.boolean("settle.sleep", false,
+            "grains sleep while the bed settles (and while a shared bed relaxes), by the sleep.* thresholds; the drag "
+            "starts with every grain awake (docs/accuracy.md, \"The settling's step\")",
+            MEMBER(settle.sleep));
+  k.schema.later();  // the results of the campaign so far do not name it
 
   k.real(std::string(key::speed), 1.03, "m/s", "V", Range::above(0), MEMBER(drag.speed));
   k.real("drag.distance", 0.81, "m", "travel of the intruder (270 d1)", Range::above(0), MEMBER(drag.distance));

@@ -55,11 +55,11 @@ std::optional<Intruder> settling_intruder(const ReplicaSpec& spec) {
   return held_intruder(spec);
 }
 
-// Grains sleep during the drag only (the settling bed is integrated whole), and the drag has its own step and
-// may have its own slip cap.
+// Grains sleep in the drag by sleep.enabled and in the settling by settle.sleep (a drag starts from its bed with
+// every grain awake), and the drag has its own step and may have its own slip cap.
 SystemParams params_of(const ReplicaSpec& spec, Phase phase) {
   SystemParams p = spec.system;
-  p.sleep.enabled = p.sleep.enabled && phase == Phase::Drag;
+  p.sleep.enabled = phase == Phase::Drag ? p.sleep.enabled : spec.settle.sleep;
   if (phase == Phase::Drag) {
     p.dt = spec.drag_dt();
     p.law = spec.drag_law();

@@ -64,7 +64,7 @@ struct ReplicaState {
   Profiles profiles;
   Fields fields;
   std::vector<Frame> frames;
-  SleepState sleep;           // sleeping grains during the drag (empty when off)
+  SleepState sleep;           // sleeping grains, in the drag or the settling (empty when off)
   double wall_seconds = 0.0;  // of the drag so far
 };
 

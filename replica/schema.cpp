@@ -32,24 +32,28 @@ const ReplicaSpec& default_spec() {
   return spec;
 }
 
-bool decides_bed(std::string_view key) {
-  for (std::string_view table : {"drag.", "profiles.", "fields.", "snapshots.", "sleep."})
+bool decides_bed(const cfg::Config& c, std::string_view key, bool shared) {
+  if (shared && key.starts_with("intruder.")) return false;
+  // The sleep's thresholds shape a bed that sleeps while it settles; its switch is the drag's.
+  if (key.starts_with("sleep.")) return key != "sleep.enabled" && c.boolean("settle.sleep");
+  for (std::string_view table : {"drag.", "profiles.", "fields.", "snapshots."})
     if (key.starts_with(table)) return false;
   return true;
 }
 
-bool decides_shared_bed(std::string_view key) { return decides_bed(key) && !key.starts_with("intruder."); }
-
-std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b, bool shared) {
-  return cfg::first_difference(a, b, shared ? decides_shared_bed : decides_bed);
-}
-
-std::string shared_bed_text(const cfg::Config& c) {
+std::string bed_text(const cfg::Config& c, bool shared) {
   std::string text;
   for (const cfg::KeySpec& k : c.schema().keys())
-    if (decides_shared_bed(k.key)) text += k.key + " = " + cfg::to_toml(c.value(k.key)) + "\n";
+    if (decides_bed(c, k.key, shared)) text += k.key + " = " + cfg::to_toml(c.value(k.key)) + "\n";
   return text;
 }
+
+std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b, bool shared) {
+  return cfg::first_difference(a, b, [&](std::string_view key) {
+    return decides_bed(a, key, shared) || decides_bed(b, key, shared);
+  });
+}
+
 
 ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   ReplicaSpec s = spec_of(c);

@@ -18,16 +18,15 @@ ReplicaSpec to_spec(const cfg::Config& config, std::string_view source, bool dra
 // Every key at its default: the paper's scene (for programs and tests that set up a scene without a config).
 const ReplicaSpec& default_spec();
 
-// Keys whose values decide the settled bed: all but the drag and its measurements. A bed is reused only by a
-// run that agrees with it on every one of them.
-bool decides_bed(std::string_view key);
-// Those that decide a shared bed (bed.shared, settled without the intruder): all those but the intruder's.
-bool decides_shared_bed(std::string_view key);
+// Whether key's value decides the settled bed of config c: every key but the drag's and its measurements', and
+// the sleep's thresholds only when the bed sleeps while it settles (settle.sleep); with `shared` (bed.shared,
+// settled without the intruder) the intruder's keys neither. A bed is reused only by a run that agrees with it on
+// every one of them.
+bool decides_bed(const cfg::Config& c, std::string_view key, bool shared = false);
+// Those keys with their values, one "key = value" line each: what names a bed.
+std::string bed_text(const cfg::Config& c, bool shared = false);
 
 // The first bed-deciding key (of a shared bed if `shared`) on which two configs differ, or "" when they agree.
 std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b, bool shared = false);
-
-// The values of the keys that decide a shared bed, one "key = value" line each: what names it.
-std::string shared_bed_text(const cfg::Config& c);
 
 }  // namespace gd::replica

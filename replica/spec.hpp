@@ -21,6 +21,7 @@ struct SettleSpec {
   double ke_per_grain;    // J
   double median_speed;    // m/s
   double max_speed;       // m/s
+  bool sleep;             // grains sleep while settling, by the sleep.* thresholds (docs/accuracy.md)
   bool operator==(const SettleSpec&) const = default;
 };
 

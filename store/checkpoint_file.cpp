@@ -63,7 +63,7 @@ constexpr std::array<Bound<Frame, std::vector<double>>, 6> kFrameArrays{{{{"x", 
                                                                          {{"radius", "m"}, &Frame::radius},
                                                                          {{"omega", "rad s-1"}, &Frame::omega}}};
 
-// /checkpoint/sleep (a drag with sleeping grains): the sleep state, one value per grain.
+// /checkpoint/sleep (sleeping grains, in the drag or the settling): the sleep state, one value per grain.
 constexpr std::array<Bound<SleepState, AlignedVector<double>>, 7> kSleepArrays{{
     {{"mobile", "1"}, &SleepState::mobile},
     {{"anchor_x", "m"}, &SleepState::anchor_x},

@@ -136,9 +136,9 @@ Outcome settle_bed(const Context& ctx, std::size_t b, std::string& why) {
     // bed.shared: the seed's shared bed first, then this bed's intruder placed into it and the bed settled
     // again around it. The shared bed is named by the values that decide it, and settled under the config of
     // the plan's first bed that shares it, whichever process gets to it (its checkpoint names that config).
-    const std::string text = shared_bed_text(config);
+    const std::string text = bed_text(config, true);
     const std::string shared_id = "shared-" + config_hash(text).substr(0, 12);
-    const auto shares = [&](const PlannedBed& other) { return shared_bed_text(ctx.plan.configs[other.first]) == text; };
+    const auto shares = [&](const PlannedBed& other) { return bed_text(ctx.plan.configs[other.first], true) == text; };
     const auto& beds = ctx.plan.table.beds;
     const cfg::Config& shared_config = ctx.plan.configs[std::find_if(beds.begin(), beds.end(), shares)->first];
     const fs::path shared_file = ctx.layout.bed(shared_id);

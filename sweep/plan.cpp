@@ -78,9 +78,7 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
   }
 
   const cfg::Schema& schema = replica_schema();
-  std::vector<std::string> bed_keys;
   for (const cfg::KeySpec& k : schema.keys()) {
-    if (decides_bed(k.key)) bed_keys.push_back(k.key);
     // Keys every results table has as columns; the others become columns only when they vary.
     if (k.key == key::seed || k.key == key::shape || k.key == key::speed || k.key == key::depth) continue;
     const auto differs = [&](const cfg::Config& c) { return !(c.value(k.key) == plan.configs.front().value(k.key)); };
@@ -106,12 +104,12 @@ Plan make_plan(const cfg::Sweep& sweep, std::string_view source) {
     r.froude = s.froude();
     for (const std::string& k : t.extra_keys) r.extras.push_back(cfg::to_toml(c.value(k)));
 
-    const auto [bed, new_bed] = beds.try_emplace(joined_values(c, bed_keys), t.beds.size());
+    const auto [bed, new_bed] = beds.try_emplace(bed_text(c), t.beds.size());
     if (new_bed) {
       const std::uint64_t steps =
           !s.shared_bed ? s.settle_steps_estimate()
                         : s.resettle_steps_estimate() +
-                              (shared_beds.insert(shared_bed_text(c)).second ? s.settle_steps_estimate() : 0);
+                              (shared_beds.insert(bed_text(c, true)).second ? s.settle_steps_estimate() : 0);
       t.beds.push_back({"", i, {}, s.bed.grains, steps});
     }
     r.bed = bed->second;

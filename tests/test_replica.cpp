@@ -175,6 +175,50 @@ TEST(Replica, ResumedFromCheckpointsFinishesBitIdentical) {
   EXPECT_TRUE(same_result(in.result, in.dir / "resumed.h5", *r, in.config));
 }
 
+// settle.sleep: grains fall asleep while the bed settles, the sleep state is part of a settling checkpoint (a
+// replica resumed there finishes bit-identical), the bed still reaches the rest criterion, and it rests at the
+// height of the bed settled awake from the same poured grains.
+TEST(Replica, SettlingAsleepRestsLikeTheAwakeBedAndResumesBitIdentical) {
+  const Inline& awake = inline_run();
+  const cfg::Config config = small_config({"settle.sleep=true"});
+  const ReplicaSpec spec = to_spec(config, "small.toml");
+  const std::filesystem::path dir = scratch("settle-sleep");
+
+  Replica straight = Replica::fresh(spec);
+  std::optional<Bed> bed;
+  std::size_t most_asleep = 0;
+  run_to_end(straight, [&](Replica& r, Replica::Stop s) {
+    if (r.phase() == Phase::Settle && s == Replica::Stop::Checkpoint) {
+      const ReplicaState st = r.state();
+      EXPECT_EQ(st.sleep.size(), st.grains.size());
+      most_asleep = std::max<std::size_t>(most_asleep, std::count(st.sleep.mobile.begin(), st.sleep.mobile.end(), 0.0));
+    }
+    if (s == Replica::Stop::Settled) bed = r.bed();
+    if (r.phase() == Phase::Drag && s == Replica::Stop::Checkpoint)
+      EXPECT_TRUE(r.state().sleep.mobile.empty()) << "the drag starts with every grain awake and sleep.enabled off";
+    return false;
+  });
+  ASSERT_TRUE(bed);
+  EXPECT_GT(most_asleep, spec.bed.grains / 4) << "most of a settling bed should fall asleep before it rests";
+  EXPECT_NEAR(bed->settle.surface_height, awake.bed->settle.surface_height, spec.bed.d_large);
+  EXPECT_LT(bed->settle.max_speed, spec.settle.max_speed);
+  store::write_replica(dir / "straight.h5", straight, config);
+
+  const std::filesystem::path ckpt = dir / "ckpt.h5";
+  std::optional<Replica> r(Replica::fresh(spec));
+  int checkpoints = 0;
+  for (;;) {
+    const Replica::Stop s = r->advance();
+    if (s == Replica::Stop::Done) break;
+    if (s != Replica::Stop::Checkpoint || r->phase() != Phase::Settle || ++checkpoints % 2) continue;
+    store::write_checkpoint(ckpt, r->state(), config);
+    r.reset();
+    r.emplace(Replica::resume(spec, store::read_checkpoint(ckpt, config)));
+  }
+  EXPECT_GE(checkpoints, 4);
+  EXPECT_TRUE(same_result(dir / "straight.h5", dir / "resumed.h5", *r, config));
+}
+
 // A drag from `bed` rebuilt from its checkpoint file at every checkpoint; on_resume sees each state read back.
 template <class F>
 Replica drag_resumed_at_every_checkpoint(const ReplicaSpec& spec, const cfg::Config& config, const Bed& bed,

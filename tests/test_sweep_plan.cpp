@@ -113,6 +113,14 @@ TEST(SweepPlan, KeysThatVaryBecomeColumnsOthersDoNot) {
   EXPECT_EQ(p.table.cells, 2u);
 }
 
+// The sleep's thresholds shape the bed only when it sleeps while settling; the drag's sleep switch never does.
+TEST(SweepPlan, SleepKeysDecideTheBedOnlyWhenTheSettlingSleeps) {
+  const std::string axes = "[axes]\n\"sleep.wake_acceleration\" = [50.0, 100.0]\n\"sleep.enabled\" = [false, true]\n";
+  EXPECT_EQ(plan_of(axes).table.beds.size(), 1u);
+  EXPECT_EQ(plan_of(axes + "[set]\n\"settle.sleep\" = true\n").table.beds.size(), 2u);
+  EXPECT_EQ(plan_of("[axes]\n\"settle.sleep\" = [false, true]\n").table.beds.size(), 2u);
+}
+
 TEST(SweepPlan, AnInconsistentReplicaIsNamedWithItsKey) {
   try {
     plan_of("[axes]\n\"intruder.depth\" = [0.035, 0.2]\n");

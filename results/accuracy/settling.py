@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""What a coarser step does to the settling (issue 9, section 2): its cost and the packing it produces.
+"""What a coarser step or sleeping grains do to the settling (issue 9, section 2): its cost and the packing it
+produces.
 
 Each seed's 31276-grain bed (config/default.toml, the circle at D = 7.5 cm held in it) is settled at the paper's
 step and with the settings below, to the same rest criterion, and compared: the settling's simulated time, steps and
@@ -8,7 +9,7 @@ to 5 cm below the surface, clear of the side walls and the intruder), and the co
 go to results/accuracy/settling.csv (atomic, resumable: rows already there are skipped); the beds stay in
 runs/accuracy/settling/.
 
-    GRAINDRAG=build/graindrag /usr/bin/python3 results/accuracy/settling.py run --settings x1,x2,x2-cap,x4-cap --seeds 1-5
+    GRAINDRAG=build/graindrag /usr/bin/python3 results/accuracy/settling.py run --settings x1,x2,x2-cap,x4-cap,sleep --seeds 1-5
     /usr/bin/python3 results/accuracy/settling.py table      # the comparison, paired by seed, as markdown
 """
 import argparse
@@ -33,7 +34,9 @@ PAPER_DT = 1.749e-05
 # contact's slip per step, i.e. the same per unit time as the paper's (the settling's twin of the drag's ct-x2).
 SETTINGS = {"x1": [], "x2": [f"time.dt={2 * PAPER_DT:.6g}"],
             "x2-cap": [f"time.dt={2 * PAPER_DT:.6g}", "friction.cap_fraction=0.4"],
-            "x4-cap": [f"time.dt={4 * PAPER_DT:.6g}", "friction.cap_fraction=0.8"]}
+            "x4-cap": [f"time.dt={4 * PAPER_DT:.6g}", "friction.cap_fraction=0.8"],
+            # Sleeping grains while the bed settles, at the paper's step, with the [sleep] defaults.
+            "sleep": ["settle.sleep=true"]}
 MARGIN = 0.05  # m: the band's distance from the floor, the surface, the side walls and the intruder's centre
 
 
