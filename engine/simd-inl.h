@@ -12,6 +12,7 @@
 #include <hwy/highway.h>
 
 #include <cstdint>
+#include <cstring>
 
 #include "engine/contact_law.hpp"
 #include "engine/grain_record.hpp"
@@ -134,6 +135,29 @@ struct FloatFields {
   VF x, y, vx, vy, omega, radius, inv_mass, inv_inertia;
 };
 
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
+// Eight rows of 8 floats to eight columns (its own inverse): records to fields and back.
+struct Transposed8x8 {
+  __m256 v[8];
+};
+HWY_INLINE Transposed8x8 transpose8x8(const __m256* z) {
+  __m256 t[8], u[8];
+  for (int k = 0; k < 8; k += 2) t[k] = _mm256_unpacklo_ps(z[k], z[k + 1]), t[k + 1] = _mm256_unpackhi_ps(z[k], z[k + 1]);
+  for (int k = 0; k < 8; k += 4) {
+    u[k] = _mm256_shuffle_ps(t[k], t[k + 2], 0x44);
+    u[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], 0xEE);
+    u[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0x44);
+    u[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0xEE);
+  }
+  Transposed8x8 out;
+  for (int k = 0; k < 4; ++k) {
+    out.v[k] = _mm256_permute2f128_ps(u[k], u[k + 4], 0x20);
+    out.v[k + 4] = _mm256_permute2f128_ps(u[k], u[k + 4], 0x31);
+  }
+  return out;
+}
+#endif
+
 // The float records of grains lo[0 .. lanes) and (two rows) hi[0 .. lanes), one vector per field. Any exact
 // load gives the same bits; AVX-512 takes the records as 256-bit rows and transposes them in registers.
 inline FloatFields load_float_records(const FloatRecord* rec, const std::int32_t* lo, const std::int32_t* hi) {
@@ -157,6 +181,11 @@ inline FloatFields load_float_records(const FloatRecord* rec, const std::int32_t
     f[m + 4] = VF{_mm512_permutex2var_ps(u[m], second, u[m + 4])};
   }
   return {f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]};
+#elif HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
+  __m256 z[8];
+  for (int m = 0; m < 8; ++m) z[m] = _mm256_load_ps(&rec[m < 4 ? lo[m] : hi[m - 4]].x);
+  const Transposed8x8 f = transpose8x8(z);
+  return {VF{f.v[0]}, VF{f.v[1]}, VF{f.v[2]}, VF{f.v[3]}, VF{f.v[4]}, VF{f.v[5]}, VF{f.v[6]}, VF{f.v[7]}};
 #else
   constexpr std::size_t n = hn::MaxLanes(DF());
   HWY_ALIGN float buf[8][n];
@@ -180,18 +209,19 @@ inline void store_float_records(const Records& g, const double* corner_x, const 
       hn::DemoteTo(df, g.vx),     hn::DemoteTo(df, g.vy), hn::DemoteTo(df, g.omega), hn::DemoteTo(df, g.radius),
       hn::DemoteTo(df, g.inv_mass), hn::DemoteTo(df, g.inv_inertia)};
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-  __m256 t[8], u[8];
-  for (int k = 0; k < 8; k += 2) t[k] = _mm256_unpacklo_ps(f[k].raw, f[k + 1].raw), t[k + 1] = _mm256_unpackhi_ps(f[k].raw, f[k + 1].raw);
-  for (int k = 0; k < 8; k += 4) {
-    u[k] = _mm256_shuffle_ps(t[k], t[k + 2], 0x44);
-    u[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], 0xEE);
-    u[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0x44);
-    u[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0xEE);
-  }
-  for (int k = 0; k < 4; ++k) {
-    _mm256_store_ps(&rec[k].x, _mm256_permute2f128_ps(u[k], u[k + 4], 0x20));
-    _mm256_store_ps(&rec[k + 4].x, _mm256_permute2f128_ps(u[k], u[k + 4], 0x31));
-  }
+  const __m256 fields[8] = {f[0].raw, f[1].raw, f[2].raw, f[3].raw, f[4].raw, f[5].raw, f[6].raw, f[7].raw};
+  const Transposed8x8 r = transpose8x8(fields);
+  for (int k = 0; k < 8; ++k) _mm256_store_ps(&rec[k].x, r.v[k]);
+#elif HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
+  // Four grains: fields 0-3 and 4-7 transposed 4 x 4 apart, then each record's halves joined.
+  __m128 a0 = f[0].raw, a1 = f[1].raw, a2 = f[2].raw, a3 = f[3].raw;
+  __m128 b0 = f[4].raw, b1 = f[5].raw, b2 = f[6].raw, b3 = f[7].raw;
+  _MM_TRANSPOSE4_PS(a0, a1, a2, a3);
+  _MM_TRANSPOSE4_PS(b0, b1, b2, b3);
+  _mm256_store_ps(&rec[0].x, _mm256_set_m128(b0, a0));
+  _mm256_store_ps(&rec[1].x, _mm256_set_m128(b1, a1));
+  _mm256_store_ps(&rec[2].x, _mm256_set_m128(b2, a2));
+  _mm256_store_ps(&rec[3].x, _mm256_set_m128(b3, a3));
 #else
   HWY_ALIGN float buf[8][lanes];
   for (std::size_t k = 0; k < 8; ++k) hn::Store(f[k], df, buf[k]);
@@ -208,6 +238,14 @@ inline VF offsets(const float* table, const std::uint8_t* lo, const std::uint8_t
   const __m128i codes = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(lo)),
                                            _mm_loadl_epi64(reinterpret_cast<const __m128i*>(hi)));
   return VF{_mm512_permutexvar_ps(_mm512_cvtepu8_epi32(codes), _mm512_loadu_ps(table))};
+#elif HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
+  // The permute reaches 8 entries; code 8 (the last) is blended in.
+  std::int32_t l4, h4;
+  std::memcpy(&l4, lo, 4), std::memcpy(&h4, hi, 4);
+  const __m256i codes = _mm256_cvtepu8_epi32(_mm_setr_epi32(l4, h4, 0, 0));
+  const __m256 low = _mm256_permutevar8x32_ps(_mm256_loadu_ps(table), codes);
+  const __m256 last = _mm256_castsi256_ps(_mm256_cmpeq_epi32(codes, _mm256_set1_epi32(8)));
+  return VF{_mm256_blendv_ps(low, _mm256_set1_ps(table[8]), last)};
 #else
   constexpr std::size_t n = hn::MaxLanes(DF());
   HWY_ALIGN float buf[n];
