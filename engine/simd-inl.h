@@ -136,19 +136,37 @@ struct FloatFields {
 };
 
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
+// The first two stages of an 8 x 8 transpose of floats: 4 x 4 transposes within each 128-bit lane, alike on 256
+// and 512 bits (the last stage, across lanes, is each width's own).
+HWY_INLINE __m256 unpack_lo(__m256 a, __m256 b) { return _mm256_unpacklo_ps(a, b); }
+HWY_INLINE __m256 unpack_hi(__m256 a, __m256 b) { return _mm256_unpackhi_ps(a, b); }
+template <int imm>
+HWY_INLINE __m256 shuffle(__m256 a, __m256 b) { return _mm256_shuffle_ps(a, b, imm); }
+#if HWY_TARGET <= HWY_AVX3
+HWY_INLINE __m512 unpack_lo(__m512 a, __m512 b) { return _mm512_unpacklo_ps(a, b); }
+HWY_INLINE __m512 unpack_hi(__m512 a, __m512 b) { return _mm512_unpackhi_ps(a, b); }
+template <int imm>
+HWY_INLINE __m512 shuffle(__m512 a, __m512 b) { return _mm512_shuffle_ps(a, b, imm); }
+#endif
+template <class R>
+HWY_INLINE void transpose_4x4_lanes(const R* z, R* u) {
+  R t[8];
+  for (int k = 0; k < 8; k += 2) t[k] = unpack_lo(z[k], z[k + 1]), t[k + 1] = unpack_hi(z[k], z[k + 1]);
+  for (int k = 0; k < 8; k += 4) {
+    u[k] = shuffle<0x44>(t[k], t[k + 2]);
+    u[k + 1] = shuffle<0xEE>(t[k], t[k + 2]);
+    u[k + 2] = shuffle<0x44>(t[k + 1], t[k + 3]);
+    u[k + 3] = shuffle<0xEE>(t[k + 1], t[k + 3]);
+  }
+}
+
 // Eight rows of 8 floats to eight columns (its own inverse): records to fields and back.
 struct Transposed8x8 {
   __m256 v[8];
 };
 HWY_INLINE Transposed8x8 transpose8x8(const __m256* z) {
-  __m256 t[8], u[8];
-  for (int k = 0; k < 8; k += 2) t[k] = _mm256_unpacklo_ps(z[k], z[k + 1]), t[k + 1] = _mm256_unpackhi_ps(z[k], z[k + 1]);
-  for (int k = 0; k < 8; k += 4) {
-    u[k] = _mm256_shuffle_ps(t[k], t[k + 2], 0x44);
-    u[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], 0xEE);
-    u[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0x44);
-    u[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0xEE);
-  }
+  __m256 u[8];
+  transpose_4x4_lanes(z, u);
   Transposed8x8 out;
   for (int k = 0; k < 4; ++k) {
     out.v[k] = _mm256_permute2f128_ps(u[k], u[k + 4], 0x20);
@@ -165,14 +183,8 @@ inline FloatFields load_float_records(const FloatRecord* rec, const std::int32_t
   __m512 z[8];
   for (int m = 0; m < 8; ++m)
     z[m] = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_load_ps(&rec[lo[m]].x)), _mm256_load_ps(&rec[hi[m]].x), 1);
-  __m512 t[8], u[8];
-  for (int m = 0; m < 8; m += 2) t[m] = _mm512_unpacklo_ps(z[m], z[m + 1]), t[m + 1] = _mm512_unpackhi_ps(z[m], z[m + 1]);
-  for (int m = 0; m < 8; m += 4) {
-    u[m] = _mm512_shuffle_ps(t[m], t[m + 2], 0x44);
-    u[m + 1] = _mm512_shuffle_ps(t[m], t[m + 2], 0xEE);
-    u[m + 2] = _mm512_shuffle_ps(t[m + 1], t[m + 3], 0x44);
-    u[m + 3] = _mm512_shuffle_ps(t[m + 1], t[m + 3], 0xEE);
-  }
+  __m512 u[8];
+  transpose_4x4_lanes(z, u);
   const __m512i first = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
   const __m512i second = _mm512_setr_epi32(4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31);
   VF f[8];
