@@ -169,7 +169,12 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
                   field(p.vy.data(), 0.0),     field(p.omega.data(), 0.0),    field(p.radius.data(), 1.0),
                   field(p.inv_mass.data(), 0.0), field(p.inv_inertia.data(), 0.0)};
 
-  const Sums s = P == Precision::Float ? float_pairs<FM>(a, c, b, part, base, count) : double_pairs<FM>(a, c, i, b, part);
+  const Sums s = [&] {
+    if constexpr (P == Precision::Float)
+      return float_pairs<FM>(a, c, b, part, base, count);
+    else
+      return double_pairs<FM>(a, c, i, b, part);
+  }();
   V fx = s.fx, fy = s.fy, tau = s.torque, pair_worst = s.worst;
 
   // Only lanes that touch a wall change (the others add +-0), so a block far from the walls skips them.
