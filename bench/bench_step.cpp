@@ -248,6 +248,39 @@ BENCHMARK(BM_SleepOverAwake)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(100);  // 2000 steps, 0.035 s of drag after the warm-up
 
+// What the list rebuilds cost at each speed (issue 11: "rebuilds that touch only what moved" can save at most
+// this): every step timed, the steps that rebuilt against those that did not, after 0.1 s of drag. The slow
+// drags, which are most of a sweep's steps, rebuild the least often; a wider skin rebuilds less often and lists
+// more pairs. args: speed in mm/s, skin in micrometres.
+void BM_RebuildShareBySpeed(benchmark::State& state) {
+  const double speed = 1e-3 * static_cast<double>(state.range(0));
+  const SystemParams p = params_for(Kernel::Simd, true, 1e-6 * static_cast<double>(state.range(1)));
+  System sys = drag_system(31276, p, static_cast<int>(0.1 / p.dt), speed);
+  double t_plain = 0.0, t_rebuilt = 0.0;
+  std::size_t plain = 0, rebuilt = 0;
+  for (auto _ : state) {
+    const std::size_t builds = sys.list_builds();
+    const double t = seconds_of([&] { sys.step(); });
+    if (sys.list_builds() != builds)
+      t_rebuilt += t, ++rebuilt;
+    else
+      t_plain += t, ++plain;
+    if (sys.intruder()->x > far_x) state.SkipWithError("the intruder reached the far wall: fewer iterations");
+  }
+  const double per_plain = t_plain / static_cast<double>(std::max<std::size_t>(plain, 1));
+  const double per_rebuilt = t_rebuilt / static_cast<double>(std::max<std::size_t>(rebuilt, 1));
+  state.counters["rebuilds_per_step"] = static_cast<double>(rebuilt) / static_cast<double>(rebuilt + plain);
+  state.counters["rebuild_us"] = 1e6 * (per_rebuilt - per_plain);
+  state.counters["rebuild_share"] = static_cast<double>(rebuilt) * (per_rebuilt - per_plain) / (t_plain + t_rebuilt);
+  state.counters["particle_steps_per_s"] =
+      31276.0 * static_cast<double>(rebuilt + plain) / (t_plain + t_rebuilt);
+}
+BENCHMARK(BM_RebuildShareBySpeed)
+    ->ArgNames({"speed_mm_s", "skin_um"})
+    ->ArgsProduct({{206, 1030, 3090}, {600, 1200, 1800, 2400}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3000);
+
 }  // namespace
 }  // namespace gd::bench
 
