@@ -36,7 +36,9 @@ SETTINGS = {"x1": [], "x2": [f"time.dt={2 * PAPER_DT:.6g}"],
             "x2-cap": [f"time.dt={2 * PAPER_DT:.6g}", "friction.cap_fraction=0.4"],
             "x4-cap": [f"time.dt={4 * PAPER_DT:.6g}", "friction.cap_fraction=0.8"],
             # Sleeping grains while the bed settles, at the paper's step, with the [sleep] defaults.
-            "sleep": ["settle.sleep=true"]}
+            "sleep": ["settle.sleep=true"],
+            # The same with a grain allowed to move only 1 um (not 10) in its window to fall asleep.
+            "sleep-d1": ["settle.sleep=true", "sleep.distance=1e-6"]}
 MARGIN = 0.05  # m: the band's distance from the floor, the surface, the side walls and the intruder's centre
 
 
