@@ -169,12 +169,12 @@ Keys declare() {
          "friction.cap_fraction, so the regularisation does not change with the step; 0 = off (docs/model.md)",
          Range::at_least(0), MEMBER(drag.cap_time));
   k.schema.later();  // the results of the campaign so far do not name it
-  k.choice("drag.precision", Precision::Double, {{"double", Precision::Double}, {"float", Precision::Float}},
+  k.choice("drag.precision", Precision::Float, {{"double", Precision::Double}, {"float", Precision::Float}},
            "arithmetic of the grain-grain pairs during the drag (the settling is double): float evaluates them in "
-           "single precision from cell-relative positions, ~1.18x the step (docs/accuracy.md); walls, intruder and "
-           "integration stay double",
+           "single precision from cell-relative positions, ~1.18x the step, its bias accepted by the accuracy "
+           "campaign (docs/accuracy.md); walls, intruder and integration stay double; \"double\" is the paper's",
            MEMBER(drag.precision));
-  k.schema.later();  // the results of the campaign so far do not name it
+  k.schema.later(std::string("double"));  // the results made before it (and before float was the default) are double
 
   k.integer("profiles.bins", 72, "angular bins of phi over [-pi, pi)", Range::at_least(1), MEMBER(measure.phi_bins));
   k.real("fields.window", 0.30, "m", "side of the square window centred on the intruder", Range::above(0),

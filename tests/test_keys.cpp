@@ -132,8 +132,8 @@ void expect_fidelity(const ReplicaSpec& s, const std::string& what) {
 }
 
 // config/fidelity.toml is the paper's model (values from the paper, docs/model.md): its step, its drag, its contact
-// law, every grain awake; and, while no shortcut is accepted (docs/accuracy.md), the defaults are that model (once
-// one is, they differ from it by that shortcut: tests/check_default_setting.py).
+// law, every grain awake; and the defaults are that model with the one shortcut the accuracy campaign accepted, the
+// drag's pairs in float (docs/accuracy.md, "The ninth session"; tests/check_default_setting.py checks the files).
 TEST(Keys, FidelityTomlIsThePapersModel) {
   const ReplicaSpec fidelity = spec_of(cfg::load(replica_schema(), source_path("config/fidelity.toml")));
   expect_fidelity(fidelity, "config/fidelity.toml");
@@ -147,7 +147,9 @@ TEST(Keys, FidelityTomlIsThePapersModel) {
   EXPECT_EQ(fidelity.bed.d_small, 3.0e-3);
   EXPECT_EQ(fidelity.bed.d_large, 3.4e-3);
   EXPECT_EQ(fidelity.intruder_diameter, 0.0254);
-  EXPECT_TRUE(fidelity == default_spec()) << "a shortcut became a default: say so here and in docs/accuracy.md";
+  ReplicaSpec with_float = fidelity;
+  with_float.drag.precision = Precision::Float;
+  EXPECT_TRUE(with_float == default_spec()) << "the defaults changed: say so here and in docs/accuracy.md";
 }
 
 // Every sweep preset has a fidelity variant (config/sweep-NAME-fidelity.toml) whose replicas are the preset's at the

@@ -105,9 +105,9 @@ SETTINGS["settle-x2-cap"] = ("settling step", "2 dt settling, slip cap 0.4",
                               "drag.cap_time=8.745e-05"])
 
 # The setting the shipped defaults are (config/default.toml and the sweep presets built on it): the fastest one
-# the criterion of docs/accuracy.md accepts, or the reference while none is. tables.py reports it as the knob
+# the criterion of docs/accuracy.md accepts (the float pairs, ninth session), or the reference while none is. tables.py reports it as the knob
 # "default"; tests/check_default_setting.py checks that default.toml is fidelity.toml with its overrides.
-DEFAULT = "reference"
+DEFAULT = "float"
 
 FIELDS = ["setting", "point", "seed", "drag_mean", "drag_sem", "lift_mean", "lift_sem", "lift_top_mean",
           "lift_bottom_mean", "contacts_mean", "awake_fraction_mean", "steps", "grains", "drag_wall_seconds",

@@ -57,7 +57,8 @@ def make(panel, out_dir):
         result = os.path.join(tmp, "r.h5")
         cmd = [GRAINDRAG, "run", os.path.join(ROOT, "config", "default.toml"), "--set", "seed=1",
                "--set", "intruder.shape=circle", "--set", f"intruder.depth={depth}", "--set", f"drag.speed={speed}",
-               "--set", f"drag.distance={TRAVEL + 0.01}", "--set", f"snapshots.times=[{time!r}]", "--out", result]
+               "--set", f"drag.distance={TRAVEL + 0.01}", "--set", "drag.precision=double",  # the sweep's FP64
+               "--set", f"snapshots.times=[{time!r}]", "--out", result]
         bed = sweep_bed(depth)
         subprocess.run(cmd + (["--bed", bed] if bed else []), check=True)
         rep = load_replica(result)
