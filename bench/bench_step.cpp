@@ -251,10 +251,11 @@ BENCHMARK(BM_SleepOverAwake)
 // What the list rebuilds cost at each speed (issue 11: "rebuilds that touch only what moved" can save at most
 // this): every step timed, the steps that rebuilt against those that did not, after 0.1 s of drag. The slow
 // drags, which are most of a sweep's steps, rebuild the least often; a wider skin rebuilds less often and lists
-// more pairs. args: speed in mm/s, skin in micrometres.
+// more pairs. args: speed in mm/s, skin in micrometres, float pairs (0/1).
 void BM_RebuildShareBySpeed(benchmark::State& state) {
   const double speed = 1e-3 * static_cast<double>(state.range(0));
-  const SystemParams p = params_for(Kernel::Simd, true, 1e-6 * static_cast<double>(state.range(1)));
+  SystemParams p = params_for(Kernel::Simd, true, 1e-6 * static_cast<double>(state.range(1)));
+  if (state.range(2)) p.law.precision = Precision::Float;
   System sys = drag_system(31276, p, static_cast<int>(0.1 / p.dt), speed);
   double t_plain = 0.0, t_rebuilt = 0.0;
   std::size_t plain = 0, rebuilt = 0;
@@ -276,8 +277,9 @@ void BM_RebuildShareBySpeed(benchmark::State& state) {
       31276.0 * static_cast<double>(rebuilt + plain) / (t_plain + t_rebuilt);
 }
 BENCHMARK(BM_RebuildShareBySpeed)
-    ->ArgNames({"speed_mm_s", "skin_um"})
-    ->ArgsProduct({{206, 1030, 3090}, {600, 1200, 1800, 2400}})
+    ->ArgNames({"speed_mm_s", "skin_um", "float"})
+    ->ArgsProduct({{206, 1030, 3090}, {600, 1200, 1800, 2400}, {0}})
+    ->ArgsProduct({{206, 1030, 3090}, {1200}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3000);
 
