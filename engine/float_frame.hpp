@@ -32,6 +32,10 @@ struct FloatFrame {
   std::uint8_t code(std::uint32_t cell_i, std::uint32_t cell_j) const {
     return code(cx(cell_i) - cx(cell_j), cy(cell_i) - cy(cell_j));
   }
+  // The same from one number per cell, cx + 3 cy: code = key_i - key_j + 4, one-to-one while the pair's cells
+  // are at most one apart in each direction (so a rebuild reads one number per neighbour, not two).
+  int key(std::uint32_t cell) const { return cx(cell) + 3 * cy(cell); }
+  static std::uint8_t code_of_keys(int key_i, int key_j) { return static_cast<std::uint8_t>(key_i - key_j + 4); }
   float offset_x(std::uint8_t code) const { return static_cast<float>(code % 3 - 1) * h; }
   float offset_y(std::uint8_t code) const { return static_cast<float>(code / 3 - 1) * h; }
 };

@@ -268,26 +268,27 @@ namespace gd {
 HWY_EXPORT(evaluate_blocks);
 HWY_EXPORT(target_name);
 
-void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision) {
+void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision,
+                         bool double_records) {
   const auto n = static_cast<std::uint32_t>(p.size());
   lanes_.build(nl, n, exec);
-  pack_records(p, records_, exec);
+  if (precision == Precision::Double || double_records) pack_records(p, records_, exec);
   codes_.clear();
   if (precision == Precision::Float) {  // each lane entry's cell offset (FloatFrame::code; the padding's: none)
     find_corners(nl.cells(), n, corners_, exec);
-    const int* cx = corners_.cx.data();
-    const int* cy = corners_.cy.data();
+    const int* key = corners_.key.data();
     codes_.resize(lanes_.padded_slots());
     const Split split = split_for(lanes_.blocks(), exec);
     exec.run(split.pieces, [&](std::size_t t) {
       for (std::size_t b = split.begin(t); b < split.end(t); ++b) {
         const std::int32_t* slot = lanes_.row(b);
         std::uint8_t* code = codes_.data() + (slot - lanes_.row(0));
-        for (std::size_t e = 0; e < std::size_t{lanes_.rows(b)} * LaneList::lanes; ++e) {
-          const std::size_t i = b * LaneList::lanes + e % LaneList::lanes;
-          const auto j = static_cast<std::uint32_t>(slot[e]);
-          code[e] = i < n && j < n ? FloatFrame::code(cx[i] - cx[j], cy[i] - cy[j]) : FloatFrame::code(0, 0);
-        }
+        for (std::size_t row = 0; row < lanes_.rows(b); ++row, slot += LaneList::lanes, code += LaneList::lanes)
+          for (std::size_t l = 0; l < LaneList::lanes; ++l) {
+            const std::size_t i = b * LaneList::lanes + l;
+            const auto j = static_cast<std::uint32_t>(slot[l]);
+            code[l] = i < n && j < n ? FloatFrame::code_of_keys(key[i], key[j]) : FloatFrame::code(0, 0);
+          }
       }
     });
     pack_float_records(p, corners_, float_records_, exec);

@@ -31,8 +31,10 @@ struct WallForces {
 class SimdForces {
  public:
   // After every neighbour-list build (the lanes follow the list; the records must then be repacked), for the
-  // precision of the pairs to come (Precision::Float also needs each lane entry's cell offset).
-  void rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision = Precision::Double);
+  // precision of the pairs to come (Precision::Float also needs each lane entry's cell offset). The double
+  // records are packed for Precision::Double, or when `double_records` asks for them (the sleep reads them).
+  void rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision = Precision::Double,
+               bool double_records = true);
   // The per-step copy of the grains the kernel reads; the drift fills it (pack_records fills it whole).
   GrainRecords& records() { return records_; }
   // Precision::Float: the records in float (the drift fills them; rebuild packs them whole) and what they need.

@@ -50,17 +50,17 @@ using FloatRecords = AlignedVector<FloatRecord>;
 // The grains' cells at the last list build (FloatFrame), and their corners, for pack_float_records.
 struct Corners {
   AlignedVector<double> x, y;
-  std::vector<int> cx, cy;
+  std::vector<int> key;  // FloatFrame::key of the grain's cell
 };
 inline void find_corners(const CellList& cells, std::size_t n, Corners& corners, Executor& exec) {
   const FloatFrame frame(cells);
-  corners.x.resize(n), corners.y.resize(n), corners.cx.resize(n), corners.cy.resize(n);
+  corners.x.resize(n), corners.y.resize(n), corners.key.resize(n);
   const Split split = split_for(n, exec);
   exec.run(split.pieces, [&](std::size_t t) {
     for (std::size_t i = split.begin(t); i < split.end(t); ++i) {
       const std::uint32_t c = cells.cell_of(i);
       corners.x[i] = frame.corner_x(c), corners.y[i] = frame.corner_y(c);
-      corners.cx[i] = frame.cx(c), corners.cy[i] = frame.cy(c);
+      corners.key[i] = frame.key(c);
     }
   });
 }

@@ -62,7 +62,7 @@ void System::build_lists(bool sort) {
     nl_.renumber(order);
     if (params_.sleep.enabled) sleep_.state.permute(order);
   }
-  if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec, params_.law.precision);
+  if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec, params_.law.precision, params_.sleep.enabled);
   if (params_.sleep.enabled) {
     sleep_.mark(nl_);
     if (sorting) sleep_.activate_all();
