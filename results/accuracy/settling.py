@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""What a coarser step or sleeping grains do to the settling (issue 9, section 2): its cost and the packing it
-produces.
+"""What a coarser step, sleeping grains or a looser rest criterion do to the settling (issue 9, section 2): its cost
+and the packing it produces.
 
 Each seed's 31276-grain bed (config/default.toml, the circle at D = 7.5 cm held in it) is settled at the paper's
 step and with the settings below, to the same rest criterion, and compared: the settling's simulated time, steps and
@@ -9,7 +9,7 @@ to 5 cm below the surface, clear of the side walls and the intruder), and the co
 go to results/accuracy/settling.csv (atomic, resumable: rows already there are skipped); the beds stay in
 runs/accuracy/settling/.
 
-    GRAINDRAG=build/graindrag /usr/bin/python3 results/accuracy/settling.py run --settings x1,x2,x2-cap,x4-cap,sleep --seeds 1-5
+    GRAINDRAG=build/graindrag /usr/bin/python3 results/accuracy/settling.py run --settings x1,x2,x2-cap,x4-cap,sleep,sleep-d1,ke-only --seeds 1-5
     /usr/bin/python3 results/accuracy/settling.py table      # the comparison, paired by seed, as markdown
 """
 import argparse
@@ -38,7 +38,9 @@ SETTINGS = {"x1": [], "x2": [f"time.dt={2 * PAPER_DT:.6g}"],
             # Sleeping grains while the bed settles, at the paper's step, with the [sleep] defaults.
             "sleep": ["settle.sleep=true"],
             # The same with a grain allowed to move only 1 um (not 10) in its window to fall asleep.
-            "sleep-d1": ["settle.sleep=true", "sleep.distance=1e-6"]}
+            "sleep-d1": ["settle.sleep=true", "sleep.distance=1e-6"],
+            # The paper's rest criterion alone: kinetic energy per grain below 1e-10 J, no speed tests.
+            "ke-only": ["settle.median_speed=1", "settle.max_speed=100"]}
 MARGIN = 0.05  # m: the band's distance from the floor, the surface, the side walls and the intruder's centre
 
 
