@@ -9,6 +9,7 @@ add_library(graindrag_engine STATIC
   lane_list.cpp
   neighbour_list.cpp
   particles.cpp
+  search_simd.cpp
   shape.cpp
   sleep.cpp
   system.cpp

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/search_simd.hpp"
+
 namespace gd {
 
 void NeighbourList::search(const Particles& p, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
@@ -36,7 +38,7 @@ void NeighbourList::search(const Particles& p, std::size_t begin, std::size_t en
   out.resize(size);
 }
 
-void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec) {
+void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec, Search how) {
   const std::size_t n = p.size();
   const Split split = split_for(n, exec);
   // The serial parts of a build are kept serial: on two cores, a pass in pieces costs more than it saves on
@@ -57,7 +59,25 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   offsets_.resize(n + 1);
   offsets_[0] = 0;
   pieces_.resize(split.pieces);
-  exec.run(split.pieces, [&](std::size_t t) { search(p, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1); });
+  if (how == Search::Reference) {
+    exec.run(split.pieces, [&](std::size_t t) { search(p, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1); });
+  } else {
+    // The grains in cell order, so that a row of three cells is read as consecutive numbers.
+    const std::vector<std::uint32_t>& items = cells_.items();
+    for (auto* v : {&cell_x_, &cell_y_, &cell_radius_}) v->assign(n + kSearchPadding, 0.0);
+    cell_slot_.assign(n + kSearchPadding, 0);
+    exec.run(split.pieces, [&](std::size_t t) {
+      for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
+        const std::uint32_t j = items[k];
+        cell_x_[k] = p.x[j], cell_y_[k] = p.y[j], cell_radius_[k] = p.radius[j], cell_slot_[k] = j;
+      }
+    });
+    const SearchInput in{p.x.data(), p.y.data(), p.radius.data(),
+                         {cell_x_.data(), cell_y_.data(), cell_radius_.data(), cell_slot_.data()}, &cells_, skin_};
+    exec.run(split.pieces, [&](std::size_t t) {
+      pieces_[t].resize(search_simd(in, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1));
+    });
+  }
   std::vector<std::uint32_t> piece_start(split.pieces + 1, 0);
   for (std::size_t t = 0; t < split.pieces; ++t)
     piece_start[t + 1] = piece_start[t] + static_cast<std::uint32_t>(pieces_[t].size());

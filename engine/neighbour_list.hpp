@@ -29,10 +29,13 @@ class NeighbourList {
   // depend on the order of the grains in memory: reordering them (System's sort) leaves every trajectory
   // bit for bit unchanged. The ids must be a permutation of 0 .. n-1 (as Particles::add makes them). The
   // grains' searches are independent: exec runs them in pieces (the list does not depend on how many).
-  void build(const Particles& p, const Intruder* intruder, Executor& exec);
-  void build(const Particles& p, const Intruder* intruder) {
+  // The candidates are tested in vectors (engine/search_simd.cpp); Search::Reference tests them one by one (the
+  // scalar reference of that kernel: the same lists).
+  enum class Search { Simd, Reference };
+  void build(const Particles& p, const Intruder* intruder, Executor& exec, Search search = Search::Simd);
+  void build(const Particles& p, const Intruder* intruder, Search search = Search::Simd) {
     SerialExecutor serial;
-    build(p, intruder, serial);
+    build(p, intruder, serial, search);
   }
   Motion motion(const Particles& p, const Intruder* intruder) const;
   // The grains were reordered (Particles::permute(order)): the same lists, in the new slots, exactly as a
@@ -66,6 +69,8 @@ class NeighbourList {
   std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
   std::vector<std::uint32_t> slot_of_id_;  // scratch of build(): stale after renumber()
   std::vector<std::vector<std::uint32_t>> pieces_;  // per piece of the search, concatenated into neighbours_
+  AlignedVector<double> cell_x_, cell_y_, cell_radius_;  // the grains in cell order, padded (CellOrdered)
+  std::vector<std::uint32_t> cell_slot_;
   AlignedVector<double> x0_, y0_;
   double ix0_ = 0.0, iy0_ = 0.0;
 };

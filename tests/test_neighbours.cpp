@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "engine/rng.hpp"
+#include "tests/kernel_scenes.hpp"
 #include "tests/support.hpp"
 
 namespace gd::test {
@@ -129,6 +130,33 @@ TEST(Neighbours, NoContactIsMissedDuringDynamics) {
     for (const auto& pr : brute(sys.grains(), 0.0)) ASSERT_TRUE(got.count(pr)) << "step " << s;
   }
   EXPECT_GT(sys.neighbours().builds(), 5u);
+}
+
+// The vector search (every SIMD target compiled in and supported here) lists exactly the scalar reference's
+// neighbours in its order, for two skins, with the slots in their order and shuffled (the cells' items then
+// jump about in memory, as between two sorts of a drag).
+TEST(Neighbours, VectorSearchListsTheReferencesNeighboursInItsOrderOnEveryTarget) {
+  Particles sorted = dense(5, 1500, 0.15);
+  Particles shuffled = sorted;
+  std::vector<std::uint32_t> order(shuffled.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = (k * 7919u) % static_cast<std::uint32_t>(order.size());
+  SerialExecutor serial;
+  shuffled.permute(order, serial);
+  EachTarget each;
+  for (const Particles* p : {&sorted, &shuffled})
+    for (const double skin : {0.2 * d1, 1.2e-3}) {
+      NeighbourList want(skin);
+      want.build(*p, nullptr, NeighbourList::Search::Reference);
+      ASSERT_GT(want.neighbours().size(), 2 * p->size());
+      for (const std::int64_t target : each.targets) {
+        SCOPED_TRACE(simd_target_name(target) + " skin " + std::to_string(skin) + (p == &sorted ? "" : " shuffled"));
+        force_simd_target(target);
+        NeighbourList got(skin);
+        got.build(*p, nullptr, NeighbourList::Search::Simd);
+        EXPECT_EQ(got.offsets(), want.offsets());
+        EXPECT_EQ(got.neighbours(), want.neighbours());
+      }
+    }
 }
 
 }  // namespace

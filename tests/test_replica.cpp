@@ -194,8 +194,9 @@ TEST(Replica, SettlingAsleepRestsLikeTheAwakeBedAndResumesBitIdentical) {
       most_asleep = std::max<std::size_t>(most_asleep, std::count(st.sleep.mobile.begin(), st.sleep.mobile.end(), 0.0));
     }
     if (s == Replica::Stop::Settled) bed = r.bed();
-    if (r.phase() == Phase::Drag && s == Replica::Stop::Checkpoint)
+    if (r.phase() == Phase::Drag && s == Replica::Stop::Checkpoint) {
       EXPECT_TRUE(r.state().sleep.mobile.empty()) << "the drag starts with every grain awake and sleep.enabled off";
+    }
     return false;
   });
   ASSERT_TRUE(bed);

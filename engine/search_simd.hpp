@@ -1,0 +1,32 @@
+#pragma once
+// The neighbour search's candidate tests in vectors (engine/search_simd.cpp): the operations of
+// NeighbourList's scalar search, lane by lane, so the lists are the same entries in the same order.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "engine/cell_list.hpp"
+
+namespace gd {
+
+// The grains in cell order (CellList::items), each array padded past the last grain so that a vector may read
+// a full width from any start.
+struct CellOrdered {
+  const double *x, *y, *radius;
+  const std::uint32_t* slot;
+};
+// What one grain of the search needs: its own position and radius (slot order) and the grid.
+struct SearchInput {
+  const double *x, *y, *radius;  // by slot
+  CellOrdered cells;
+  const CellList* grid;
+  double skin;
+};
+inline constexpr std::size_t kSearchPadding = 16;  // entries past the end of CellOrdered's arrays and of `out`
+
+// The neighbours of grains [begin, end) appended to out from `size`, grain i's count into counts[i]; returns the
+// new size. out is grown as needed (keeping kSearchPadding spare entries).
+std::size_t search_simd(const SearchInput& in, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
+                        std::uint32_t* counts);
+
+}  // namespace gd
