@@ -62,10 +62,11 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   if (how == Search::Reference) {
     exec.run(split.pieces, [&](std::size_t t) { search(p, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1); });
   } else {
-    // The grains in cell order, so that a row of three cells is read as consecutive numbers.
+    // The grains in cell order, so that a row of three cells is read as consecutive numbers (the padding past
+    // the last grain is read but masked off, so its values do not matter).
     const std::vector<std::uint32_t>& items = cells_.items();
-    for (auto* v : {&cell_x_, &cell_y_, &cell_radius_}) v->assign(n + kSearchPadding, 0.0);
-    cell_slot_.assign(n + kSearchPadding, 0);
+    for (auto* v : {&cell_x_, &cell_y_, &cell_radius_}) v->resize(n + kSearchPadding);
+    cell_slot_.resize(n + kSearchPadding);
     exec.run(split.pieces, [&](std::size_t t) {
       for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
         const std::uint32_t j = items[k];

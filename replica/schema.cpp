@@ -54,7 +54,6 @@ std::string first_bed_difference(const cfg::Config& a, const cfg::Config& b, boo
   });
 }
 
-
 ReplicaSpec to_spec(const cfg::Config& c, std::string_view source, bool drag) {
   ReplicaSpec s = spec_of(c);
   const BedSpec& b = s.bed;
