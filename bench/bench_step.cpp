@@ -248,6 +248,38 @@ BENCHMARK(BM_SleepOverAwake)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(100);  // 2000 steps, 0.035 s of drag after the warm-up
 
+// A list build in a sleeping drag (issue 9: list maintenance over the awake grains): Scope::Moved, which searches
+// only around what moved since the last build, against a full build, turn by turn on the same state (the sleeping
+// system stepped to just before a rebuild), the lists compared. args: speed in mm/s.
+void BM_SleepingBuild(benchmark::State& state) {
+  const double speed = 1e-3 * static_cast<double>(state.range(0));
+  SystemParams p = params_for(Kernel::Simd, true, paper_params().skin);
+  p.sleep.enabled = true;
+  p.sleep.intruder_margin = 0.05;
+  System sys = drag_system(31276, p, static_cast<int>(0.1 / p.dt), speed);
+  // Step until the next step would rebuild: then the grains have moved as much as a build ever sees.
+  for (System next = sys; next.step(), next.list_builds() == sys.list_builds();) sys = next;
+  const NeighbourList before = sys.neighbours();
+  double t_moved = 0.0, t_all = 0.0;
+  std::size_t searched = 0;
+  NeighbourList moved = before, all = before;
+  for (auto _ : state) {
+    moved = before, all = before;  // (into the same buffers: no page is touched for the first time)
+    t_moved += seconds_of([&] { moved.build(sys.grains(), sys.intruder(), NeighbourList::Search::Simd,
+                                            NeighbourList::Scope::Moved); });
+    t_all += seconds_of([&] { all.build(sys.grains(), sys.intruder(), NeighbourList::Search::Simd); });
+    if (moved.neighbours() != all.neighbours()) state.SkipWithError("the lists differ");
+    searched = moved.searched();
+  }
+  const double turns = static_cast<double>(state.iterations());
+  state.counters["ratio"] = t_all / t_moved;
+  state.counters["moved_us"] = 1e6 * t_moved / turns;
+  state.counters["all_us"] = 1e6 * t_all / turns;
+  state.counters["awake_fraction"] = static_cast<double>(sys.awake()) / 31276.0;
+  state.counters["searched_fraction"] = static_cast<double>(searched) / 31276.0;
+}
+BENCHMARK(BM_SleepingBuild)->ArgNames({"speed_mm_s"})->Arg(206)->Arg(1030)->Unit(benchmark::kMillisecond)->Iterations(50);
+
 // What the list rebuilds cost at each speed (issue 11: "rebuilds that touch only what moved" can save at most
 // this): every step timed, the steps that rebuilt against those that did not, after 0.1 s of drag. The slow
 // drags, which are most of a sweep's steps, rebuild the least often; a wider skin rebuilds less often and lists

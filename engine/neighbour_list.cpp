@@ -9,13 +9,14 @@
 
 namespace gd {
 
-void NeighbourList::search(const Particles& p, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
-                           std::uint32_t* counts) const {
+void NeighbourList::search(const Particles& p, const std::uint32_t* slots, std::size_t begin, std::size_t end,
+                           std::vector<std::uint32_t>& out, std::uint32_t* counts) const {
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict a = p.radius.data();
   std::size_t size = 0;
-  for (std::size_t i = begin; i < end; ++i) {
+  for (std::size_t at = begin; at < end; ++at) {
+    const std::size_t i = slots ? slots[at] : at;
     const int cx = cells_.cell_x(x[i]), cy = cells_.cell_y(y[i]);
     const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, cells_.cells_x() - 1);
     const std::size_t before = size;
@@ -38,47 +39,43 @@ void NeighbourList::search(const Particles& p, std::size_t begin, std::size_t en
   out.resize(size);
 }
 
-void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec, Search how) {
+// The grains in cell order, so that a row of three cells is read as consecutive numbers (the padding past the last
+// grain is read but masked off, so its values do not matter).
+void NeighbourList::order_cells(const Particles& p, Executor& exec) {
+  const std::size_t n = p.size();
+  const std::vector<std::uint32_t>& items = cells_.items();
+  for (auto* v : {&cell_x_, &cell_y_, &cell_radius_}) v->resize(n + kSearchPadding);
+  cell_slot_.resize(n + kSearchPadding);
+  const Split all = split_for(n, exec);
+  exec.run(all.pieces, [&](std::size_t t) {
+    for (std::size_t k = all.begin(t); k < all.end(t); ++k) {
+      const std::uint32_t j = items[k];
+      cell_x_[k] = p.x[j], cell_y_[k] = p.y[j], cell_radius_[k] = p.radius[j], cell_slot_[k] = j;
+    }
+  });
+}
+
+void NeighbourList::search_all(const Particles& p, const std::uint32_t* slots, std::size_t m, Executor& exec,
+                               Search how, std::uint32_t* counts, Pieces& pieces) const {
+  const Split split = split_for(m, exec);
+  pieces.resize(split.pieces);
+  if (how == Search::Reference) {
+    exec.run(split.pieces, [&](std::size_t t) { search(p, slots, split.begin(t), split.end(t), pieces[t], counts); });
+    return;
+  }
+  const SearchInput in{p.x.data(), p.y.data(), p.radius.data(),
+                       {cell_x_.data(), cell_y_.data(), cell_radius_.data(), cell_slot_.data()}, &cells_, skin_};
+  exec.run(split.pieces, [&](std::size_t t) {
+    pieces[t].resize(search_simd(in, slots, split.begin(t), split.end(t), pieces[t], counts));
+  });
+}
+
+// The pieces' lists, one after the other, in the pass that copies them: each piece's offsets are its own
+// counts (in offsets_[i + 1]) summed from the sizes of the pieces before it, and the positions of the build are
+// copied with them.
+void NeighbourList::assemble_all(const Particles& p, Executor& exec) {
   const std::size_t n = p.size();
   const Split split = split_for(n, exec);
-  // The serial parts of a build are kept serial: on two cores, a pass in pieces costs more than it saves on
-  // loops of n (docs/performance.md, "Threads").
-  double a_max = 0.0;
-  slot_of_id_.assign(n, static_cast<std::uint32_t>(n));
-  for (std::size_t s = 0; s < n; ++s) {
-    a_max = std::max(a_max, p.radius[s]);
-    if (p.id[s] >= n || slot_of_id_[p.id[s]] != n)
-      throw std::invalid_argument("grain ids must be 0 .. n-1, each once (grain " + std::to_string(p.id[s]) + ")");
-    slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
-  }
-  const double reach = 2.0 * a_max + skin_;
-  cells_.build(p.x.data(), p.y.data(), n, reach, slot_of_id_.data());
-
-  // The pieces' lists, one after the other, in the pass that copies them: each piece's offsets are its own
-  // counts summed from the sizes of the pieces before it, and the positions of the build are copied with them.
-  offsets_.resize(n + 1);
-  offsets_[0] = 0;
-  pieces_.resize(split.pieces);
-  if (how == Search::Reference) {
-    exec.run(split.pieces, [&](std::size_t t) { search(p, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1); });
-  } else {
-    // The grains in cell order, so that a row of three cells is read as consecutive numbers (the padding past
-    // the last grain is read but masked off, so its values do not matter).
-    const std::vector<std::uint32_t>& items = cells_.items();
-    for (auto* v : {&cell_x_, &cell_y_, &cell_radius_}) v->resize(n + kSearchPadding);
-    cell_slot_.resize(n + kSearchPadding);
-    exec.run(split.pieces, [&](std::size_t t) {
-      for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
-        const std::uint32_t j = items[k];
-        cell_x_[k] = p.x[j], cell_y_[k] = p.y[j], cell_radius_[k] = p.radius[j], cell_slot_[k] = j;
-      }
-    });
-    const SearchInput in{p.x.data(), p.y.data(), p.radius.data(),
-                         {cell_x_.data(), cell_y_.data(), cell_radius_.data(), cell_slot_.data()}, &cells_, skin_};
-    exec.run(split.pieces, [&](std::size_t t) {
-      pieces_[t].resize(search_simd(in, split.begin(t), split.end(t), pieces_[t], offsets_.data() + 1));
-    });
-  }
   std::vector<std::uint32_t> piece_start(split.pieces + 1, 0);
   for (std::size_t t = 0; t < split.pieces; ++t)
     piece_start[t + 1] = piece_start[t] + static_cast<std::uint32_t>(pieces_[t].size());
@@ -92,6 +89,134 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
     std::copy(p.x.begin() + split.begin(t), p.x.begin() + split.end(t), x0_.begin() + split.begin(t));
     std::copy(p.y.begin() + split.begin(t), p.y.begin() + split.end(t), y0_.begin() + split.begin(t));
   });
+}
+
+namespace {
+// Reads the lists of a search, grain after grain, across its pieces.
+struct Reader {
+  const std::vector<std::vector<std::uint32_t>>& pieces;
+  std::size_t piece = 0, at = 0;
+  const std::uint32_t* next(std::uint32_t count) {
+    while (at + count > pieces[piece].size()) ++piece, at = 0;  // this piece is used up
+    at += count;
+    return pieces[piece].data() + (at - count);
+  }
+};
+// marked_: moved or changed cells; in a mover's list of the last build; in a mover's new list only.
+constexpr std::uint8_t kMoved = 4, kBeside = 2, kNew = 1;
+}  // namespace
+
+// A grain that has moved or changed cells, and every grain in its list of the last build, are searched first.
+bool NeighbourList::find_moved(const Particles& p, int old_columns) {
+  const std::size_t n = p.size();
+  marked_.resize(n);
+  // (Through local pointers: a store of a byte may alias anything, so members would be reloaded at every one.)
+  std::uint8_t* const mark = marked_.data();
+  const double *const x = p.x.data(), *const y = p.y.data(), *const x0 = x0_.data(), *const y0 = y0_.data();
+  const std::uint32_t* const was = old_cell_.data();
+  std::size_t moved = 0;
+  if (old_columns == cells_.cells_x()) {  // the same numbering of the cells: compare the numbers
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool m = (x[i] != x0[i]) | (y[i] != y0[i]) | (cells_.cell_of(i) != was[i]);
+      mark[i] = m ? kMoved : 0;
+      moved += m;
+    }
+  } else {
+    const auto columns = static_cast<std::uint32_t>(old_columns);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool m = (x[i] != x0[i]) | (y[i] != y0[i]) | (static_cast<int>(was[i] % columns) != cells_.cell_x(x[i])) |
+                     (static_cast<int>(was[i] / columns) != cells_.cell_y(y[i]));
+      mark[i] = m ? kMoved : 0;
+      moved += m;
+    }
+  }
+  if (2 * moved > n) return false;  // a full build is cheaper
+  const std::uint32_t *const off = offsets_.data(), *const nb = neighbours_.data();
+  for (std::size_t i = 0; i < n; ++i)
+    if (mark[i] & kMoved)
+      for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) mark[nb[e]] |= kBeside;
+  redo_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (mark[i]) redo_.push_back(static_cast<std::uint32_t>(i));
+  return true;
+}
+
+// Then the grains in the movers' new lists that were not searched yet (kNew), and the lists are assembled slot by
+// slot: a searched grain's fresh list, or its kept one.
+void NeighbourList::build_moved(const Particles& p, Executor& exec, Search how) {
+  const std::size_t n = p.size();
+  old_offsets_.swap(offsets_);
+  old_neighbours_.swap(neighbours_);
+  counts_.resize(n);
+  search_all(p, redo_.data(), redo_.size(), exec, how, counts_.data(), pieces_);
+  std::uint8_t* const mark = marked_.data();
+  extra_.clear();
+  Reader fresh{pieces_};
+  for (const std::uint32_t i : redo_) {
+    const std::uint32_t* list = fresh.next(counts_[i]);
+    if (mark[i] & kMoved)
+      for (std::uint32_t e = 0; e < counts_[i]; ++e)
+        if (!mark[list[e]]) mark[list[e]] = kNew, extra_.push_back(list[e]);
+  }
+  std::sort(extra_.begin(), extra_.end());
+  search_all(p, extra_.data(), extra_.size(), exec, how, counts_.data(), extra_pieces_);
+
+  offsets_.resize(n + 1);
+  offsets_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    offsets_[i + 1] = offsets_[i] + (mark[i] ? counts_[i] : old_offsets_[i + 1] - old_offsets_[i]);
+  neighbours_.resize(offsets_[n]);
+  Reader first{pieces_}, second{extra_pieces_};
+  for (std::size_t i = 0; i < n;) {
+    if (mark[i]) {
+      const std::uint32_t* list = (mark[i] == kNew ? second : first).next(counts_[i]);
+      std::copy(list, list + counts_[i], neighbours_.begin() + offsets_[i]);
+      if (mark[i] & kMoved) x0_[i] = p.x[i], y0_[i] = p.y[i];
+      ++i;
+    } else {  // a run of kept lists, consecutive in the old list too
+      std::size_t end = i + 1;
+      while (end < n && !mark[end]) ++end;
+      std::copy(old_neighbours_.begin() + old_offsets_[i], old_neighbours_.begin() + old_offsets_[end],
+                neighbours_.begin() + offsets_[i]);
+      i = end;
+    }
+  }
+  searched_ = redo_.size() + extra_.size();
+}
+
+void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec, Search how, Scope scope) {
+  const std::size_t n = p.size();
+  // The serial parts of a build are kept serial: on two cores, a pass in pieces costs more than it saves on
+  // loops of n (docs/performance.md, "Threads").
+  double a_max = 0.0;
+  slot_of_id_.assign(n, static_cast<std::uint32_t>(n));
+  for (std::size_t s = 0; s < n; ++s) {
+    a_max = std::max(a_max, p.radius[s]);
+    if (p.id[s] >= n || slot_of_id_[p.id[s]] != n)
+      throw std::invalid_argument("grain ids must be 0 .. n-1, each once (grain " + std::to_string(p.id[s]) + ")");
+    slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
+  }
+  // A kept list is ordered by the cells of its build (the grid's origin follows the grains, so a grain may change
+  // cells without moving): the cell of each grain before, to tell.
+  const bool keep = scope == Scope::Moved && builds_ > 0 && x0_.size() == n && offsets_.size() == n + 1;
+  const double size = cells_.size();
+  const int columns = cells_.cells_x();
+  if (keep) {
+    old_cell_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) old_cell_[i] = cells_.cell_of(i);
+  }
+  cells_.build(p.x.data(), p.y.data(), n, 2.0 * a_max + skin_, slot_of_id_.data());
+
+  if (how == Search::Simd) order_cells(p, exec);
+  if (keep && cells_.size() == size && find_moved(p, columns)) {
+    build_moved(p, exec, how);
+  } else {
+    offsets_.resize(n + 1);
+    offsets_[0] = 0;
+    search_all(p, nullptr, n, exec, how, offsets_.data() + 1, pieces_);
+    assemble_all(p, exec);
+    searched_ = n;
+  }
 
   intruder_candidates_.clear();
   if (intruder) {

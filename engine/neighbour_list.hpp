@@ -32,10 +32,18 @@ class NeighbourList {
   // The candidates are tested in vectors (engine/search_simd.cpp); Search::Reference tests them one by one (the
   // scalar reference of that kernel: the same lists).
   enum class Search { Simd, Reference };
-  void build(const Particles& p, const Intruder* intruder, Executor& exec, Search search = Search::Simd);
-  void build(const Particles& p, const Intruder* intruder, Search search = Search::Simd) {
+  // Which grains are searched. Scope::Moved searches only the grains that have moved since the last build (by any
+  // amount: a position differs in a bit), and the grains listed beside them before or now (their old lists' and
+  // their cells' neighbours); every other list is kept. A kept list is then exactly what its search would give:
+  // neither its grain nor any grain within its reach, then or now, has moved or changed cells. So the lists are
+  // those of Scope::All, to the entry; only the cost differs, in proportion to what moved (sleepers do not move).
+  // It searches everything after a change of the grains or of the cells' size, or when most grains have moved.
+  enum class Scope { All, Moved };
+  void build(const Particles& p, const Intruder* intruder, Executor& exec, Search search = Search::Simd,
+             Scope scope = Scope::All);
+  void build(const Particles& p, const Intruder* intruder, Search search = Search::Simd, Scope scope = Scope::All) {
     SerialExecutor serial;
-    build(p, intruder, serial, search);
+    build(p, intruder, serial, search, scope);
   }
   Motion motion(const Particles& p, const Intruder* intruder) const;
   // The grains were reordered (Particles::permute(order)): the same lists, in the new slots, exactly as a
@@ -48,6 +56,7 @@ class NeighbourList {
 
   double skin() const { return skin_; }
   std::size_t builds() const { return builds_; }
+  std::size_t searched() const { return searched_; }  // grains searched at the last build
   // Neighbours of grain i: neighbours()[offsets()[i] .. offsets()[i+1]).
   const std::vector<std::uint32_t>& offsets() const { return offsets_; }
   const std::vector<std::uint32_t>& neighbours() const { return neighbours_; }
@@ -60,15 +69,28 @@ class NeighbourList {
 
  private:
   double skin_;
-  std::size_t builds_ = 0;
+  std::size_t builds_ = 0, searched_ = 0;
   CellList cells_;
-  // The neighbours of grains [begin, end) into out, grain i's count into counts[i].
-  void search(const Particles& p, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
-              std::uint32_t* counts) const;
+  // The neighbours of grains slots[begin .. end) (slots null: grains begin .. end) into out, grain i's count into
+  // counts[i].
+  void search(const Particles& p, const std::uint32_t* slots, std::size_t begin, std::size_t end,
+              std::vector<std::uint32_t>& out, std::uint32_t* counts) const;
+  using Pieces = std::vector<std::vector<std::uint32_t>>;
+  void order_cells(const Particles& p, Executor& exec);  // the CellOrdered copies of the vector search
+  // The searches of grains slots[0 .. m) (null: all m) into pieces, in that order, their counts into counts.
+  void search_all(const Particles& p, const std::uint32_t* slots, std::size_t m, Executor& exec, Search how,
+                  std::uint32_t* counts, Pieces& pieces) const;
+  void assemble_all(const Particles& p, Executor& exec);
+  // Scope::Moved: marks what moved and its old neighbours (redo_, by slot), or returns false when a full build is
+  // due (the old grid had old_columns columns); then searches them and the movers' new neighbours.
+  bool find_moved(const Particles& p, int old_columns);
+  void build_moved(const Particles& p, Executor& exec, Search how);
 
   std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
+  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, extra_;  // of Scope::Moved
+  std::vector<std::uint8_t> marked_;
   std::vector<std::uint32_t> slot_of_id_;  // scratch of build(): stale after renumber()
-  std::vector<std::vector<std::uint32_t>> pieces_;  // per piece of the search, concatenated into neighbours_
+  Pieces pieces_, extra_pieces_;  // per piece of the search, concatenated into neighbours_
   AlignedVector<double> cell_x_, cell_y_, cell_radius_;  // the grains in cell order, padded (CellOrdered)
   std::vector<std::uint32_t> cell_slot_;
   AlignedVector<double> x0_, y0_;

@@ -18,8 +18,8 @@ namespace {
 
 namespace hn = hwy::HWY_NAMESPACE;
 
-std::size_t search_grains(const SearchInput& in, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
-                          std::uint32_t* counts) {
+std::size_t search_grains(const SearchInput& in, const std::uint32_t* slots, std::size_t begin, std::size_t end,
+                          std::vector<std::uint32_t>& out, std::uint32_t* counts) {
   const hn::ScalableTag<double> d;
   const std::size_t lanes = hn::Lanes(d);
   const CellList& g = *in.grid;
@@ -27,7 +27,8 @@ std::size_t search_grains(const SearchInput& in, std::size_t begin, std::size_t 
   const std::uint32_t* items = g.items().data();
   const auto skin = hn::Set(d, in.skin);
   std::size_t size = 0;
-  for (std::size_t i = begin; i < end; ++i) {
+  for (std::size_t at = begin; at < end; ++at) {
+    const std::size_t i = slots ? slots[at] : at;
     const int cx = g.cell_x(in.x[i]), cy = g.cell_y(in.y[i]);
     const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, g.cells_x() - 1);
     const auto xi = hn::Set(d, in.x[i]), yi = hn::Set(d, in.y[i]), ai = hn::Set(d, in.radius[i]);
@@ -74,9 +75,9 @@ namespace gd {
 
 HWY_EXPORT(search_grains);
 
-std::size_t search_simd(const SearchInput& in, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
-                        std::uint32_t* counts) {
-  return HWY_DYNAMIC_DISPATCH(search_grains)(in, begin, end, out, counts);
+std::size_t search_simd(const SearchInput& in, const std::uint32_t* slots, std::size_t begin, std::size_t end,
+                        std::vector<std::uint32_t>& out, std::uint32_t* counts) {
+  return HWY_DYNAMIC_DISPATCH(search_grains)(in, slots, begin, end, out, counts);
 }
 
 }  // namespace gd

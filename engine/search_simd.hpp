@@ -24,9 +24,10 @@ struct SearchInput {
 };
 inline constexpr std::size_t kSearchPadding = 16;  // entries past the end of CellOrdered's arrays and of `out`
 
-// The neighbours of grains [begin, end) appended to out from `size`, grain i's count into counts[i]; returns the
-// new size. out is grown as needed (keeping kSearchPadding spare entries).
-std::size_t search_simd(const SearchInput& in, std::size_t begin, std::size_t end, std::vector<std::uint32_t>& out,
-                        std::uint32_t* counts);
+// The neighbours of grains slots[begin .. end) (slots null: grains begin .. end) written to out one after the
+// other, grain i's count into counts[i]; returns their number. out is grown as needed (keeping kSearchPadding
+// spare entries).
+std::size_t search_simd(const SearchInput& in, const std::uint32_t* slots, std::size_t begin, std::size_t end,
+                        std::vector<std::uint32_t>& out, std::uint32_t* counts);
 
 }  // namespace gd

@@ -132,6 +132,55 @@ TEST(Neighbours, NoContactIsMissedDuringDynamics) {
   EXPECT_GT(sys.neighbours().builds(), 5u);
 }
 
+// A build of what moved (Scope::Moved) lists exactly what a full build lists, entry by entry, while a cluster of
+// grains moves about a still bed (a region stirred by less than the skin, one grain jumping several cells away,
+// whose old neighbours must forget it), with the SIMD and the scalar search; and it searches only around what
+// moved. A grain moved below the bed shifts the grid's origin, and with it every grain's cell: then everything is
+// searched.
+TEST(Neighbours, ABuildOfWhatMovedListsWhatAFullBuildLists) {
+  const double skin = 1.2e-3;
+  for (const NeighbourList::Search how : {NeighbourList::Search::Simd, NeighbourList::Search::Reference}) {
+    Particles p = dense(11, 1500, 0.15);
+    Intruder in = paper_intruder();
+    in.x = in.y = 0.07;
+    NeighbourList moved(skin);
+    moved.build(p, &in, how, NeighbourList::Scope::Moved);
+    EXPECT_EQ(moved.searched(), p.size());  // nothing to keep yet
+    Rng rng(12);
+    std::size_t partial = 0;
+    for (int round = 0; round < 12; ++round) {
+      SCOPED_TRACE("round " + std::to_string(round));
+      const double cx = rng.uniform(0.03, 0.12), cy = rng.uniform(0.03, 0.12);
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (std::hypot(p.x[i] - cx, p.y[i] - cy) < 0.02) {
+          p.x[i] += rng.uniform(-0.5, 0.5) * skin;
+          p.y[i] += rng.uniform(-0.5, 0.5) * skin;
+        }
+      const auto jumper = static_cast<std::size_t>(rng.below(static_cast<std::uint32_t>(p.size())));
+      p.x[jumper] = std::clamp(p.x[jumper] + (p.x[jumper] < 0.075 ? 0.02 : -0.02), 0.01, 0.14);
+      const bool grid_changes = round == 7 || round == 8;
+      if (round == 7) p.y[jumper] = -0.01;  // below every grain: the grid's origin moves (and moves back next)
+      moved.build(p, &in, how, NeighbourList::Scope::Moved);
+      NeighbourList full(skin);
+      full.build(p, &in, how);
+      ASSERT_EQ(moved.offsets(), full.offsets());
+      ASSERT_EQ(moved.neighbours(), full.neighbours());
+      ASSERT_EQ(moved.intruder_candidates(), full.intruder_candidates());
+      ASSERT_EQ(moved.built_x(), full.built_x());
+      ASSERT_EQ(moved.built_y(), full.built_y());
+      if (grid_changes) {
+        EXPECT_EQ(moved.searched(), p.size());
+      } else {
+        EXPECT_LT(moved.searched(), p.size() / 4);
+        partial += moved.searched() < p.size();
+      }
+      if (round == 7) p.y[jumper] = 0.075;
+    }
+    EXPECT_GE(partial, 10u);
+    ASSERT_EQ(listed(moved), brute(p, skin));
+  }
+}
+
 // The vector search (every SIMD target compiled in and supported here) lists exactly the scalar reference's
 // neighbours in its order, for two skins, with the slots in their order and shuffled (the cells' items then
 // jump about in memory, as between two sorts of a drag).

@@ -116,6 +116,31 @@ TEST(Sleep, SameBitsOnTheReferenceEveryTargetAndEveryThreadCount) {
   }
 }
 
+// Sleepers do not move, so a list build searches only around the awake grains (NeighbourList::Scope::Moved): at
+// every build of a drag through a sleeping bed the lists are a full build's, entry by entry, and most builds
+// search a part of the bed (this small bed keeps half its grains awake around a circle at 0.1 m/s).
+TEST(Sleep, BuildsSearchAroundTheAwakeGrainsAndListWhatAFullBuildLists) {
+  const Settled& bed = settled();
+  Intruder moving = bed.in;
+  moving.vx = 0.1;
+  System sys(bed.grains, moving, sleepy(bed.spec.width, 0.004, 2e-5, 100.0));
+  std::size_t builds = sys.list_builds(), checked = 0, partial = 0;
+  for (int s = 0; s < 2500; ++s) {
+    sys.step();
+    if (sys.list_builds() == builds) continue;
+    builds = sys.list_builds();
+    NeighbourList full(sys.params().skin);
+    full.build(sys.grains(), sys.intruder());
+    ASSERT_EQ(sys.neighbours().offsets(), full.offsets()) << "step " << s;
+    ASSERT_EQ(sys.neighbours().neighbours(), full.neighbours()) << "step " << s;
+    ASSERT_EQ(sys.neighbours().intruder_candidates(), full.intruder_candidates()) << "step " << s;
+    ++checked;
+    partial += sys.neighbours().searched() < sys.grains().size();
+  }
+  EXPECT_GT(checked, 20u);
+  EXPECT_GT(partial, checked / 2);
+}
+
 // (The circle is held where it settled: grains within its radius plus the margin stay awake.)
 TEST(Sleep, BedAtRestFallsAsleepStaysPutAndCarriesItsWeight) {
   const Settled& bed = settled();
