@@ -36,6 +36,11 @@ inline void note_overlap(ForceResult& out, double overlap, std::uint32_t slot) {
   if (overlap > out.worst_overlap) out.worst_overlap = overlap, out.worst_slot = slot;
 }
 
+// A grain's largest pair overlap / (a_i + a_j), from its smallest r / (a_i + a_j) (`closest`, at most 1): the
+// kernels keep that ratio, which the law computes anyway, instead of a division per pair of their own.
+// 1 - x falls as x grows, rounding included, so this is exactly the largest of the pairs' 1 - r / (a_i + a_j).
+inline double worst_pair_overlap(double closest) { return 1.0 - closest; }
+
 inline Vec2& wall_load(ForceResult& out, Wall w) {
   return w == Wall::Floor ? out.floor : w == Wall::Left ? out.left : out.right;
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -15,7 +16,7 @@ void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, c
   const auto& off = nl.offsets();
   const auto& nb = nl.neighbours();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    double fx = 0.0, fy = 0.0, tau = 0.0;
+    double fx = 0.0, fy = 0.0, tau = 0.0, closest = 1.0;
     for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
       const std::uint32_t j = nb[e];
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
@@ -25,12 +26,12 @@ void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, c
       fx = fx + f.fx;
       fy = fy + f.fy;
       tau = tau + f.torque;
-      const double a_sum = p.radius[i] + p.radius[j];
-      note_overlap(out, (a_sum - std::sqrt(dx * dx + dy * dy)) / a_sum, static_cast<std::uint32_t>(i));
+      closest = std::min(closest, std::sqrt(dx * dx + dy * dy) / (p.radius[i] + p.radius[j]));
     }
     p.fx[i] = fx;
     p.fy[i] = fy;
     p.torque[i] = tau;
+    note_overlap(out, worst_pair_overlap(closest), static_cast<std::uint32_t>(i));
   }
 }
 
@@ -47,7 +48,7 @@ void grain_grain_float(const LawTerms<float>& k, float mu, Particles& p, const N
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::uint32_t ci = cells.cell_of(i);
     const float xi = frame.rel_x(p.x[i], ci), yi = frame.rel_y(p.y[i], ci);
-    float fx[2] = {0.0f, 0.0f}, fy[2] = {0.0f, 0.0f}, tau[2] = {0.0f, 0.0f}, worst = 0.0f;
+    float fx[2] = {0.0f, 0.0f}, fy[2] = {0.0f, 0.0f}, tau[2] = {0.0f, 0.0f}, closest = 1.0f;
     for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
       const std::uint32_t j = nb[e], cj = cells.cell_of(j);
       const std::uint8_t code = frame.code(ci, cj);
@@ -61,13 +62,12 @@ void grain_grain_float(const LawTerms<float>& k, float mu, Particles& p, const N
       fx[parity] = fx[parity] + f.fx;
       fy[parity] = fy[parity] + f.fy;
       tau[parity] = tau[parity] + f.torque;
-      const float a_sum = ai + aj;
-      worst = Max(worst, (a_sum - Sqrt(dx * dx + dy * dy)) / a_sum);
+      closest = Min(closest, Sqrt(dx * dx + dy * dy) / (ai + aj));
     }
     p.fx[i] = fx[0] + fx[1];
     p.fy[i] = fy[0] + fy[1];
     p.torque[i] = tau[0] + tau[1];
-    note_overlap(out, worst, static_cast<std::uint32_t>(i));
+    note_overlap(out, worst_pair_overlap(closest), static_cast<std::uint32_t>(i));
   }
 }
 

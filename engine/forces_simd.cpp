@@ -60,40 +60,41 @@ struct Broadcast {
   float offset_x[16], offset_y[16];  // by cell-offset code (FloatFrame: 0 .. 8 used)
 };
 
-// Grains i against their neighbours j, lane by lane: the force on i and the overlap / (sum of radii).
+// Grains i against their neighbours j, lane by lane: the force on i and r / (sum of radii), the law's own
+// ratio (the same operations on the same operands: the compiler computes it once).
 struct PairForce {
   BodyForce<V> force;
-  V overlap;
+  V closeness;
 };
 template <FrictionModel FM>
 HWY_INLINE PairForce pair_force(const LawTerms<V>& k, V mu, const Records& i, const Records& j) {
   const V dx = i.x - j.x, dy = i.y - j.y;
-  const V a_sum = i.radius + j.radius;
   return {grain_grain<FM>(k, mu, dx, dy, i.vx - j.vx, i.vy - j.vy, i.radius, j.radius, i.omega, j.omega,
                           i.inv_mass, j.inv_mass, i.inv_inertia, j.inv_inertia),
-          (a_sum - Sqrt(dx * dx + dy * dy)) / a_sum};
+          Sqrt(dx * dx + dy * dy) / (i.radius + j.radius)};
 }
 
-// A grain's sums over its neighbours, in list order, as the reference adds them.
+// A grain's sums over its neighbours, in list order, as the reference adds them, and its closest pair's
+// r / (sum of radii) (worst_pair_overlap makes the overlap of it).
 struct Sums {
-  V fx, fy, torque, worst;
-  void add(V f_x, V f_y, V tau, V overlap) {
+  V fx, fy, torque, closest;
+  void add(V f_x, V f_y, V tau, V closeness) {
     fx = fx + f_x;
     fy = fy + f_y;
     torque = torque + tau;
-    worst = Max(worst, overlap);
+    closest = Min(closest, closeness);
   }
 };
 
 // The grain-grain sums of the part's grains i, in list order.
 template <FrictionModel FM>
 HWY_INLINE Sums double_pairs(const KernelArgs& a, const Broadcast& c, const Records& i, std::size_t b, std::size_t part) {
-  Sums s{zero(), zero(), zero(), zero()};
+  Sums s{zero(), zero(), zero(), c.k.one};
   const std::int32_t* slot = a.lanes->row(b) + part * lanes;
   const std::uint32_t rows = a.lanes->rows(b);
   for (std::uint32_t row = 0; row < rows; ++row, slot += LaneList::lanes) {
     const PairForce f = pair_force<FM>(c.k, c.mu_pp, i, load_records(a.records, slot));
-    s.add(f.force.fx, f.force.fy, f.force.torque, f.overlap);
+    s.add(f.force.fx, f.force.fy, f.force.torque, f.closeness);
   }
   return s;
 }
@@ -102,15 +103,15 @@ HWY_INLINE Sums double_pairs(const KernelArgs& a, const Broadcast& c, const Reco
 // `even` (`odd` is zero); with one (a target of one lane), the two vectors.
 #if HWY_TARGET == HWY_SCALAR
 HWY_INLINE V even_plus_odd(VF even, VF odd) { return hn::PromoteTo(D(), even + odd); }
-HWY_INLINE V largest_of_rows(VF v) { return hn::PromoteTo(D(), v); }
+HWY_INLINE V smallest_of_rows(VF v) { return hn::PromoteTo(D(), v); }
 #else
 HWY_INLINE V even_plus_odd(VF even, VF) {
   const hn::Half<DF> dh;
   return hn::PromoteTo(D(), hn::LowerHalf(dh, even) + hn::UpperHalf(dh, even));
 }
-HWY_INLINE V largest_of_rows(VF v) {
+HWY_INLINE V smallest_of_rows(VF v) {
   const hn::Half<DF> dh;
-  return hn::PromoteTo(D(), Max(hn::LowerHalf(dh, v), hn::UpperHalf(dh, v)));
+  return hn::PromoteTo(D(), Min(hn::LowerHalf(dh, v), hn::UpperHalf(dh, v)));
 }
 #endif
 
@@ -126,7 +127,7 @@ HWY_INLINE Sums float_pairs(const KernelArgs& a, const Broadcast& c, std::size_t
   for (std::size_t l = 0; l < lanes; ++l)
     own[l] = l < count ? static_cast<std::int32_t>(base + l) : n + 1, pad_slot[l] = n, pad_code[l] = FloatFrame::code(0, 0);
   const FloatFields i = load_float_records(a.float_records, own, own);
-  VF sx[2] = {hn::Zero(df), hn::Zero(df)}, sy[2] = {sx[0], sx[0]}, st[2] = {sx[0], sx[0]}, worst = sx[0];
+  VF sx[2] = {hn::Zero(df), hn::Zero(df)}, sy[2] = {sx[0], sx[0]}, st[2] = {sx[0], sx[0]}, closest = c.k_float.one;
   const std::int32_t* slot = a.lanes->row(b) + part * lanes;
   const std::uint8_t* code = a.codes + (slot - a.lanes->row(0));
   const std::uint32_t rows = a.lanes->rows(b);
@@ -143,12 +144,11 @@ HWY_INLINE Sums float_pairs(const KernelArgs& a, const Broadcast& c, std::size_t
     sx[parity] = sx[parity] + f.fx;
     sy[parity] = sy[parity] + f.fy;
     st[parity] = st[parity] + f.torque;
-    const VF a_sum = i.radius + j.radius;
-    worst = Max(worst, (a_sum - Sqrt(dx * dx + dy * dy)) / a_sum);
+    closest = Min(closest, Sqrt(dx * dx + dy * dy) / (i.radius + j.radius));
     slot += float_rows * LaneList::lanes;
     code += float_rows * LaneList::lanes;
   }
-  return {even_plus_odd(sx[0], sx[1]), even_plus_odd(sy[0], sy[1]), even_plus_odd(st[0], st[1]), largest_of_rows(worst)};
+  return {even_plus_odd(sx[0], sx[1]), even_plus_odd(sy[0], sy[1]), even_plus_odd(st[0], st[1]), smallest_of_rows(closest)};
 }
 
 // Grains [base, base + lanes) of block b (part `part` of it): their grain-grain sums, in list order, then
@@ -175,7 +175,7 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
     else
       return double_pairs<FM>(a, c, i, b, part);
   }();
-  V fx = s.fx, fy = s.fy, tau = s.torque, pair_worst = s.worst;
+  V fx = s.fx, fy = s.fy, tau = s.torque, pair_worst = c.k.one - s.closest;  // worst_pair_overlap, lane by lane
 
   // Only lanes that touch a wall change (the others add +-0), so a block far from the walls skips them.
   // Each wall's force is kept per lane for the walls' loads, which are summed later in slot order.

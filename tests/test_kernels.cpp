@@ -4,6 +4,7 @@
 // (AVX-512, AVX2, SSE4, ..., forced one after the other); and whole runs with list rebuilds and sorting.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -103,6 +104,39 @@ TEST(Kernels, SettledBedAroundAnIntruder) {
   Intruder moving = in;
   moving.vx = 1.03;
   expect_kernels_agree(sys.grains(), &moving, spec.width);
+}
+
+// The overlap a blow-up is judged by, against its definition evaluated pair by pair: the largest of every
+// touching pair's (a_i + a_j - r) / (a_i + a_j) and every wall contact's (a - s) / 2a (the kernels take it from
+// the law's r / (a_i + a_j), worst_pair_overlap, so it may differ from this formula's rounding by an ulp), and
+// the grain it names is in that contact.
+TEST(Kernels, TheWorstOverlapIsTheLargestOfTheContacts) {
+  const double width = 0.12;
+  Particles p = random_dense(21, 700, width, 0.10, std::nullopt);
+  p.x[5] = p.x[6] + 0.6 * (p.radius[5] + p.radius[6]), p.y[5] = p.y[6];  // one pair overlapping by 40 %
+  NeighbourList nl(0.2 * d1);
+  nl.build(p, nullptr);
+  std::vector<double> own(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
+      const std::uint32_t j = nl.neighbours()[e];
+      const double a_sum = p.radius[i] + p.radius[j];
+      own[i] = std::max(own[i], (a_sum - std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j])) / a_sum);
+    }
+    for (const double gap : {p.y[i], p.x[i], width - p.x[i]})
+      own[i] = std::max(own[i], (p.radius[i] - gap) / (2 * p.radius[i]));
+  }
+  const double want = *std::max_element(own.begin(), own.end());
+  ASSERT_NEAR(want, 0.4, 1e-12);
+  ForceSetup setup{box_params(width).law, 1.749e-5, {width}};
+  for (const Precision precision : {Precision::Double, Precision::Float}) {
+    setup.law.precision = precision;
+    Particles a = p, b = p;
+    for (const ForceResult& r : {reference(setup, a, nl, nullptr), simd(setup, b, nl, nullptr)}) {
+      EXPECT_NEAR(r.worst_overlap, want, precision == Precision::Double ? 1e-15 : 1e-6);
+      EXPECT_NEAR(own[r.worst_slot], want, precision == Precision::Double ? 1e-15 : 1e-6);
+    }
+  }
 }
 
 // Precision::Float against double on a settled bed, pair by pair: a float separation formed from cell-relative
