@@ -33,8 +33,8 @@ class NeighbourList {
   // scalar reference of that kernel: the same lists).
   enum class Search { Simd, Reference };
   // Which grains are searched. Scope::Moved searches only the grains that have moved since the last build (by any
-  // amount: a position differs in a bit), and the grains listed beside them before or now (their old lists' and
-  // their cells' neighbours); every other list is kept. A kept list is then exactly what its search would give:
+  // amount: a position differs in a bit) or changed cells, and the grains in their lists, old and new; every other
+  // list is kept. A kept list is then exactly what its search would give:
   // neither its grain nor any grain within its reach, then or now, has moved or changed cells. So the lists are
   // those of Scope::All, to the entry; only the cost differs, in proportion to what moved (sleepers do not move).
   // It searches everything after a change of the grains or of the cells' size, or when most grains have moved.
