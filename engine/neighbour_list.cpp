@@ -107,7 +107,7 @@ constexpr std::uint8_t kMoved = 4, kBeside = 2, kNew = 1;
 }  // namespace
 
 // A grain that has moved or changed cells, and every grain in its list of the last build, are searched first.
-bool NeighbourList::find_moved(const Particles& p, int old_columns) {
+bool NeighbourList::find_moved(const Particles& p) {
   const std::size_t n = p.size();
   marked_.resize(n);
   // (Through local pointers: a store of a byte may alias anything, so members would be reloaded at every one.)
@@ -115,20 +115,10 @@ bool NeighbourList::find_moved(const Particles& p, int old_columns) {
   const double *const x = p.x.data(), *const y = p.y.data(), *const x0 = x0_.data(), *const y0 = y0_.data();
   const std::uint32_t* const was = old_cell_.data();
   std::size_t moved = 0;
-  if (old_columns == cells_.cells_x()) {  // the same numbering of the cells: compare the numbers
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool m = (x[i] != x0[i]) | (y[i] != y0[i]) | (cells_.cell_of(i) != was[i]);
-      mark[i] = m ? kMoved : 0;
-      moved += m;
-    }
-  } else {
-    const auto columns = static_cast<std::uint32_t>(old_columns);
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool m = (x[i] != x0[i]) | (y[i] != y0[i]) | (static_cast<int>(was[i] % columns) != cells_.cell_x(x[i])) |
-                     (static_cast<int>(was[i] / columns) != cells_.cell_y(y[i]));
-      mark[i] = m ? kMoved : 0;
-      moved += m;
-    }
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool m = (x[i] != x0[i]) | (y[i] != y0[i]) | (cells_.cell_of(i) != was[i]);
+    mark[i] = m ? kMoved : 0;
+    moved += m;
   }
   if (2 * moved > n) return false;  // a full build is cheaper
   const std::uint32_t *const off = offsets_.data(), *const nb = neighbours_.data();
@@ -197,7 +187,8 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
     slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
   }
   // A kept list is ordered by the cells of its build (the grid's origin follows the grains, so a grain may change
-  // cells without moving): the cell of each grain before, to tell.
+  // cells without moving): the cell of each grain before, to tell, on a grid of the same cells' size and columns
+  // (otherwise every list is searched).
   const bool keep = scope == Scope::Moved && builds_ > 0 && x0_.size() == n && offsets_.size() == n + 1;
   const double size = cells_.size();
   const int columns = cells_.cells_x();
@@ -208,7 +199,7 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   cells_.build(p.x.data(), p.y.data(), n, 2.0 * a_max + skin_, slot_of_id_.data());
 
   if (how == Search::Simd) order_cells(p, exec);
-  if (keep && cells_.size() == size && find_moved(p, columns)) {
+  if (keep && cells_.size() == size && cells_.cells_x() == columns && find_moved(p)) {
     build_moved(p, exec, how);
   } else {
     offsets_.resize(n + 1);

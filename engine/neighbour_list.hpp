@@ -37,7 +37,8 @@ class NeighbourList {
   // list is kept. A kept list is then exactly what its search would give:
   // neither its grain nor any grain within its reach, then or now, has moved or changed cells. So the lists are
   // those of Scope::All, to the entry; only the cost differs, in proportion to what moved (sleepers do not move).
-  // It searches everything after a change of the grains or of the cells' size, or when most grains have moved.
+  // It searches everything after a change of the grains or of the grid's cell size or columns, or when most
+  // grains have moved.
   enum class Scope { All, Moved };
   void build(const Particles& p, const Intruder* intruder, Executor& exec, Search search = Search::Simd,
              Scope scope = Scope::All);
@@ -82,8 +83,8 @@ class NeighbourList {
                   std::uint32_t* counts, Pieces& pieces) const;
   void assemble_all(const Particles& p, Executor& exec);
   // Scope::Moved: marks what moved and its old neighbours (redo_, by slot), or returns false when a full build is
-  // due (the old grid had old_columns columns); then searches them and the movers' new neighbours.
-  bool find_moved(const Particles& p, int old_columns);
+  // due; then searches them and the movers' new neighbours.
+  bool find_moved(const Particles& p);
   void build_moved(const Particles& p, Executor& exec, Search how);
 
   std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
