@@ -16,7 +16,7 @@ sys.path.insert(0, HERE)
 import numpy as np  # noqa: E402
 
 import table_cli  # noqa: E402
-from figures import DEPTH_BED, SPEED_BED, Table, eigen_fit, load_results  # noqa: E402
+from figures import DEPTH_BED, SPEED_BED, Table, eigen_fit, load_results, low_speed_regime  # noqa: E402
 
 SPEEDS = (0.103, 0.206, 0.412, 0.618, 0.824, 1.03, 1.236, 1.442, 1.648, 1.854, 2.06, 2.266, 2.472, 2.678, 2.884, 3.09)
 DEPTHS = tuple(0.0375 * k for k in range(1, 11))
@@ -517,6 +517,96 @@ class Claims:
                      + ", ".join(f"{b:.3g}" for _, _, b in slopes) + " N/m), the paper's second point; "
                      f"{seeds(runs)} per depth so far.") if slopes else None)
 
+    def sides_at_low_speed(self):
+        """Figs. 17, 18: over the slow speeds (V <= 82.4 cm/s) the contacts fall fast on both sides, the top lift's
+        magnitude falls with them, and the bottom lift rises (the paper's free-surface bump ahead of the intruder)."""
+        numbers, runs, ok = [], [], []
+        want = {"contacts_top": -1, "contacts_bottom": -1, "lift_top": +1, "lift_bottom": +1}
+        for depth in (0.0375, 0.075, 0.15):
+            parts, good = [], True
+            for quantity, sign in want.items():
+                v, m, s, n = self.t.series("circle", SPEED_BED, "speed", quantity, depth=depth)
+                slow = v <= 0.824 + 1e-9
+                if slow.sum() < 4:
+                    break
+                f = eigen_fit(v[slow], m[slow], s[slow], 1)
+                b, e = f["coefficients"][1], f["errors"][1]
+                runs += list(n[slow])
+                parts.append(f"{quantity.replace('_', ' ')} {pm(b, e)}")
+                good = good and sign * b > 2 * e
+            else:
+                numbers.append(f"D = {depth * 100:.2f} cm: slopes over V ≤ 82.4 cm/s (per m/s) " + ", ".join(parts))
+                ok.append(good)
+        self.add("At low speeds the contacts on both sides of the circle fall fast, the top lift's magnitude falls "
+                 "and the bottom lift rises", "17, 18",
+                 "slopes of linear fits over V ≤ 82.4 cm/s: contacts on top and bottom < 0, top lift (negative) "
+                 "and bottom lift > 0, each by > 2 s.e., at each depth", "; ".join(numbers), verdict_of(ok), runs,
+                 series=(len(ok), 3))
+
+    def bottom_low_speed_quadratic(self):
+        """Fig. 17: the bottom lift shows 'only one evident quadratic regime at low speeds' (the fit to D = 15 cm)."""
+        v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "lift_bottom", depth=0.15)
+        if len(v) < 8:
+            self.add("Bottom lift on the circle has one quadratic regime at low speeds (D = 15 cm)", "17", "", "",
+                     None, [])
+            return
+        k = low_speed_regime(v, m)
+        low, every = eigen_fit(v[:k], m[:k], s[:k], 2), eigen_fit(v, m, s, 2)
+        c, e = low["coefficients"], low["errors"]
+        self.add("Bottom lift on the circle has one quadratic regime at low speeds, not a quadratic over all V "
+                 "(D = 15 cm)", "17",
+                 "degree-2 fit up to the bottom lift's minimum beyond 82.4 cm/s: R² > 0.9 and V² term > 3 s.e.; "
+                 "over all 16 speeds R² < 0.9",
+                 f"V ≤ {v[k - 1] * 100:.1f} cm/s: L_bottom = {c[0]:.3g} + {c[1]:.3g} V + ({pm(c[2], e[2])}) V², "
+                 f"R² = {low['r2']:.4f}; all speeds: R² = {every['r2']:.4f}",
+                 "reproduced" if low["r2"] > 0.9 and abs(c[2]) > 3 * e[2] and every["r2"] < 0.9 else "not reproduced",
+                 n)
+
+    def top_lift_depth(self):
+        """Fig. 23: the top lift is linear in D only at 247 cm/s; at 61.8 and 165 cm/s it has two linear regimes."""
+        numbers, runs, ok = [], [], []
+        for speed in (0.618, 1.648, 2.472):
+            d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift_top", speed=speed)
+            if len(d) < 10:
+                continue
+            runs += list(n)
+            a, b = eigen_fit(d[:5], m[:5], s[:5], 1), eigen_fit(d[5:], m[5:], s[5:], 1)
+            sa, sb = a["coefficients"][1], b["coefficients"][1]
+            change = abs(sb - sa) / abs(sa)
+            two = change > 0.2 and abs(sb - sa) > 3 * np.hypot(a["errors"][1], b["errors"][1])
+            numbers.append(f"V = {speed * 100:.1f}: slope {pm(sa, a['errors'][1])} N/m over D ≤ 18.75 cm, "
+                           f"{pm(sb, b['errors'][1])} beyond ({100 * change:.0f} % apart)")
+            ok.append(two if speed < 2.4 else not two)
+        self.add("Top lift on the circle against D: one line at 247 cm/s, two linear regimes at 61.8 and 165 cm/s",
+                 "23", "slopes of lines over D = 3.75-18.75 and 22.5-37.5 cm: more than 20 % and 3 s.e. apart at "
+                 "61.8 and 164.8 cm/s, not at 247.2 cm/s", "; ".join(numbers), verdict_of(ok), runs,
+                 series=(len(ok), 3))
+
+    def contacts_depth(self):
+        """Fig. 24: the contact numbers grow fast with D when shallow and slowly when deep."""
+        numbers, runs, ok, flat = [], [], [], []
+        for speed in (0.618, 1.648, 2.472):
+            for side in ("top", "bottom"):
+                d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", f"contacts_{side}", speed=speed)
+                if len(d) < 10:
+                    continue
+                runs += list(n)
+                shallow = eigen_fit(d[:3], m[:3], s[:3], 1)["coefficients"][1]
+                deep = eigen_fit(d[6:], m[6:], s[6:], 1)["coefficients"][1]
+                numbers.append(f"V = {speed * 100:.1f} {side}: {shallow:.3g} → {deep:.3g} per m")
+                ok.append(shallow > 1.5 * deep)
+                if not ok[-1]:
+                    flat.append(f"{side} at {speed * 100:.1f} cm/s ({shallow:.3g} and {deep:.3g} per m)")
+        self.add("The contact numbers on top and bottom of the circle have two regimes with D: fast growth when "
+                 "shallow, slower when deep", "24",
+                 "slope over D = 3.75-11.25 cm > 1.5 x slope over D = 26.25-37.5 cm, each side and speed",
+                 "; ".join(numbers), verdict_of(ok), runs, series=(len(ok), 6), discussion=(
+                     "No slower deep regime for the " + "; ".join(flat) + ", while the other series show the "
+                     "paper's two regimes. 164.8 cm/s is the speed at which depth suppresses the flow's detachment "
+                     "(fig. 22's inset, the claim on it above): deeper, contacts come back on the rear of the "
+                     "circle, so its contact numbers keep growing with D where the others level off.")
+                 if flat else None)
+
     def drag_size(self, table):
         """Beyond the paper: drag against d_I (config/sweep-paper-drag-size.toml)."""
         numbers, runs, ok, bent, fits = [], [], [], [], []
@@ -636,7 +726,7 @@ def main():
     c = Claims(Table(args.table))
     for step in (c.drag_quadratic, c.drag_low_speed_deviation, c.drag_linear_in_depth, c.shapes_compared, c.lift,
                  c.lift_depth, c.lift_depth_onset, c.contacts, c.trail, c.detachment_suppressed, c.flat_plateau,
-                 c.sides):
+                 c.sides, c.sides_at_low_speed, c.bottom_low_speed_quadratic, c.top_lift_depth, c.contacts_depth):
         step()
     c.surface_and_trail(os.path.join(HERE, "snapshots"))
     c.drag_size(os.path.join(ROOT, "results", "paper-drag-size.csv"))

@@ -38,6 +38,14 @@ PROFILE_DEPTHS = (0.0375, 0.075, 0.1125, 0.1875, 0.225, 0.2625, 0.3, 0.3375)
 PROFILE_STYLES = ("-", ":", "--", "-.", "o", "s", "*", "x")
 
 
+def low_speed_regime(v, m):
+    """How many of the speeds v (ascending) make the circle's bottom lift's low-speed regime (fig. 17): up to its
+    minimum beyond 82.4 cm/s, where the fast regime's rise begins. The paper fits its quadratic there ("only one
+    evident quadratic regime at low speeds ... seen from the quadratic fit to the D = 15.0 cm curve")."""
+    beyond = np.where(v >= 0.824 - 1e-9, m, np.inf)
+    return int(np.argmin(beyond)) + 1 if np.isfinite(beyond).any() else len(v)
+
+
 class Table:
     """The campaign's table: rows with at least one finished replica, selected by shape, bed and values."""
 
@@ -217,6 +225,7 @@ class Figures:
 
     # Figs. 17, 18, 20, 23-25: top and bottom sides.
     def sides(self, number, shape, over, quantity, series_values, bed, fits=()):
+        """fits: (side, series value, degree, line style, over the low-speed regime only) per fit drawn."""
         fig, ax = self.plt.subplots(figsize=(6, 4.6))
         runs = []
         for i, value in enumerate(series_values):
@@ -230,10 +239,12 @@ class Figures:
                 color = f"C{i}"
                 ax.errorbar(x * 100, m, yerr=s, marker=MARKERS[i], ms=4, capsize=2, ls="-", lw=0.6, color=color,
                             mfc=color if filled else "white", label=f"{side}, {label}")
-                for fs, fv, fdeg, fstyle in fits:
+                for fs, fv, fdeg, fstyle, low in fits:
                     if fs == side and np.isclose(fv, value):
-                        self.fit(ax, number, f"{shape} {quantity}_{side} {over} at {value}", x, m, s, fdeg, fstyle,
-                                 100, color=color)
+                        k = low_speed_regime(x, m) if low else len(x)
+                        name = f"{shape} {quantity}_{side} {over} at {value}" + (
+                            f", V <= {x[k - 1]:.4g} m/s" if low else "")
+                        self.fit(ax, number, name, x[:k], m[:k], s[:k], fdeg, fstyle, 100, color=color)
         xlabel = "V (cm/s)" if over == "speed" else "D (cm)"
         what = "lift" if quantity == "lift" else "contact number"
         has = self.finish(ax, xlabel, f"{what} (N)" if quantity == "lift" else what,
@@ -412,7 +423,7 @@ def main():
     F.profiles(14, "contacts", "speed", PROFILE_SPEEDS, 0.15, SPEED_BED)
     F.velocity_field(15, 2.678, 0.15)
     depths = (0.0375, 0.075, 0.15)
-    F.sides(17, "circle", "speed", "lift", depths, SPEED_BED, fits=(("top", 0.0375, 2, "--"), ("bottom", 0.15, 2, "-")))
+    F.sides(17, "circle", "speed", "lift", depths, SPEED_BED, fits=(("top", 0.0375, 2, "--", False), ("bottom", 0.15, 2, "-", True)))
     F.sides(18, "circle", "speed", "contacts", depths, SPEED_BED)
     F.sides(20, "half-circle", "speed", "lift", depths, SPEED_BED)
     F.sides(20, "inverted-half-circle", "speed", "lift", depths, SPEED_BED)
