@@ -607,6 +607,36 @@ class Claims:
                      "circle, so its contact numbers keep growing with D where the others level off.")
                  if flat else None)
 
+    def flat_side_depth(self):
+        """Fig. 25: the flat side's lift does not depend on D at high speed and low depth (the flow detaches there),
+        and grows from the depth where detachment is suppressed; in the other cases the lift grows ~linearly in D."""
+        numbers, runs, ok, failed = [], [], [], []
+        for shape, flat, curved in (("half-circle", "bottom", "top"), ("inverted-half-circle", "top", "bottom")):
+            for speed in (0.618, 2.472):
+                for side in (flat, curved):
+                    d, m, s, n = self.t.series(shape, DEPTH_BED, "depth", f"lift_{side}", speed=speed)
+                    if len(d) < 10:
+                        continue
+                    runs += list(n)
+                    name = f"{shape} {side}{' (flat)' if side == flat else ''} V = {speed * 100:.1f}"
+                    if side == flat and speed > 2:
+                        shallow = eigen_fit(d[:4], m[:4], s[:4], 1)["coefficients"][1]
+                        deep = eigen_fit(d[6:], m[6:], s[6:], 1)["coefficients"][1]
+                        numbers.append(f"{name}: slope {shallow:.3g} N/m over D ≤ 15 cm, {deep:.3g} over D ≥ 26.25 cm")
+                        ok.append(abs(shallow) < 0.25 * abs(deep))
+                    else:
+                        f = eigen_fit(d, m, s, 1)
+                        numbers.append(f"{name}: linear R² = {f['r2']:.4f}")
+                        ok.append(f["r2"] > 0.98)
+                    if not ok[-1]:
+                        failed.append(name)
+        self.add("The flat side's lift is independent of D at high speed and low depth, then grows; in the other "
+                 "cases the half-circles' top and bottom lifts grow about linearly with D", "25",
+                 "at 247.2 cm/s the flat side's slope over D ≤ 15 cm below a quarter of its slope over D ≥ 26.25 cm; "
+                 "every other side and speed a line over the 10 depths with R² > 0.98", "; ".join(numbers),
+                 verdict_of(ok), runs, series=(len(ok), 8), discussion=(
+                     "Not linear to R² > 0.98: " + "; ".join(failed) + ".") if failed else None)
+
     def drag_size(self, table):
         """Beyond the paper: drag against d_I (config/sweep-paper-drag-size.toml)."""
         numbers, runs, ok, bent, fits = [], [], [], [], []
@@ -726,7 +756,8 @@ def main():
     c = Claims(Table(args.table))
     for step in (c.drag_quadratic, c.drag_low_speed_deviation, c.drag_linear_in_depth, c.shapes_compared, c.lift,
                  c.lift_depth, c.lift_depth_onset, c.contacts, c.trail, c.detachment_suppressed, c.flat_plateau,
-                 c.sides, c.sides_at_low_speed, c.bottom_low_speed_quadratic, c.top_lift_depth, c.contacts_depth):
+                 c.sides, c.sides_at_low_speed, c.bottom_low_speed_quadratic, c.top_lift_depth, c.contacts_depth,
+                 c.flat_side_depth):
         step()
     c.surface_and_trail(os.path.join(HERE, "snapshots"))
     c.drag_size(os.path.join(ROOT, "results", "paper-drag-size.csv"))
