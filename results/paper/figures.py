@@ -162,7 +162,7 @@ class Figures:
     # Figs. 6, 7, 11, 12: drag or lift against D on the deep bed.
     def against_depth(self, number, shapes, speeds, quantity, fit):
         fig, ax = self.plt.subplots(figsize=(6, 4.6))
-        runs = []
+        runs, fits = [], []
         for si, shape in enumerate(shapes):
             for i, speed in enumerate(speeds):
                 d, m, s, n = self.t.series(shape, DEPTH_BED, "depth", quantity, speed=speed)
@@ -174,12 +174,22 @@ class Figures:
                 ax.errorbar(d * 100, m, yerr=s, marker=MARKERS[2 + i] if len(shapes) > 1 else MARKERS[i], ms=5,
                             capsize=2, ls="-", lw=0.6, color=color, mfc="white" if open_marker else color,
                             label=f"{LABEL[shape] if len(shapes) > 1 else ''} V = {speed * 100:.1f} cm/s".strip())
+                f = None
                 if fit == "all":
-                    self.fit(ax, number, f"{shape} V={speed}", d, m, s, 1, "--", 100, color=color)
+                    f = self.fit(ax, number, f"{shape} V={speed}", d, m, s, 1, "--", 100, color=color)
                 elif fit == "deep" and np.isclose(speed, 2.472):
                     deep = d >= 0.2625 - 1e-9  # the paper: lift falls linearly beyond D = 26.3 cm at 247 cm/s
-                    self.fit(ax, number, f"{shape} V={speed} D>=0.2625", d[deep], m[deep], s[deep], 1, "--", 100,
-                             color=color)
+                    f = self.fit(ax, number, f"{shape} V={speed} D>=0.2625", d[deep], m[deep], s[deep], 1, "--", 100,
+                                 color=color)
+                if f:
+                    a0, a1 = f["coefficients"]
+                    who = f"{LABEL[shape]}, " if len(shapes) > 1 else ""
+                    fits.append(f"{who}{speed * 100:.1f} cm/s{', D ≥ 26.25 cm' if fit == 'deep' else ''}: "
+                                f"{a0:.3g} {'+' if a1 >= 0 else '-'} {abs(a1):.3g} D, R² = {f['r2']:.4f}")
+        if fits:  # the fits' coefficients, as the paper prints them
+            ax.text(0.98, 0.03, f"linear fits, {'R' if quantity == 'drag' else 'L'} in N, D in m:\n" + "\n".join(fits),
+                    transform=ax.transAxes, ha="right", va="bottom", fontsize=6.5,
+                    bbox={"facecolor": "white", "alpha": 0.85, "edgecolor": "0.8"})
         what = "drag <R>" if quantity == "drag" else "lift <L>"
         names = " and ".join(LABEL[s] for s in shapes)
         note = " (open: inverted)" if len(shapes) > 1 else ""
