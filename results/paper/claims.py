@@ -92,7 +92,7 @@ class Claims:
                          "quadratic at low V (the next claim); its fits are to the 3.75 cm curves.") if short else None)
 
     def drag_low_speed_deviation(self):
-        numbers, runs, dev, r2 = [], [], {}, {}
+        numbers, runs, dev, r2, whole = [], [], {}, {}, {}
         for depth in (0.0375, 0.15):
             v, m, s, n = self.t.series("circle", SPEED_BED, "speed", "drag", depth=depth)
             if len(v) < 8:
@@ -102,8 +102,10 @@ class Claims:
             slow = ~fast
             if slow.sum() < 2 or fast.sum() < 5:
                 continue
-            q = eigen_fit(v[fast], m[fast], s[fast], 2)
-            r2[depth] = eigen_fit(v, m, s, 2)["r2"]
+            q, every = eigen_fit(v[fast], m[fast], s[fast], 2), eigen_fit(v, m, s, 2)
+            r2[depth] = every["r2"]
+            # The other reading: the slow drag's departure from the quadratic of all 16 speeds.
+            whole[depth] = np.max(np.abs(m[slow] / np.polyval(every["coefficients"][::-1], v[slow]) - 1))
             pred = np.polyval(q["coefficients"][::-1], v[slow])
             rel = (m[slow] - pred) / pred
             dev[depth] = np.max(np.abs(rel))
@@ -118,7 +120,10 @@ class Claims:
                           f"{r2[0.15]:.4f} at D = 15 cm against {r2[0.0375]:.4f} at 3.75 cm), so the deep curve is the "
                           "least quadratic, as the paper says; but measured against the quadratic of the fast speeds "
                           f"the slow drag departs by {100 * dev[0.0375]:.0f} % when shallow and "
-                          f"{100 * dev[0.15]:.0f} % when deep, so the departure is not the deep bed's own. The deep "
+                          f"{100 * dev[0.15]:.0f} % when deep, so the departure is not the deep bed's own. Read "
+                          "against the quadratic of all 16 speeds instead, the slow drag departs by up to "
+                          f"{100 * whole[0.0375]:.1f} % when shallow and {100 * whole[0.15]:.1f} % when deep: the "
+                          "same verdict. The deep "
                           "slow drag is also the model's least certain number: 30 cm deep at 0.206 m/s it moves by "
                           "-0.2 % per 1 % change of the slip cap's time scale, five times as much as 7.5 cm deep "
                           "(docs/accuracy.md, the sixth session), a regularisation of friction the paper does not "
