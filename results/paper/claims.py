@@ -259,22 +259,30 @@ class Claims:
                             bool(np.all(m > 0) and m[-1] > m[0])))
 
     def lift_depth(self):
-        d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift", speed=2.472)
-        deep = d >= 0.2625 - 1e-9
-        if deep.sum() >= 3:
+        # The paper: "in all three speeds, the lift linearly decreases for high D ... For the slowest intruder,
+        # this depth is D = 15.0 cm while for the other two, D = 26.3 cm" (its fit drawn at 247 cm/s only).
+        numbers, runs, ok, short = [], [], [], []
+        for speed, onset in ((0.618, 0.15), (1.648, 0.2625), (2.472, 0.2625)):
+            d, m, s, n = self.t.series("circle", DEPTH_BED, "depth", "lift", speed=speed)
+            deep = d >= onset - 1e-9
+            if deep.sum() < 3:
+                continue
+            runs += list(n[deep])
             f = eigen_fit(d[deep], m[deep], s[deep], 1)
             slope, err = f["coefficients"][1], f["errors"][1]
-            scatter = np.std(m[deep] - np.polyval(f["coefficients"][::-1], d[deep]), ddof=2)
-            self.add("Circle lift falls linearly with D at high D (V = 247 cm/s, D ≥ 26.3 cm)", "11",
-                     "slope of the linear fit over D ≥ 26.25 cm < 0 by > 2 s.e.",
-                     f"slope {slope:.3g} ± {err:.2g} N/m", "reproduced" if slope < -2 * err else "not reproduced",
-                     n[deep], discussion=(
-                         f"Over the {int(deep.sum())} deepest depths the lift at 247 cm/s scatters by {scatter:.2g} N "
-                         f"about its line, while the fitted slope moves it by {abs(slope) * 0.1125:.2g} N across them: "
-                         f"the slope is {slope / err:+.1f} of its standard errors on {seeds(n[deep])} per depth, "
-                         "where the paper fits a falling line through its 5-seed means."))
-        else:
-            self.add("Circle lift falls linearly with D at high D (V = 247 cm/s)", "11", "", "", None, [])
+            numbers.append(f"V = {speed * 100:.1f}, D ≥ {onset * 100:.2f} cm: slope {pm(slope, err)} N/m")
+            ok.append(slope < -2 * err)
+            if not ok[-1]:
+                scatter = np.std(m[deep] - np.polyval(f["coefficients"][::-1], d[deep]), ddof=2)
+                short.append(f"at {speed * 100:.1f} cm/s: over the {int(deep.sum())} depths from {onset * 100:.2f} cm "
+                             f"the lift scatters by {scatter:.2g} N about its line, while the fitted slope moves it "
+                             f"by {abs(slope) * (d[deep].max() - d[deep].min()):.2g} N across them: the slope is "
+                             f"{slope / err:+.1f} of its standard errors on {seeds(n[deep])} per depth")
+        self.add("Circle lift falls linearly with D at high D: from D = 15 cm at 61.8 cm/s, from 26.3 cm at 165 and "
+                 "247 cm/s", "11", "slope of the linear fit over the deep depths < 0 by > 2 s.e., at each speed",
+                 "; ".join(numbers), verdict_of(ok), runs, series=(len(ok), 3), discussion=(
+                     "Not falling " + "; ".join(short) + ". The paper fits a falling line through its 5-seed means "
+                     "at 247 cm/s.") if short else None)
         d, m, s, n = self.t.series("half-circle", DEPTH_BED, "depth", "lift", speed=0.618)
         if len(d) >= 6:
             shallow, deep = m[d < 0.15 - 1e-9], m[d > 0.15 + 1e-9]
