@@ -212,6 +212,9 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
     }
     put(vx, p.vx), put(vy, p.vy), put(w, p.omega);
   }
+  // Lane by lane only when a lane beats the worst so far (rarely, once the task's first blocks are done); the
+  // lanes past the last grain never do (no pair, no wall).
+  if (!any(hn::Or(pair_worst > set(worst.pairs.overlap), wall_worst > set(worst.walls.overlap)))) return;
   HWY_ALIGN double pw[lanes], ww[lanes];
   store(pair_worst, pw);
   store(wall_worst, ww);
