@@ -741,7 +741,10 @@ class Claims:
                  "each at the speed of its caption; \"rear\" contacts are those with |φ| > π/2, φ measured from "
                  "the leading point; the flat side's lift of fig. 20 is the lift on the half on the flat side of the "
                  "centre line, corners included (the paper says the fast flow touches the flat side only at its "
-                 "leading point; `lift_flat` in the table is the flat segment alone). Fig. 1 is a schematic in the "
+                 "leading point; `lift_flat` in the table is the flat segment alone); fig. 17's quadratic fit of the "
+                 "bottom lift at D = 15 cm is over its low-speed regime (up to its minimum beyond 82.4 cm/s), where "
+                 "the paper says the fit shows the regime; a \"two-regime\" curve against D (figs. 23, 24) is "
+                 "tested by the slopes of its shallow and deep halves. Fig. 1 is a schematic in the "
                  "paper, a frame of our bed here.", "",
                  "Magnitudes carry the regularisation of friction at zero slip, which the paper does not state (its "
                  "law is the literal sign law): per factor of two of the slip cap's fraction eta our drag moves "
