@@ -573,7 +573,12 @@ class Claims:
                  f"V ≤ {v[k - 1] * 100:.1f} cm/s: L_bottom = {c[0]:.3g} + {c[1]:.3g} V + ({pm(c[2], e[2])}) V², "
                  f"R² = {low['r2']:.4f}; all speeds: R² = {every['r2']:.4f}",
                  "reproduced" if low["r2"] > 0.9 and abs(c[2]) > 3 * e[2] and every["r2"] < 0.9 else "not reproduced",
-                 n)
+                 n, discussion=(
+                     f"A quadratic explains {low['r2']:.2f} of the low-speed regime's variation against "
+                     f"{every['r2']:.2f} over all speeds, so the low speeds are the more quadratic part, as the paper "
+                     "says; short of the test's 0.9 because the regime is flat-topped (the bottom lift stays near "
+                     "its maximum from 41 to 82 cm/s, then falls faster than a parabola to its minimum; fig. 17).")
+                 if low["r2"] <= 0.9 else None)
 
     def top_lift_depth(self):
         """Fig. 23: the top lift is linear in D only at 247 cm/s; at 61.8 and 165 cm/s it has two linear regimes."""
