@@ -37,6 +37,12 @@ def seeds(runs):
     return f"{lo}{'' if lo == hi else f'-{hi}'} seed{'s' if hi > 1 else ''}"
 
 
+def slope(x, y, s, keep=slice(None)):
+    """The slope of a weighted line through the points `keep` of (x, y ± s), and its standard error."""
+    f = eigen_fit(x[keep], y[keep], s[keep], 1)
+    return f["coefficients"][1], f["errors"][1]
+
+
 def pm(m, s, digits=3):
     return f"{m:.{digits}g} ± {s:.2g}" if np.isfinite(s) else f"{m:.{digits}g}"
 
@@ -542,8 +548,7 @@ class Claims:
                 slow = v <= 0.824 + 1e-9
                 if slow.sum() < 4:
                     break
-                f = eigen_fit(v[slow], m[slow], s[slow], 1)
-                b, e = f["coefficients"][1], f["errors"][1]
+                b, e = slope(v, m, s, slow)
                 runs += list(n[slow])
                 parts.append(f"{quantity.replace('_', ' ')} {pm(b, e)}")
                 good = good and sign * b > 2 * e
@@ -588,12 +593,11 @@ class Claims:
             if len(d) < 10:
                 continue
             runs += list(n)
-            a, b = eigen_fit(d[:5], m[:5], s[:5], 1), eigen_fit(d[5:], m[5:], s[5:], 1)
-            sa, sb = a["coefficients"][1], b["coefficients"][1]
+            (sa, ea), (sb, eb) = slope(d, m, s, slice(None, 5)), slope(d, m, s, slice(5, None))
             change = abs(sb - sa) / abs(sa)
-            two = change > 0.2 and abs(sb - sa) > 3 * np.hypot(a["errors"][1], b["errors"][1])
-            numbers.append(f"V = {speed * 100:.1f}: slope {pm(sa, a['errors'][1])} N/m over D ≤ 18.75 cm, "
-                           f"{pm(sb, b['errors'][1])} beyond ({100 * change:.0f} % apart)")
+            two = change > 0.2 and abs(sb - sa) > 3 * np.hypot(ea, eb)
+            numbers.append(f"V = {speed * 100:.1f}: slope {pm(sa, ea)} N/m over D ≤ 18.75 cm, "
+                           f"{pm(sb, eb)} beyond ({100 * change:.0f} % apart)")
             ok.append(two if speed < 2.4 else not two)
         self.add("Top lift on the circle against D: one line at 247 cm/s, two linear regimes at 61.8 and 165 cm/s",
                  "23", "slopes of lines over D = 3.75-18.75 and 22.5-37.5 cm: more than 20 % and 3 s.e. apart at "
@@ -609,8 +613,7 @@ class Claims:
                 if len(d) < 10:
                     continue
                 runs += list(n)
-                shallow = eigen_fit(d[:3], m[:3], s[:3], 1)["coefficients"][1]
-                deep = eigen_fit(d[6:], m[6:], s[6:], 1)["coefficients"][1]
+                shallow, deep = slope(d, m, s, slice(None, 3))[0], slope(d, m, s, slice(6, None))[0]
                 numbers.append(f"V = {speed * 100:.1f} {side}: {shallow:.3g} → {deep:.3g} per m")
                 ok.append(shallow > 1.5 * deep)
                 if not ok[-1]:
@@ -638,8 +641,7 @@ class Claims:
                     runs += list(n)
                     name = f"{shape} {side}{' (flat)' if side == flat else ''} V = {speed * 100:.1f}"
                     if side == flat and speed > 2:
-                        shallow = eigen_fit(d[:4], m[:4], s[:4], 1)["coefficients"][1]
-                        deep = eigen_fit(d[6:], m[6:], s[6:], 1)["coefficients"][1]
+                        shallow, deep = slope(d, m, s, slice(None, 4))[0], slope(d, m, s, slice(6, None))[0]
                         numbers.append(f"{name}: slope {shallow:.3g} N/m over D ≤ 15 cm, {deep:.3g} over D ≥ 26.25 cm")
                         ok.append(abs(shallow) < 0.25 * abs(deep))
                     else:
