@@ -397,9 +397,11 @@ TEST(Replica, DragCapTimeIsTheDragsOwnSlipCap) {
 }
 
 // drag.precision = "float": the drag's pairs in float from the same bed (the key does not decide the bed). Another
-// trajectory, close to the double one over this short drag (the same steps, the drag within a few per cent, the
-// contacts within a few tenths); and resumed at every checkpoint (the float records are rebuilt from the state) it
-// finishes as the run that never stopped.
+// trajectory, that follows the double one until chaos parts them: the drag of the first ten of its 30 sample rows
+// within 1e-4 of double's (they differ by ~1e-6; by the last rows the two are tens of per cent apart, which says
+// nothing of float's accuracy: docs/accuracy.md compares their means over seeds), the same steps, the contacts within
+// a few tenths; and resumed at every checkpoint (the float records are rebuilt from the state) it finishes as the
+// run that never stopped.
 TEST(Replica, DragInFloatIsAnotherCloseTrajectoryAndResumesBitIdentical) {
   const Inline& in = inline_run();
   const cfg::Config config = small_config({"drag.precision=float"});
@@ -410,7 +412,13 @@ TEST(Replica, DragInFloatIsAnotherCloseTrajectoryAndResumesBitIdentical) {
   const auto s = summary_of(straight);
   EXPECT_EQ(s.at("steps"), in.summary.at("steps"));
   EXPECT_NE(s.at("drag_mean"), in.summary.at("drag_mean"));
-  EXPECT_NEAR(s.at("drag_mean"), in.summary.at("drag_mean"), 0.05 * std::fabs(in.summary.at("drag_mean")));
+  Replica in_double = Replica::from_bed(in.spec, *in.bed);
+  run_to_end(in_double);
+  const auto& drag = straight.series().columns[TimeSeries::Drag];
+  const auto& drag_double = in_double.series().columns[TimeSeries::Drag];
+  ASSERT_EQ(drag.size(), drag_double.size());
+  ASSERT_GE(drag.size(), 30u);
+  for (std::size_t row = 0; row < 10; ++row) EXPECT_NEAR(drag[row] / drag_double[row], 1.0, 1e-4) << "row " << row;
   EXPECT_NEAR(s.at("contacts_mean"), in.summary.at("contacts_mean"), 0.5);
   store::write_replica(in.dir / "float-straight.h5", straight, config);
   int resumes = 0;
