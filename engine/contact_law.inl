@@ -4,8 +4,21 @@
 // instruction set of their target (GCC refuses to inline Highway's operations into code without it).
 // LawNumber is the concept of the including namespace (double in gd, vectors in gd::HWY_NAMESPACE), so that
 // argument-dependent lookup never offers the double version for a vector.
-// The evaluators use no FMA and only commutative-symmetric expressions, so every instantiation performs the
-// same IEEE operations and gives the same bits.
+// Every instantiation performs the same IEEE operations and gives the same bits: a b + c is fused only where
+// written (Fma, Fnma: rounded once on every target, std::fma in the scalar twin), never by the compiler
+// (-ffp-contract=off). The fusions are chosen so that exchanging i and j gives the same operands up to sign
+// (a fused ai wi + aj wj would not), which keeps the law exactly antisymmetric.
+
+// r^2 of a pair as the law computes it, and r / (a_i + a_j) of it: whoever needs a pair's distance (the worst
+// overlap) takes the law's own number, which the compiler then computes once.
+template <LawNumber R>
+inline R squared_distance(R dx, R dy) {
+  return Fma(dx, dx, dy * dy);
+}
+template <LawNumber R>
+inline R closeness(R dx, R dy, R ai, R aj) {
+  return Sqrt(squared_distance(dx, dy)) / (ai + aj);
+}
 
 // Normal and tangential force of one contact from its overlap delta, normal approach speed vn = n . v_ij,
 // slip v_t and inverse tangential mass w (how fast a tangential force changes the slip: dv_t/dt = w ft).
@@ -13,7 +26,7 @@
 template <FrictionModel FM, LawNumber R, class M>
 inline ContactForce<R> contact_force(const LawTerms<R>& k, M touching, R delta, R vn, R vt, R mu, R w) {
   const R sqrt_delta = Sqrt(Max(delta, k.zero));
-  const R fn = IfThenElseZero(touching, Max((k.kappa * delta - k.sigma * vn) * sqrt_delta, k.fn_floor));
+  const R fn = IfThenElseZero(touching, Max(Fnma(k.sigma, vn, k.kappa * delta) * sqrt_delta, k.fn_floor));
   const R coulomb = mu * Abs(fn);  // mu F_N with F_N = |F^N|, as the paper writes it
   R magnitude;
   if constexpr (FM == FrictionModel::Sign) {
@@ -33,7 +46,7 @@ inline ContactForce<R> contact_force(const LawTerms<R>& k, M touching, R delta, 
 template <FrictionModel FM, LawNumber R>
 inline BodyForce<R> grain_grain(const LawTerms<R>& k, R mu, R dx, R dy, R dvx, R dvy, R ai, R aj, R wi, R wj,
                                 R inv_mi, R inv_mj, R inv_Ii, R inv_Ij) {
-  const R r2 = dx * dx + dy * dy;
+  const R r2 = squared_distance(dx, dy);
   const R a_sum = ai + aj;
   const auto touching = r2 < a_sum * a_sum;
   const R r = Sqrt(r2);
@@ -43,12 +56,12 @@ inline BodyForce<R> grain_grain(const LawTerms<R>& k, R mu, R dx, R dy, R dvx, R
   const R r_over_a_sum = r / a_sum;
   const R nx = dx * inv_r, ny = dy * inv_r;
   const R delta = a_sum - r;
-  const R vn = nx * dvx + ny * dvy;
-  const R vt = (nx * dvy - ny * dvx) - (ai * wi + aj * wj) * r_over_a_sum;
+  const R vn = Fma(nx, dvx, ny * dvy);
+  const R vt = Fnma(ai * wi + aj * wj, r_over_a_sum, Fnma(ny, dvx, nx * dvy));
   const R li = ai * r_over_a_sum, lj = aj * r_over_a_sum;
   const R w = (inv_mi + inv_mj) + (li * li * inv_Ii + lj * lj * inv_Ij);
   const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
-  return {c.fn * nx - c.ft * ny, c.fn * ny + c.ft * nx, Neg(li * c.ft)};
+  return {Fnma(c.ft, ny, c.fn * nx), Fma(c.ft, nx, c.fn * ny), Neg(li * c.ft)};
 }
 
 // Grain against a rigid surface that does not rotate (wall, intruder): n points from the surface into the
@@ -60,11 +73,11 @@ inline BodyForce<R> grain_surface(const LawTerms<R>& k, R mu, R nx, R ny, R s, R
                                   R inv_m, R inv_I) {
   const R delta = a - s;
   const auto touching = delta > k.zero;
-  const R vn = nx * dvx + ny * dvy;
-  const R vt = (nx * dvy - ny * dvx) - lever * w_i;
-  const R w = inv_m + lever * lever * inv_I;
+  const R vn = Fma(nx, dvx, ny * dvy);
+  const R vt = Fnma(lever, w_i, Fnma(ny, dvx, nx * dvy));
+  const R w = Fma(lever * lever, inv_I, inv_m);
   const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
-  return {c.fn * nx - c.ft * ny, c.fn * ny + c.ft * nx, Neg(lever * c.ft)};
+  return {Fnma(c.ft, ny, c.fn * nx), Fma(c.ft, nx, c.fn * ny), Neg(lever * c.ft)};
 }
 
 // Unit normal from wall w into the container, and the distance of a grain centre (x, y) from it.

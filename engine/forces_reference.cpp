@@ -26,7 +26,7 @@ void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, c
       fx = fx + f.fx;
       fy = fy + f.fy;
       tau = tau + f.torque;
-      closest = std::min(closest, std::sqrt(dx * dx + dy * dy) / (p.radius[i] + p.radius[j]));
+      closest = std::min(closest, closeness(dx, dy, p.radius[i], p.radius[j]));
     }
     p.fx[i] = fx;
     p.fy[i] = fy;
@@ -62,7 +62,7 @@ void grain_grain_float(const LawTerms<float>& k, float mu, Particles& p, const N
       fx[parity] = fx[parity] + f.fx;
       fy[parity] = fy[parity] + f.fy;
       tau[parity] = tau[parity] + f.torque;
-      closest = Min(closest, Sqrt(dx * dx + dy * dy) / (ai + aj));
+      closest = Min(closest, closeness(dx, dy, ai, aj));
     }
     p.fx[i] = fx[0] + fx[1];
     p.fy[i] = fy[0] + fy[1];

@@ -71,7 +71,7 @@ HWY_INLINE PairForce pair_force(const LawTerms<V>& k, V mu, const Records& i, co
   const V dx = i.x - j.x, dy = i.y - j.y;
   return {grain_grain<FM>(k, mu, dx, dy, i.vx - j.vx, i.vy - j.vy, i.radius, j.radius, i.omega, j.omega,
                           i.inv_mass, j.inv_mass, i.inv_inertia, j.inv_inertia),
-          Sqrt(dx * dx + dy * dy) / (i.radius + j.radius)};
+          closeness(dx, dy, i.radius, j.radius)};
 }
 
 // A grain's sums over its neighbours, in list order, as the reference adds them, and its closest pair's
@@ -144,7 +144,7 @@ HWY_INLINE Sums float_pairs(const KernelArgs& a, const Broadcast& c, std::size_t
     sx[parity] = sx[parity] + f.fx;
     sy[parity] = sy[parity] + f.fy;
     st[parity] = st[parity] + f.torque;
-    closest = Min(closest, Sqrt(dx * dx + dy * dy) / (i.radius + j.radius));
+    closest = Min(closest, closeness(dx, dy, i.radius, j.radius));
     slot += float_rows * LaneList::lanes;
     code += float_rows * LaneList::lanes;
   }

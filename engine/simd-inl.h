@@ -11,6 +11,7 @@
 
 #include <hwy/highway.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -21,6 +22,31 @@ HWY_BEFORE_NAMESPACE();
 namespace gd {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+
+// a b + c and c - a b rounded once, as std::fma in the scalar twin: the FMA instructions where the target has
+// them, std::fma lane by lane where it does not (Highway's would round twice there).
+template <class VV>
+HWY_INLINE VV Fma(VV a, VV b, VV c) {
+#if HWY_NATIVE_FMA
+  return hn::MulAdd(a, b, c);
+#else
+  using DD = hn::DFromV<VV>;
+  using T = hn::TFromD<DD>;
+  const DD d;
+  HWY_ALIGN T x[hn::MaxLanes(DD())], y[hn::MaxLanes(DD())], z[hn::MaxLanes(DD())];
+  hn::Store(a, d, x), hn::Store(b, d, y), hn::Store(c, d, z);
+  for (std::size_t l = 0; l < hn::MaxLanes(DD()); ++l) x[l] = std::fma(x[l], y[l], z[l]);
+  return hn::Load(d, x);
+#endif
+}
+template <class VV>
+HWY_INLINE VV Fnma(VV a, VV b, VV c) {
+#if HWY_NATIVE_FMA
+  return hn::NegMulAdd(a, b, c);
+#else
+  return Fma(hn::Neg(a), b, c);
+#endif
+}
 
 // The evaluators, instantiated with this target's instruction set, for its vectors.
 template <class R>
