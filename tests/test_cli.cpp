@@ -356,8 +356,9 @@ TEST(Cli, ForeignBedsAndCheckpointsAreRefused) {
 TEST(Cli, BlowUpStopsWithStatus3NamingStepAndRemedy) {
   const auto dir = scratch("cli-blowup");
   // A dt inside the stable limit (validation refuses beyond it) whose impacts overlap more than a strict
-  // safety.max_overlap allows.
-  const Outcome o = graindrag("run " + small + " --set time.dt=1.1e-4 --set safety.max_overlap=0.1 --out " +
+  // safety.max_overlap allows. The worst overlap of the settling peaks near 0.1 later on, where the trajectory
+  // decides it; 0.05 is passed at step 477, before rounding has parted trajectories.
+  const Outcome o = graindrag("run " + small + " --set time.dt=1.1e-4 --set safety.max_overlap=0.05 --out " +
                               (dir / "o.h5").string());
   EXPECT_EQ(o.status, 3) << o.err;
   EXPECT_NE(o.err.find("step"), std::string::npos) << o.err;

@@ -117,8 +117,10 @@ TEST(Sleep, SameBitsOnTheReferenceEveryTargetAndEveryThreadCount) {
 }
 
 // Sleepers do not move, so a list build searches only around the awake grains (NeighbourList::Scope::Moved): at
-// every build of a drag through a sleeping bed the lists are a full build's, entry by entry, and most builds
-// search a part of the bed (this small bed keeps half its grains awake around a circle at 0.1 m/s).
+// every build of a drag through a sleeping bed the lists are a full build's, entry by entry, and the check covers
+// builds that search a part of the bed (this small bed keeps about half its grains awake around a circle at 0.1 m/s;
+// how many of its ~26 builds find enough of it asleep to search a part depends on the trajectory: 7 to 16 of them
+// under three roundings of the same law).
 TEST(Sleep, BuildsSearchAroundTheAwakeGrainsAndListWhatAFullBuildLists) {
   const Settled& bed = settled();
   Intruder moving = bed.in;
@@ -138,7 +140,7 @@ TEST(Sleep, BuildsSearchAroundTheAwakeGrainsAndListWhatAFullBuildLists) {
     partial += sys.neighbours().searched() < sys.grains().size();
   }
   EXPECT_GT(checked, 20u);
-  EXPECT_GT(partial, checked / 2);
+  EXPECT_GE(partial, 5u);
 }
 
 // (The circle is held where it settled: grains within its radius plus the margin stay awake.)
