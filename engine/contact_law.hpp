@@ -10,6 +10,9 @@
 // ft t with ft opposing v_t; it acts at the point that splits r_ij in the ratio of the radii, so the lever
 // arm of body i is l_i = a_i r / (a_i + a_j), the same l_i that appears in v_t (Omega r = l_i w_i + l_j w_j).
 // With these levers friction never does positive work: its power is ft v_t <= 0.
+// The law reads each grain's rotation as its rim speed u_i = a_i omega_i (Omega r = (u_i + u_j) r / (a_i + a_j))
+// and q_i = a_i^2 / I_i; the inverse mass of the slip is then w = 1/m_i + 1/m_j + (r / (a_i + a_j))^2 (q_i + q_j),
+// symmetric in i and j term by term.
 //
 // See docs/model.md for every choice (clamp, friction regularisation, walls, levers).
 #include <array>

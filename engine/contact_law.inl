@@ -7,7 +7,7 @@
 // Every instantiation performs the same IEEE operations and gives the same bits: a b + c is fused only where
 // written (Fma, Fnma: rounded once on every target, std::fma in the scalar twin), never by the compiler
 // (-ffp-contract=off). The fusions are chosen so that exchanging i and j gives the same operands up to sign
-// (a fused ai wi + aj wj would not), which keeps the law exactly antisymmetric.
+// (a fused a_i w_i + a_j w_j would not: the rim speeds are summed), which keeps the law exactly antisymmetric.
 
 // r^2 of a pair as the law computes it, and r / (a_i + a_j) of it: whoever needs a pair's distance (the worst
 // overlap) takes the law's own number, which the compiler then computes once.
@@ -18,6 +18,17 @@ inline R squared_distance(R dx, R dy) {
 template <LawNumber R>
 inline R closeness(R dx, R dy, R ai, R aj) {
   return Sqrt(squared_distance(dx, dy)) / (ai + aj);
+}
+
+// What the pair law reads of a grain's rotation (contact_law.hpp): its rim speed u = a omega and q = a^2 / I, the
+// inverse of its moment of inertia seen at the rim. Made once per grain, where its record is written.
+template <LawNumber R>
+inline R rim_speed(R a, R omega) {
+  return a * omega;
+}
+template <LawNumber R>
+inline R inv_rim_inertia(R a, R inv_I) {
+  return a * a * inv_I;
 }
 
 // Normal and tangential force of one contact from its overlap delta, normal approach speed vn = n . v_ij,
@@ -40,26 +51,26 @@ inline ContactForce<R> contact_force(const LawTerms<R>& k, M touching, R delta, 
   return {fn, Neg(CopySign(magnitude, vt))};
 }
 
-// Grain i against grain j. r_ij = (dx, dy) = r_i - r_j, v_ij = (dvx, dvy) = v_i - v_j; radii a, angular
-// velocities w, inverse masses and moments of inertia. Returns the force and torque on i; the same call
-// with i and j exchanged returns exactly (bit for bit) minus the force, and the torque on j.
+// Grain i against grain j. r_ij = (dx, dy) = r_i - r_j, v_ij = (dvx, dvy) = v_i - v_j; radii a, rim speeds u,
+// inverse masses and inverse rim inertias q. Returns the force and torque on i; the same call with i and j
+// exchanged returns exactly (bit for bit) minus the force, and the torque on j.
 template <FrictionModel FM, LawNumber R>
-inline BodyForce<R> grain_grain(const LawTerms<R>& k, R mu, R dx, R dy, R dvx, R dvy, R ai, R aj, R wi, R wj,
-                                R inv_mi, R inv_mj, R inv_Ii, R inv_Ij) {
+inline BodyForce<R> grain_grain(const LawTerms<R>& k, R mu, R dx, R dy, R dvx, R dvy, R ai, R aj, R ui, R uj,
+                                R inv_mi, R inv_mj, R qi, R qj) {
   const R r2 = squared_distance(dx, dy);
   const R a_sum = ai + aj;
   const auto touching = r2 < a_sum * a_sum;
   const R r = Sqrt(r2);
-  // Two divisions serve the whole pair (they dominate its cost): 1/r for the normal, r/(a_i + a_j) for the
-  // levers l = a r/(a_i + a_j) and for Omega r = (a_i w_i + a_j w_j) r/(a_i + a_j).
+  // Two divisions serve the whole pair: 1/r for the normal, r/(a_i + a_j) for the lever l_i = a_i r/(a_i + a_j),
+  // for Omega r = (u_i + u_j) r/(a_i + a_j) and for w = 1/m_i + 1/m_j + (r/(a_i + a_j))^2 (q_i + q_j).
   const R inv_r = k.one / r;
   const R r_over_a_sum = r / a_sum;
   const R nx = dx * inv_r, ny = dy * inv_r;
   const R delta = a_sum - r;
   const R vn = Fma(nx, dvx, ny * dvy);
-  const R vt = Fnma(ai * wi + aj * wj, r_over_a_sum, Fnma(ny, dvx, nx * dvy));
-  const R li = ai * r_over_a_sum, lj = aj * r_over_a_sum;
-  const R w = (inv_mi + inv_mj) + (li * li * inv_Ii + lj * lj * inv_Ij);
+  const R vt = Fnma(ui + uj, r_over_a_sum, Fnma(ny, dvx, nx * dvy));
+  const R li = ai * r_over_a_sum;
+  const R w = Fma(r_over_a_sum * r_over_a_sum, qi + qj, inv_mi + inv_mj);
   const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
   return {Fnma(c.ft, ny, c.fn * nx), Fma(c.ft, nx, c.fn * ny), Neg(li * c.ft)};
 }

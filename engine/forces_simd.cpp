@@ -69,8 +69,8 @@ struct PairForce {
 template <FrictionModel FM>
 HWY_INLINE PairForce pair_force(const LawTerms<V>& k, V mu, const Records& i, const Records& j) {
   const V dx = i.x - j.x, dy = i.y - j.y;
-  return {grain_grain<FM>(k, mu, dx, dy, i.vx - j.vx, i.vy - j.vy, i.radius, j.radius, i.omega, j.omega,
-                          i.inv_mass, j.inv_mass, i.inv_inertia, j.inv_inertia),
+  return {grain_grain<FM>(k, mu, dx, dy, i.vx - j.vx, i.vy - j.vy, i.radius, j.radius, i.rim_speed, j.rim_speed,
+                          i.inv_mass, j.inv_mass, i.inv_rim_inertia, j.inv_rim_inertia),
           closeness(dx, dy, i.radius, j.radius)};
 }
 
@@ -139,7 +139,8 @@ HWY_INLINE Sums float_pairs(const KernelArgs& a, const Broadcast& c, std::size_t
     const VF dx = (i.x - j.x) + offsets(c.offset_x, code, hi_code);
     const VF dy = (i.y - j.y) + offsets(c.offset_y, code, hi_code);
     const BodyForce<VF> f = grain_grain<FM>(c.k_float, c.mu_pp_float, dx, dy, i.vx - j.vx, i.vy - j.vy, i.radius, j.radius,
-                                            i.omega, j.omega, i.inv_mass, j.inv_mass, i.inv_inertia, j.inv_inertia);
+                                            i.rim_speed, j.rim_speed, i.inv_mass, j.inv_mass, i.inv_rim_inertia,
+                                            j.inv_rim_inertia);
     const std::size_t parity = float_rows == 2 ? 0 : row % 2;
     sx[parity] = sx[parity] + f.fx;
     sy[parity] = sy[parity] + f.fy;
@@ -159,15 +160,17 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   const std::size_t base = b * LaneList::lanes + part * lanes;
   if (base >= p.size()) return;
   const std::size_t count = std::min(lanes, p.size() - base);
-  // The grains' own state, straight from the arrays (they are consecutive and equal to their records); in the
-  // last, partly filled vector, lanes past the last grain hold a unit disk at the origin (finite arithmetic,
-  // never stored).
+  // The grains' own state, straight from the arrays (they are consecutive, and their records are made from them
+  // with the same operations); in the last, partly filled vector, lanes past the last grain hold a unit disk at
+  // the origin (finite arithmetic, never stored). The walls and the kick read omega and I themselves.
   auto field = [&](const double* f, double fill) {
     return count == lanes ? load(f + base) : load_first(f + base, count, fill);
   };
-  const Records i{field(p.x.data(), 0.0),      field(p.y.data(), 0.0),        field(p.vx.data(), 0.0),
-                  field(p.vy.data(), 0.0),     field(p.omega.data(), 0.0),    field(p.radius.data(), 1.0),
-                  field(p.inv_mass.data(), 0.0), field(p.inv_inertia.data(), 0.0)};
+  const V radius = field(p.radius.data(), 1.0), omega = field(p.omega.data(), 0.0);
+  const V inv_inertia = field(p.inv_inertia.data(), 0.0);
+  const Records i{field(p.x.data(), 0.0),  field(p.y.data(), 0.0),         field(p.vx.data(), 0.0),
+                  field(p.vy.data(), 0.0), rim_speed(radius, omega),       radius,
+                  field(p.inv_mass.data(), 0.0), inv_rim_inertia(radius, inv_inertia)};
 
   const Sums s = [&] {
     if constexpr (P == Precision::Float)
@@ -186,8 +189,8 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
     const M touching = hn::And(g.dist < i.radius, valid);
     if (!any(touching)) continue;
     const BodyForce<V> f =
-        grain_surface<FM>(c.k, c.mu_pw, set(g.nx), set(g.ny), g.dist, i.radius, i.vx, i.vy, i.radius, i.omega,
-                          i.inv_mass, i.inv_inertia);
+        grain_surface<FM>(c.k, c.mu_pw, set(g.nx), set(g.ny), g.dist, i.radius, i.vx, i.vy, i.radius, omega,
+                          i.inv_mass, inv_inertia);
     fx = fx + f.fx;
     fy = fy + f.fy;
     tau = tau + f.torque;
@@ -205,7 +208,7 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   // The end of the step, the half kick (kick.inl), unless the intruder's forces are still to come for these
   // grains: the blocks of its candidates are kicked after them (SimdForces::evaluate).
   if (a.kick && !a.intruder_block[b]) {
-    auto [vx, vy, w] = half_kicked(i.vx, i.vy, i.omega, fx, fy, tau, i.inv_mass, i.inv_inertia, c.half_dt, c.g);
+    auto [vx, vy, w] = half_kicked(i.vx, i.vy, omega, fx, fy, tau, i.inv_mass, inv_inertia, c.half_dt, c.g);
     if (a.mobile) {
       const V m = field(a.mobile, 0.0);
       vx = m * vx, vy = m * vy, w = m * w;

@@ -6,20 +6,23 @@
 
 #include "engine/aligned.hpp"
 #include "engine/cell_list.hpp"
+#include "engine/contact_law.hpp"
 #include "engine/executor.hpp"
 #include "engine/float_frame.hpp"
 #include "engine/particles.hpp"
 
 namespace gd {
 
+// The rotation as the law reads it: rim_speed = a omega, inv_rim_inertia = a^2 / I (rim_speed(), inv_rim_inertia()).
 struct alignas(64) GrainRecord {
-  double x, y, vx, vy, omega, radius, inv_mass, inv_inertia;
+  double x, y, vx, vy, rim_speed, radius, inv_mass, inv_rim_inertia;
 };
 inline constexpr std::size_t record_fields = sizeof(GrainRecord) / sizeof(double);
 static_assert(record_fields == 8);
 
 inline GrainRecord record_of(const Particles& p, std::size_t i) {
-  return {p.x[i], p.y[i], p.vx[i], p.vy[i], p.omega[i], p.radius[i], p.inv_mass[i], p.inv_inertia[i]};
+  return {p.x[i],      p.y[i],        p.vx[i], p.vy[i], rim_speed(p.radius[i], p.omega[i]),
+          p.radius[i], p.inv_mass[i], inv_rim_inertia(p.radius[i], p.inv_inertia[i])};
 }
 
 // Padding in the neighbour lanes points at this record, one past the last grain: a massless point so far
@@ -42,7 +45,7 @@ inline void pack_records(const Particles& p, GrainRecords& records, Executor& ex
 // Precision::Float: the same fields in float, half a cache line, the position relative to the grain's cell at
 // the last list build (float_frame.hpp). Written before every evaluation.
 struct alignas(32) FloatRecord {
-  float x, y, vx, vy, omega, radius, inv_mass, inv_inertia;
+  float x, y, vx, vy, rim_speed, radius, inv_mass, inv_rim_inertia;
 };
 static_assert(sizeof(FloatRecord) == 32);
 using FloatRecords = AlignedVector<FloatRecord>;
@@ -77,8 +80,8 @@ struct FloatRecordsOut {
 inline FloatRecord float_record_of(const Particles& p, const double* corner_x, const double* corner_y, std::size_t i) {
   return {FloatFrame::relative(p.x[i], corner_x[i]), FloatFrame::relative(p.y[i], corner_y[i]),
           static_cast<float>(p.vx[i]),               static_cast<float>(p.vy[i]),
-          static_cast<float>(p.omega[i]),            static_cast<float>(p.radius[i]),
-          static_cast<float>(p.inv_mass[i]),         static_cast<float>(p.inv_inertia[i])};
+          static_cast<float>(rim_speed(p.radius[i], p.omega[i])), static_cast<float>(p.radius[i]),
+          static_cast<float>(p.inv_mass[i]), static_cast<float>(inv_rim_inertia(p.radius[i], p.inv_inertia[i]))};
 }
 inline void pack_float_records(const Particles& p, const Corners& corners, FloatRecords& records, Executor& exec) {
   const std::size_t n = p.size();

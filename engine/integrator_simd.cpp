@@ -55,8 +55,9 @@ Motion kick_drift_pack_blocks(Particles& p, double dt, double g, const double* x
     const Drifted<V> m = kick_drift<Sleeping>(d, p, dt, g, x0, y0, mobile, i);
     max_d2 = hn::Max(max_d2, m.d2);
     sum_d2 = sum_d2 + m.d2;
-    const Records r{m.x, m.y, m.vx, m.vy, m.omega, hn::LoadU(d, p.radius.data() + i),
-                    hn::LoadU(d, p.inv_mass.data() + i), hn::LoadU(d, p.inv_inertia.data() + i)};
+    const V radius = hn::LoadU(d, p.radius.data() + i);
+    const Records r{m.x,    m.y,    m.vx, m.vy, rim_speed(radius, m.omega),
+                    radius, hn::LoadU(d, p.inv_mass.data() + i), inv_rim_inertia(radius, hn::LoadU(d, p.inv_inertia.data() + i))};
     if (records) store_records(r, records + i);
     if (floats.records) store_float_records(r, floats.corner_x + i, floats.corner_y + i, floats.records + i);
   }

@@ -89,7 +89,7 @@ inline unsigned lane_bits(M m) {
 
 // What the law reads of `lanes` grains, one vector per field (load_records: lane l holds grain slot[l]).
 struct Records {
-  V x, y, vx, vy, omega, radius, inv_mass, inv_inertia;
+  V x, y, vx, vy, rim_speed, radius, inv_mass, inv_rim_inertia;
 };
 
 // The records of grains slot[0 .. lanes): one aligned load of a pair of fields per record, and an
@@ -97,11 +97,12 @@ struct Records {
 #if HWY_TARGET == HWY_SCALAR  // one lane: nothing to transpose
 inline Records load_records(const GrainRecord* rec, const std::int32_t* slot) {
   const GrainRecord& r = rec[slot[0]];
-  return {set(r.x), set(r.y), set(r.vx), set(r.vy), set(r.omega), set(r.radius), set(r.inv_mass), set(r.inv_inertia)};
+  return {set(r.x),         set(r.y),      set(r.vx),       set(r.vy),
+          set(r.rim_speed), set(r.radius), set(r.inv_mass), set(r.inv_rim_inertia)};
 }
 inline void store_records(const Records& g, GrainRecord* rec) {
   *rec = {hn::GetLane(g.x),     hn::GetLane(g.y),      hn::GetLane(g.vx),       hn::GetLane(g.vy),
-          hn::GetLane(g.omega), hn::GetLane(g.radius), hn::GetLane(g.inv_mass), hn::GetLane(g.inv_inertia)};
+          hn::GetLane(g.rim_speed), hn::GetLane(g.radius), hn::GetLane(g.inv_mass), hn::GetLane(g.inv_rim_inertia)};
 }
 #else
 // Fields f, f + 1 of the records slot[0], slot[2], slot[4], ... side by side: lanes 2k, 2k + 1 hold those
@@ -142,7 +143,7 @@ HWY_INLINE void store_pairs_of_fields(DD dd, hn::Vec<DD> v, GrainRecord* rec, st
 }
 inline void store_records(const Records& g, GrainRecord* rec) {
   const D d;
-  const V v[record_fields] = {g.x, g.y, g.vx, g.vy, g.omega, g.radius, g.inv_mass, g.inv_inertia};
+  const V v[record_fields] = {g.x, g.y, g.vx, g.vy, g.rim_speed, g.radius, g.inv_mass, g.inv_rim_inertia};
   for (std::size_t f = 0; f < record_fields; f += 2) {
     store_pairs_of_fields(d, hn::InterleaveLower(d, v[f], v[f + 1]), rec, f);
     store_pairs_of_fields(d, hn::InterleaveUpper(d, v[f], v[f + 1]), rec + 1, f);
@@ -158,7 +159,7 @@ inline constexpr std::size_t float_rows = hn::MaxLanes(DF()) / lanes;
 static_assert(float_rows == 1 || float_rows == 2);
 
 struct FloatFields {
-  VF x, y, vx, vy, omega, radius, inv_mass, inv_inertia;
+  VF x, y, vx, vy, rim_speed, radius, inv_mass, inv_rim_inertia;
 };
 
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
@@ -244,8 +245,8 @@ inline void store_float_records(const Records& g, const double* corner_x, const 
   const hn::Rebind<float, D> df;
   const hn::Vec<decltype(df)> f[8] = {
       hn::DemoteTo(df, g.x - hn::LoadU(d, corner_x)), hn::DemoteTo(df, g.y - hn::LoadU(d, corner_y)),
-      hn::DemoteTo(df, g.vx),     hn::DemoteTo(df, g.vy), hn::DemoteTo(df, g.omega), hn::DemoteTo(df, g.radius),
-      hn::DemoteTo(df, g.inv_mass), hn::DemoteTo(df, g.inv_inertia)};
+      hn::DemoteTo(df, g.vx),     hn::DemoteTo(df, g.vy), hn::DemoteTo(df, g.rim_speed), hn::DemoteTo(df, g.radius),
+      hn::DemoteTo(df, g.inv_mass), hn::DemoteTo(df, g.inv_rim_inertia)};
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
   const __m256 fields[8] = {f[0].raw, f[1].raw, f[2].raw, f[3].raw, f[4].raw, f[5].raw, f[6].raw, f[7].raw};
   const Transposed8x8 r = transpose8x8(fields);

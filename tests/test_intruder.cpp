@@ -30,7 +30,8 @@ TEST(Intruder, CircleContactIsThePapersDiskLawWithAnImmovableDisk) {
     System sys(std::move(p), in, params);
     const BodyForce<double> disk = grain_grain<FrictionModel::SlipCap>(
         k, params.law.mu_pi, copy.x[0] - in.x, copy.y[0] - in.y, copy.vx[0] - in.vx, copy.vy[0] - in.vy,
-        copy.radius[0], in.radius, copy.omega[0], 0.0, copy.inv_mass[0], 0.0, copy.inv_inertia[0], 0.0);
+        copy.radius[0], in.radius, rim_speed(copy.radius[0], copy.omega[0]), 0.0, copy.inv_mass[0], 0.0,
+        inv_rim_inertia(copy.radius[0], copy.inv_inertia[0]), 0.0);
     const double scale = std::hypot(disk.fx, disk.fy);
     touching += scale > 0;
     // The overlap is found by different subtractions (r - R against a + R - r): agreement to rounding.

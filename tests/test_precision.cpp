@@ -45,8 +45,9 @@ double overlap(double dx, double dy, double a_sum) { return a_sum - std::sqrt(dx
 double normal_force(const ContactLaw& law, const Pair& p, double dx, double dy) {
   const LawTerms<double> k = make_terms(law, 1.749e-5);
   const double inv_m = 1.0 / m1, inv_I = 1.0 / sphere_inertia(m1, p.ai);
-  const BodyForce<double> f = grain_grain<FrictionModel::SlipCap>(k, law.mu_pp, dx, dy, 0.0, 0.0, p.ai, p.aj, 0.0,
-                                                                  0.0, inv_m, inv_m, inv_I, inv_I);
+  const BodyForce<double> f = grain_grain<FrictionModel::SlipCap>(k, law.mu_pp, dx, dy, 0.0, 0.0, p.ai, p.aj, 0.0, 0.0,
+                                                                  inv_m, inv_m, inv_rim_inertia(p.ai, inv_I),
+                                                                  inv_rim_inertia(p.aj, inv_I));
   return std::hypot(f.fx, f.fy);
 }
 
