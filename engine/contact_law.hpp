@@ -94,7 +94,7 @@ inline LawTerms<double> make_terms(const ContactLaw& law, double dt) {
 template <class R>
 struct ContactForce {
   R fn;  // along n, > 0 repulsive
-  R ft;  // along t, opposing the slip
+  R fs;  // the friction's magnitude with the slip's sign: the friction force is -fs t, opposing the slip
 };
 
 template <class R>

@@ -32,7 +32,7 @@ inline R inv_rim_inertia(R a, R inv_I) {
 }
 
 // Normal and tangential force of one contact from its overlap delta, normal approach speed vn = n . v_ij,
-// slip v_t and inverse tangential mass w (how fast a tangential force changes the slip: dv_t/dt = w ft).
+// slip v_t and inverse tangential mass w (how fast a tangential force changes the slip: dv_t/dt = -w fs).
 // Zero when not touching.
 template <FrictionModel FM, LawNumber R, class M>
 inline ContactForce<R> contact_force(const LawTerms<R>& k, M touching, R delta, R vn, R vt, R mu, R w) {
@@ -48,7 +48,7 @@ inline ContactForce<R> contact_force(const LawTerms<R>& k, M touching, R delta, 
   } else {
     magnitude = coulomb * Min(Abs(vt) * k.inv_slip_speed, k.one);
   }
-  return {fn, Neg(CopySign(magnitude, vt))};
+  return {fn, CopySign(magnitude, vt)};
 }
 
 // Grain i against grain j. r_ij = (dx, dy) = r_i - r_j, v_ij = (dvx, dvy) = v_i - v_j; radii a, rim speeds u,
@@ -72,7 +72,7 @@ inline BodyForce<R> grain_grain(const LawTerms<R>& k, R mu, R dx, R dy, R dvx, R
   const R li = ai * r_over_a_sum;
   const R w = Fma(r_over_a_sum * r_over_a_sum, qi + qj, inv_mi + inv_mj);
   const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
-  return {Fnma(c.ft, ny, c.fn * nx), Fma(c.ft, nx, c.fn * ny), Neg(li * c.ft)};
+  return {Fma(c.fs, ny, c.fn * nx), Fnma(c.fs, nx, c.fn * ny), li * c.fs};  // fn n - fs t, t = (-ny, nx)
 }
 
 // Grain against a rigid surface that does not rotate (wall, intruder): n points from the surface into the
@@ -88,7 +88,7 @@ inline BodyForce<R> grain_surface(const LawTerms<R>& k, R mu, R nx, R ny, R s, R
   const R vt = Fnma(lever, w_i, Fnma(ny, dvx, nx * dvy));
   const R w = Fma(lever * lever, inv_I, inv_m);
   const ContactForce<R> c = contact_force<FM>(k, touching, delta, vn, vt, mu, w);
-  return {Fnma(c.ft, ny, c.fn * nx), Fma(c.ft, nx, c.fn * ny), Neg(lever * c.ft)};
+  return {Fma(c.fs, ny, c.fn * nx), Fnma(c.fs, nx, c.fn * ny), lever * c.fs};
 }
 
 // Unit normal from wall w into the container, and the distance of a grain centre (x, y) from it.
