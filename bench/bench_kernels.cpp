@@ -103,8 +103,8 @@ void BM_FloatForceError(benchmark::State& state) {
       const std::uint32_t j = nl.neighbours()[e];
       const BodyForce<double> b = grain_grain<FrictionModel::SlipCap>(
           k, f.s.law.mu_pp, p.x[i] - p.x[j], p.y[i] - p.y[j], p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.radius[i],
-          p.radius[j], rim_speed(p.radius[i], p.omega[i]), rim_speed(p.radius[j], p.omega[j]), p.inv_mass[i],
-          p.inv_mass[j], inv_rim_inertia(p.radius[i], p.inv_inertia[i]), inv_rim_inertia(p.radius[j], p.inv_inertia[j]));
+          p.radius[j], rim_speed_of(p, i), rim_speed_of(p, j), p.inv_mass[i], p.inv_mass[j], inv_rim_inertia_of(p, i),
+          inv_rim_inertia_of(p, j));
       size += std::hypot(b.fx, b.fy), torque_size += std::fabs(b.torque);
     }
     if (size > 0.0)

@@ -4,15 +4,12 @@
 
 #include "engine/float_frame.hpp"
 #include "engine/forces.hpp"
+#include "engine/grain_record.hpp"
 #include "engine/shape.hpp"
 
 namespace gd {
 
 namespace {
-
-// Grain i's rotation as the pair law reads it (as its record holds it, in double).
-double u(const Particles& p, std::size_t i) { return rim_speed(p.radius[i], p.omega[i]); }
-double q(const Particles& p, std::size_t i) { return inv_rim_inertia(p.radius[i], p.inv_inertia[i]); }
 
 template <FrictionModel FM>
 void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, const NeighbourList& nl,
@@ -25,8 +22,9 @@ void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, c
       const std::uint32_t j = nb[e];
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
       const BodyForce<double> f = grain_grain<FM>(k, mu, dx, dy, p.vx[i] - p.vx[j], p.vy[i] - p.vy[j],
-                                                  p.radius[i], p.radius[j], u(p, i), u(p, j), p.inv_mass[i],
-                                                  p.inv_mass[j], q(p, i), q(p, j));
+                                                  p.radius[i], p.radius[j], rim_speed_of(p, i), rim_speed_of(p, j),
+                                                  p.inv_mass[i], p.inv_mass[j], inv_rim_inertia_of(p, i),
+                                                  inv_rim_inertia_of(p, j));
       fx = fx + f.fx;
       fy = fy + f.fy;
       tau = tau + f.torque;
@@ -60,8 +58,9 @@ void grain_grain_float(const LawTerms<float>& k, float mu, Particles& p, const N
       const float dy = (yi - frame.rel_y(p.y[j], cj)) + frame.offset_y(code);
       const float ai = f32(p.radius[i]), aj = f32(p.radius[j]);
       const BodyForce<float> f = grain_grain<FM>(
-          k, mu, dx, dy, f32(p.vx[i]) - f32(p.vx[j]), f32(p.vy[i]) - f32(p.vy[j]), ai, aj, f32(u(p, i)),
-          f32(u(p, j)), f32(p.inv_mass[i]), f32(p.inv_mass[j]), f32(q(p, i)), f32(q(p, j)));
+          k, mu, dx, dy, f32(p.vx[i]) - f32(p.vx[j]), f32(p.vy[i]) - f32(p.vy[j]), ai, aj,
+          f32(rim_speed_of(p, i)), f32(rim_speed_of(p, j)), f32(p.inv_mass[i]), f32(p.inv_mass[j]),
+          f32(inv_rim_inertia_of(p, i)), f32(inv_rim_inertia_of(p, j)));
       const std::size_t parity = (e - off[i]) % 2;
       fx[parity] = fx[parity] + f.fx;
       fy[parity] = fy[parity] + f.fy;

@@ -20,9 +20,14 @@ struct alignas(64) GrainRecord {
 inline constexpr std::size_t record_fields = sizeof(GrainRecord) / sizeof(double);
 static_assert(record_fields == 8);
 
+// Grain i's rotation as the pair law reads it, in double: what its record holds, and what the references pass.
+inline double rim_speed_of(const Particles& p, std::size_t i) { return rim_speed(p.radius[i], p.omega[i]); }
+inline double inv_rim_inertia_of(const Particles& p, std::size_t i) {
+  return inv_rim_inertia(p.radius[i], p.inv_inertia[i]);
+}
+
 inline GrainRecord record_of(const Particles& p, std::size_t i) {
-  return {p.x[i],      p.y[i],        p.vx[i], p.vy[i], rim_speed(p.radius[i], p.omega[i]),
-          p.radius[i], p.inv_mass[i], inv_rim_inertia(p.radius[i], p.inv_inertia[i])};
+  return {p.x[i], p.y[i], p.vx[i], p.vy[i], rim_speed_of(p, i), p.radius[i], p.inv_mass[i], inv_rim_inertia_of(p, i)};
 }
 
 // Padding in the neighbour lanes points at this record, one past the last grain: a massless point so far
@@ -80,8 +85,8 @@ struct FloatRecordsOut {
 inline FloatRecord float_record_of(const Particles& p, const double* corner_x, const double* corner_y, std::size_t i) {
   return {FloatFrame::relative(p.x[i], corner_x[i]), FloatFrame::relative(p.y[i], corner_y[i]),
           static_cast<float>(p.vx[i]),               static_cast<float>(p.vy[i]),
-          static_cast<float>(rim_speed(p.radius[i], p.omega[i])), static_cast<float>(p.radius[i]),
-          static_cast<float>(p.inv_mass[i]), static_cast<float>(inv_rim_inertia(p.radius[i], p.inv_inertia[i]))};
+          static_cast<float>(rim_speed_of(p, i)),   static_cast<float>(p.radius[i]),
+          static_cast<float>(p.inv_mass[i]),        static_cast<float>(inv_rim_inertia_of(p, i))};
 }
 inline void pack_float_records(const Particles& p, const Corners& corners, FloatRecords& records, Executor& exec) {
   const std::size_t n = p.size();

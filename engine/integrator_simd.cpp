@@ -56,8 +56,8 @@ Motion kick_drift_pack_blocks(Particles& p, double dt, double g, const double* x
     max_d2 = hn::Max(max_d2, m.d2);
     sum_d2 = sum_d2 + m.d2;
     const V radius = hn::LoadU(d, p.radius.data() + i);
-    const Records r{m.x,    m.y,    m.vx, m.vy, rim_speed(radius, m.omega),
-                    radius, hn::LoadU(d, p.inv_mass.data() + i), inv_rim_inertia(radius, hn::LoadU(d, p.inv_inertia.data() + i))};
+    const V inv_mass = hn::LoadU(d, p.inv_mass.data() + i), inv_inertia = hn::LoadU(d, p.inv_inertia.data() + i);
+    const Records r{m.x, m.y, m.vx, m.vy, rim_speed(radius, m.omega), radius, inv_mass, inv_rim_inertia(radius, inv_inertia)};
     if (records) store_records(r, records + i);
     if (floats.records) store_float_records(r, floats.corner_x + i, floats.corner_y + i, floats.records + i);
   }

@@ -138,10 +138,9 @@ TEST(Momentum, NewtonsThirdLawPairByPair) {
           BodyForce<double> f;
           with_friction(model, [&](auto fm) {
             f = grain_grain<fm.value>(k, 0.1, p.x[a] - p.x[b], p.y[a] - p.y[b], p.vx[a] - p.vx[b],
-                                      p.vy[a] - p.vy[b], p.radius[a], p.radius[b],
-                                      rim_speed(p.radius[a], p.omega[a]), rim_speed(p.radius[b], p.omega[b]),
-                                      p.inv_mass[a], p.inv_mass[b], inv_rim_inertia(p.radius[a], p.inv_inertia[a]),
-                                      inv_rim_inertia(p.radius[b], p.inv_inertia[b]));
+                                      p.vy[a] - p.vy[b], p.radius[a], p.radius[b], rim_speed_of(p, a),
+                                      rim_speed_of(p, b), p.inv_mass[a], p.inv_mass[b], inv_rim_inertia_of(p, a),
+                                      inv_rim_inertia_of(p, b));
           });
           return f;
         };
