@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "io/compare.hpp"
 #include "io/h5.hpp"
@@ -34,6 +35,7 @@ struct Inline {
   std::filesystem::path result = dir / "inline.h5";
   std::optional<Bed> bed;
   std::map<std::string, double> summary;
+  std::vector<double> drag_series;
   Inline() {
     Replica r = Replica::fresh(spec);
     run_to_end(r, [&](Replica& rr, Replica::Stop s) {
@@ -42,6 +44,7 @@ struct Inline {
     });
     store::write_replica(result, r, config);
     summary = summary_of(r);
+    drag_series = r.series().columns[TimeSeries::Drag];
   }
 };
 const Inline& inline_run() {
@@ -412,10 +415,8 @@ TEST(Replica, DragInFloatIsAnotherCloseTrajectoryAndResumesBitIdentical) {
   const auto s = summary_of(straight);
   EXPECT_EQ(s.at("steps"), in.summary.at("steps"));
   EXPECT_NE(s.at("drag_mean"), in.summary.at("drag_mean"));
-  Replica in_double = Replica::from_bed(in.spec, *in.bed);
-  run_to_end(in_double);
   const auto& drag = straight.series().columns[TimeSeries::Drag];
-  const auto& drag_double = in_double.series().columns[TimeSeries::Drag];
+  const auto& drag_double = in.drag_series;
   ASSERT_EQ(drag.size(), drag_double.size());
   ASSERT_GE(drag.size(), 30u);
   for (std::size_t row = 0; row < 10; ++row) EXPECT_NEAR(drag[row] / drag_double[row], 1.0, 1e-4) << "row " << row;
