@@ -248,8 +248,8 @@ BENCHMARK(BM_SleepOverAwake)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(100);  // 2000 steps, 0.035 s of drag after the warm-up
 
-// A list build in a sleeping drag (issue 9: list maintenance over the awake grains): Scope::Moved, which searches
-// only around what moved since the last build, against a full build, turn by turn on the same state (the sleeping
+// A list build in a sleeping drag (issue 9: list maintenance over the awake grains): Scope::Partial, which searches
+// only the lists that may have changed since the last build, against a full build, turn by turn on the same state (the sleeping
 // system stepped to just before a rebuild), the lists compared. args: speed in mm/s.
 void BM_SleepingBuild(benchmark::State& state) {
   const double speed = 1e-3 * static_cast<double>(state.range(0));
@@ -266,7 +266,7 @@ void BM_SleepingBuild(benchmark::State& state) {
   for (auto _ : state) {
     moved = before, all = before;  // (into the same buffers: no page is touched for the first time)
     t_moved += seconds_of([&] { moved.build(sys.grains(), sys.intruder(), NeighbourList::Search::Simd,
-                                            NeighbourList::Scope::Moved); });
+                                            NeighbourList::Scope::Partial); });
     t_all += seconds_of([&] { all.build(sys.grains(), sys.intruder(), NeighbourList::Search::Simd); });
     if (moved.neighbours() != all.neighbours()) state.SkipWithError("the lists differ");
     searched = moved.searched();

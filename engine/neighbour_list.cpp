@@ -4,13 +4,15 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <cstdio>
+#include <cstdlib>
 
 #include "engine/search_simd.hpp"
 
 namespace gd {
 
 void NeighbourList::search(const Particles& p, const std::uint32_t* slots, std::size_t begin, std::size_t end,
-                           std::vector<std::uint32_t>& out, std::uint32_t* counts) const {
+                           std::vector<std::uint32_t>& out, std::uint32_t* counts) {
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict a = p.radius.data();
@@ -20,6 +22,7 @@ void NeighbourList::search(const Particles& p, const std::uint32_t* slots, std::
     const int cx = cells_.cell_x(x[i]), cy = cells_.cell_y(y[i]);
     const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, cells_.cells_x() - 1);
     const std::size_t before = size;
+    double gap = HUGE_VAL;
     // The three cells of a row of the stencil are consecutive in the cell list: one range per row.
     for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, cells_.cells_y() - 1); ++gy) {
       const std::uint32_t* it = cells_.begin(gx0, gy);
@@ -30,11 +33,14 @@ void NeighbourList::search(const Particles& p, const std::uint32_t* slots, std::
         const std::uint32_t j = *it;
         const double dx = x[i] - x[j], dy = y[i] - y[j];
         const double cut = a[i] + a[j] + skin_;
+        const double r2 = dx * dx + dy * dy, cut2 = cut * cut;
         dst[size] = j;
-        size += (dx * dx + dy * dy < cut * cut) & (j != i);
+        size += (r2 < cut2) & (j != i);
+        gap = std::min(gap, std::fabs(r2 - cut2));
       }
     }
     counts[i] = static_cast<std::uint32_t>(size - before);
+    slack_[i] = slack_of(gap, cells_.size());
   }
   out.resize(size);
 }
@@ -56,15 +62,20 @@ void NeighbourList::order_cells(const Particles& p, Executor& exec) {
 }
 
 void NeighbourList::search_all(const Particles& p, const std::uint32_t* slots, std::size_t m, Executor& exec,
-                               Search how, std::uint32_t* counts, Pieces& pieces) const {
+                               Search how, std::uint32_t* counts, Pieces& pieces) {
   const Split split = split_for(m, exec);
   pieces.resize(split.pieces);
   if (how == Search::Reference) {
     exec.run(split.pieces, [&](std::size_t t) { search(p, slots, split.begin(t), split.end(t), pieces[t], counts); });
     return;
   }
-  const SearchInput in{p.x.data(), p.y.data(), p.radius.data(),
-                       {cell_x_.data(), cell_y_.data(), cell_radius_.data(), cell_slot_.data()}, &cells_, skin_};
+  const SearchInput in{p.x.data(),
+                       p.y.data(),
+                       p.radius.data(),
+                       {cell_x_.data(), cell_y_.data(), cell_radius_.data(), cell_slot_.data()},
+                       &cells_,
+                       skin_,
+                       slack_.data()};
   exec.run(split.pieces, [&](std::size_t t) {
     pieces[t].resize(search_simd(in, slots, split.begin(t), split.end(t), pieces[t], counts));
   });
@@ -102,76 +113,139 @@ struct Reader {
     return pieces[piece].data() + (at - count);
   }
 };
-// marked_: moved or changed cells; in a mover's list of the last build; in a mover's new list only.
-constexpr std::uint8_t kMoved = 4, kBeside = 2, kNew = 1;
+// What each build spends of a kept list's slack beyond the displacements: a bound on their rounding, and on that of
+// the search's r^2 - cut^2 (~1e-18 m on this scale), with room to spare.
+constexpr double kRounding = 1e-12;  // m
 }  // namespace
 
-// A grain that has moved or changed cells, and every grain in its list of the last build, are searched first.
-bool NeighbourList::find_moved(const Particles& p) {
+// A list is due when its grain changed cells (its stencil moved), when a grain of its list changed cells (its order
+// is by cell) or left its stencil, when a grain entered its stencil within reach, or when its slack is spent: each
+// build spends twice the largest displacement since the last build in its stencil (the grain's own and any
+// candidate's are at most that). A grain that entered a stencil out of reach becomes a candidate: its gap joins the
+// slack.
+bool NeighbourList::find_due(const Particles& p, Executor& exec) {
   const std::size_t n = p.size();
-  marked_.resize(n);
+  const int nx = cells_.cells_x(), ny = cells_.cells_y();
+  const auto cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  cell_moved_.resize(cells);
+  due_.resize(n);
+  changers_.clear();
   // (Through local pointers: a store of a byte may alias anything, so members would be reloaded at every one.)
-  std::uint8_t* const mark = marked_.data();
   const double *const x = p.x.data(), *const y = p.y.data(), *const x0 = x0_.data(), *const y0 = y0_.data();
-  const std::uint32_t* const was = old_cell_.data();
-  std::size_t moved = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool m = (x[i] != x0[i]) | (y[i] != y0[i]) | (cells_.cell_of(i) != was[i]);
-    mark[i] = m ? kMoved : 0;
-    moved += m;
+  const std::uint32_t *const was = old_cell_.data(), *const now = cells_.cells_of();
+  double *const cell_moved = cell_moved_.data(), *const slack = slack_.data();
+  std::uint8_t* const due = due_.data();
+  for (std::size_t i = 0; i < n; ++i)
+    if (now[i] != was[i]) changers_.push_back(static_cast<std::uint32_t>(i));
+  if (4 * changers_.size() > n) return false;
+  const Split by_cell = split_for(cells, exec);
+  exec.run(by_cell.pieces, [&](std::size_t t) {  // the largest squared displacement per cell
+    for (std::size_t c = by_cell.begin(t); c < by_cell.end(t); ++c) {
+      double m = 0.0;
+      for (const std::uint32_t* it = cells_.begin(c); it != cells_.end(c); ++it) {
+        const double dx = x[*it] - x0[*it], dy = y[*it] - y0[*it];
+        m = std::max(m, dx * dx + dy * dy);
+      }
+      cell_moved[c] = m;
+    }
+  });
+  // Per cell, twice the largest displacement over its stencil (first along x, then along y).
+  std::vector<double> along_x(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const auto cx = static_cast<int>(c % static_cast<std::size_t>(nx));
+    double m = cell_moved[c];
+    if (cx > 0) m = std::max(m, cell_moved[c - 1]);
+    if (cx + 1 < nx) m = std::max(m, cell_moved[c + 1]);
+    along_x[c] = m;
   }
-  if (2 * moved > n) return false;  // a full build is cheaper
-  const std::uint32_t *const off = offsets_.data(), *const nb = neighbours_.data();
-  for (std::size_t i = 0; i < n; ++i)
-    if (mark[i] & kMoved)
-      for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) mark[nb[e]] |= kBeside;
-  redo_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (mark[i]) redo_.push_back(static_cast<std::uint32_t>(i));
-  return true;
+  const auto row = static_cast<std::size_t>(nx);
+  for (std::size_t c = 0; c < cells; ++c) {
+    double m = along_x[c];
+    if (c >= row) m = std::max(m, along_x[c - row]);
+    if (c + row < cells) m = std::max(m, along_x[c + row]);
+    cell_moved[c] = 2.0 * std::sqrt(m) + kRounding;
+  }
+  const Split by_grain = split_for(n, exec);
+  exec.run(by_grain.pieces, [&](std::size_t t) {
+    for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i) {
+      slack[i] -= cell_moved[now[i]];
+      due[i] = (now[i] != was[i]) | !(slack[i] > 0.0);
+    }
+  });
+  // The grains whose stencils a changer j left or entered, or in which it changed cells: those of the cells around
+  // its old and its new cell, now (a grain that changed cells is due anyway).
+  const double* const a = p.radius.data();
+  const auto in_stencil = [&](std::uint32_t c, std::uint32_t around) {
+    const auto dx = static_cast<int>(c % row) - static_cast<int>(around % row);
+    const auto dy = static_cast<int>(c / row) - static_cast<int>(around / row);
+    return dx >= -1 && dx <= 1 && dy >= -1 && dy <= 1;
+  };
+  const auto listed = [&](std::uint32_t i, std::uint32_t j) {
+    return std::find(neighbours_.begin() + offsets_[i], neighbours_.begin() + offsets_[i + 1], j) !=
+           neighbours_.begin() + offsets_[i + 1];
+  };
+  for (const std::uint32_t j : changers_) {
+    const std::uint32_t to = now[j], from = was[j];
+    for (const std::uint32_t centre : {to, from}) {
+      const int cx = static_cast<int>(centre % row), cy = static_cast<int>(centre / row);
+      for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, ny - 1); ++gy)
+        for (const std::uint32_t* it = cells_.begin(std::max(cx - 1, 0), gy); it != cells_.end(std::min(cx + 1, nx - 1), gy); ++it) {
+          const std::uint32_t i = *it;
+          if (due[i]) continue;
+          const bool before = in_stencil(from, now[i]), after = in_stencil(to, now[i]);
+          if (centre == from && after) continue;  // seen from `to`
+          if (before) {
+            due[i] = listed(i, j);  // its order, or it left
+          } else {  // it entered: a neighbour now, or a candidate
+            const double dx = x[i] - x[j], dy = y[i] - y[j];
+            const double cut = a[i] + a[j] + skin_;
+            const double r2 = dx * dx + dy * dy, cut2 = cut * cut;
+            if (r2 < cut2) due[i] = 1;
+            slack[i] = std::min(slack[i], slack_of(std::fabs(r2 - cut2), cells_.size()));
+          }
+        }
+    }
+  }
+  redo_.resize(n + 1);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {  // branch-free: write every slot, keep the due ones
+    redo_[count] = static_cast<std::uint32_t>(i);
+    count += due[i];
+  }
+  redo_.resize(count);
+  return 2 * count <= n;  // otherwise a full build is cheaper
 }
 
-// Then the grains in the movers' new lists that were not searched yet (kNew), and the lists are assembled slot by
-// slot: a searched grain's fresh list, or its kept one.
-void NeighbourList::build_moved(const Particles& p, Executor& exec, Search how) {
+// The due grains searched, and the lists assembled slot by slot: a searched grain's fresh list, or its kept one.
+void NeighbourList::build_partial(const Particles& p, Executor& exec, Search how) {
   const std::size_t n = p.size();
   old_offsets_.swap(offsets_);
   old_neighbours_.swap(neighbours_);
   counts_.resize(n);
   search_all(p, redo_.data(), redo_.size(), exec, how, counts_.data(), pieces_);
-  std::uint8_t* const mark = marked_.data();
-  extra_.clear();
-  Reader fresh{pieces_};
-  for (const std::uint32_t i : redo_) {
-    const std::uint32_t* list = fresh.next(counts_[i]);
-    if (mark[i] & kMoved)
-      for (std::uint32_t e = 0; e < counts_[i]; ++e)
-        if (!mark[list[e]]) mark[list[e]] = kNew, extra_.push_back(list[e]);
-  }
-  std::sort(extra_.begin(), extra_.end());
-  search_all(p, extra_.data(), extra_.size(), exec, how, counts_.data(), extra_pieces_);
-
+  const std::uint8_t* const due = due_.data();
   offsets_.resize(n + 1);
   offsets_[0] = 0;
   for (std::size_t i = 0; i < n; ++i)
-    offsets_[i + 1] = offsets_[i] + (mark[i] ? counts_[i] : old_offsets_[i + 1] - old_offsets_[i]);
+    offsets_[i + 1] = offsets_[i] + (due[i] ? counts_[i] : old_offsets_[i + 1] - old_offsets_[i]);
   neighbours_.resize(offsets_[n]);
-  Reader first{pieces_}, second{extra_pieces_};
+  Reader fresh{pieces_};
   for (std::size_t i = 0; i < n;) {
-    if (mark[i]) {
-      const std::uint32_t* list = (mark[i] == kNew ? second : first).next(counts_[i]);
+    if (due[i]) {
+      const std::uint32_t* list = fresh.next(counts_[i]);
       std::copy(list, list + counts_[i], neighbours_.begin() + offsets_[i]);
-      if (mark[i] & kMoved) x0_[i] = p.x[i], y0_[i] = p.y[i];
       ++i;
     } else {  // a run of kept lists, consecutive in the old list too
       std::size_t end = i + 1;
-      while (end < n && !mark[end]) ++end;
+      while (end < n && !due[end]) ++end;
       std::copy(old_neighbours_.begin() + old_offsets_[i], old_neighbours_.begin() + old_offsets_[end],
                 neighbours_.begin() + offsets_[i]);
       i = end;
     }
   }
-  searched_ = redo_.size() + extra_.size();
+  std::copy(p.x.begin(), p.x.end(), x0_.begin());
+  std::copy(p.y.begin(), p.y.end(), y0_.begin());
+  searched_ = redo_.size();
 }
 
 void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec, Search how, Scope scope) {
@@ -189,9 +263,9 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   // A kept list is ordered by the cells of its build (the grid's origin follows the grains, so a grain may change
   // cells without moving): the cell of each grain before, to tell, on a grid of the same cells' size and columns
   // (otherwise every list is searched).
-  const bool keep = scope == Scope::Moved && builds_ > 0 && x0_.size() == n && offsets_.size() == n + 1;
+  const bool keep = scope == Scope::Partial && builds_ > 0 && x0_.size() == n && offsets_.size() == n + 1;
   const double size = cells_.size();
-  const int columns = cells_.cells_x();
+  const int columns = cells_.cells_x(), rows = cells_.cells_y();
   if (keep) {
     old_cell_.resize(n);
     for (std::size_t i = 0; i < n; ++i) old_cell_[i] = cells_.cell_of(i);
@@ -199,8 +273,9 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   cells_.build(p.x.data(), p.y.data(), n, 2.0 * a_max + skin_, slot_of_id_.data());
 
   if (how == Search::Simd) order_cells(p, exec);
-  if (keep && cells_.size() == size && cells_.cells_x() == columns && find_moved(p)) {
-    build_moved(p, exec, how);
+  slack_.resize(n);
+  if (keep && cells_.size() == size && cells_.cells_x() == columns && cells_.cells_y() == rows && find_due(p, exec)) {
+    build_partial(p, exec, how);
   } else {
     offsets_.resize(n + 1);
     offsets_[0] = 0;
@@ -244,6 +319,9 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   offsets_.swap(offsets);
   neighbours_.swap(neighbours);
   for (std::uint32_t& i : intruder_candidates_) i = new_slot[i];
+  std::vector<double> slack(n);
+  for (std::size_t k = 0; k < n; ++k) slack[k] = slack_[order[k]];
+  slack_.swap(slack);
   AlignedVector<double> x0(n), y0(n);
   for (std::size_t k = 0; k < n; ++k) x0[k] = x0_[order[k]], y0[k] = y0_[order[k]];
   x0_.swap(x0);

@@ -32,14 +32,15 @@ class NeighbourList {
   // The candidates are tested in vectors (engine/search_simd.cpp); Search::Reference tests them one by one (the
   // scalar reference of that kernel: the same lists).
   enum class Search { Simd, Reference };
-  // Which grains are searched. Scope::Moved searches only the grains that have moved since the last build (by any
-  // amount: a position differs in a bit) or changed cells, and the grains in their lists, old and new; every other
-  // list is kept. A kept list is then exactly what its search would give:
-  // neither its grain nor any grain within its reach, then or now, has moved or changed cells. So the lists are
-  // those of Scope::All, to the entry; only the cost differs, in proportion to what moved (sleepers do not move).
-  // It searches everything after a change of the grains or of the grid's cell size or columns, or when most
-  // grains have moved.
-  enum class Scope { All, Moved };
+  // Which grains are searched. Scope::Partial searches only the grains whose list may have changed since the last
+  // build and keeps every other list, which is then exactly what its search would give: no grain entered or left the
+  // cells of its stencil (the 3 x 3 cells its search reads), and no candidate there can have crossed the cut, since
+  // the grain's slack (how far its candidates were from the cut at its search) is more than what the grain and the
+  // farthest-moved grain of its stencil have moved since, summed over the builds. So the lists are those of
+  // Scope::All, to the entry; only the cost differs: in a drag only the grains around the intruder, and the few whose
+  // candidates sit at the cut, are searched (sleepers do not move at all). It searches everything at the first build,
+  // after a change of the grains or of the grid's cells, or when most lists are due.
+  enum class Scope { All, Partial };
   void build(const Particles& p, const Intruder* intruder, Executor& exec, Search search = Search::Simd,
              Scope scope = Scope::All);
   void build(const Particles& p, const Intruder* intruder, Search search = Search::Simd, Scope scope = Scope::All) {
@@ -75,23 +76,26 @@ class NeighbourList {
   // The neighbours of grains slots[begin .. end) (slots null: grains begin .. end) into out, grain i's count into
   // counts[i].
   void search(const Particles& p, const std::uint32_t* slots, std::size_t begin, std::size_t end,
-              std::vector<std::uint32_t>& out, std::uint32_t* counts) const;
+              std::vector<std::uint32_t>& out, std::uint32_t* counts);
   using Pieces = std::vector<std::vector<std::uint32_t>>;
   void order_cells(const Particles& p, Executor& exec);  // the CellOrdered copies of the vector search
   // The searches of grains slots[0 .. m) (null: all m) into pieces, in that order, their counts into counts.
   void search_all(const Particles& p, const std::uint32_t* slots, std::size_t m, Executor& exec, Search how,
-                  std::uint32_t* counts, Pieces& pieces) const;
+                  std::uint32_t* counts, Pieces& pieces);
   void assemble_all(const Particles& p, Executor& exec);
-  // Scope::Moved: marks what moved and its old neighbours (redo_, by slot), or returns false when a full build is
-  // due; then searches them and the movers' new neighbours.
-  bool find_moved(const Particles& p);
-  void build_moved(const Particles& p, Executor& exec, Search how);
+  // Scope::Partial: the grains whose lists are due (redo_, by slot), or false when a full build is; then the build.
+  bool find_due(const Particles& p, Executor& exec);
+  void build_partial(const Particles& p, Executor& exec, Search how);
 
   std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
-  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, extra_;  // of Scope::Moved
-  std::vector<std::uint8_t> marked_;
+  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, changers_;  // Scope::Partial
+  std::vector<std::uint8_t> due_;
+  std::vector<double> cell_moved_;
+  // Per slot, in m: a lower bound on the smallest |r - cut| over the candidates at the grain's last search
+  // (slack_of, search_simd.hpp), less what has moved since.
+  std::vector<double> slack_;
   std::vector<std::uint32_t> slot_of_id_;  // scratch of build(): stale after renumber()
-  Pieces pieces_, extra_pieces_;  // per piece of the search, concatenated into neighbours_
+  Pieces pieces_;  // per piece of the search, concatenated into neighbours_
   AlignedVector<double> cell_x_, cell_y_, cell_radius_;  // the grains in cell order, padded (CellOrdered)
   std::vector<std::uint32_t> cell_slot_;
   AlignedVector<double> x0_, y0_;

@@ -8,6 +8,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/search_simd.hpp"
 
@@ -25,7 +26,7 @@ std::size_t search_grains(const SearchInput& in, const std::uint32_t* slots, std
   const CellList& g = *in.grid;
   const CellOrdered& c = in.cells;
   const std::uint32_t* items = g.items().data();
-  const auto skin = hn::Set(d, in.skin);
+  const auto skin = hn::Set(d, in.skin), far = hn::Set(d, HUGE_VAL);
   std::size_t size = 0;
   for (std::size_t at = begin; at < end; ++at) {
     const std::size_t i = slots ? slots[at] : at;
@@ -33,6 +34,7 @@ std::size_t search_grains(const SearchInput& in, const std::uint32_t* slots, std
     const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, g.cells_x() - 1);
     const auto xi = hn::Set(d, in.x[i]), yi = hn::Set(d, in.y[i]), ai = hn::Set(d, in.radius[i]);
     const std::size_t before = size;
+    auto gap = far;
     // The three cells of a row of the stencil are consecutive in the cell list: one range per row.
     for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, g.cells_y() - 1); ++gy) {
       const auto k0 = static_cast<std::size_t>(g.begin(gx0, gy) - items);
@@ -41,7 +43,10 @@ std::size_t search_grains(const SearchInput& in, const std::uint32_t* slots, std
       for (std::size_t k = k0; k < k1; k += lanes) {
         const auto dx = xi - hn::LoadU(d, c.x + k), dy = yi - hn::LoadU(d, c.y + k);
         const auto cut = (ai + hn::LoadU(d, c.radius + k)) + skin;
-        const auto within = hn::And(dx * dx + dy * dy < cut * cut, hn::FirstN(d, k1 - k));
+        const auto r2 = dx * dx + dy * dy, cut2 = cut * cut;
+        const auto valid = hn::FirstN(d, k1 - k);
+        const auto within = hn::And(r2 < cut2, valid);
+        gap = hn::Min(gap, hn::IfThenElse(valid, hn::Abs(r2 - cut2), far));
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
         std::uint32_t* dst = out.data() + size;
         // The slots kept, packed in a register (Highway 1.0's Compress copies a table per call here).
@@ -61,6 +66,7 @@ std::size_t search_grains(const SearchInput& in, const std::uint32_t* slots, std
       }
     }
     counts[i] = static_cast<std::uint32_t>(size - before);
+    in.slack[i] = slack_of(hn::GetLane(hn::MinOfLanes(d, gap)), g.size());
   }
   return size;
 }

@@ -54,9 +54,8 @@ void System::refresh() {
 // order). The lists are ordered by id, so this changes no result, and it is decided by the state alone.
 void System::build_lists(bool sort) {
   Executor& exec = executor();
-  // Sleepers do not move, so with sleep a build searches only around the awake grains (the same lists).
-  nl_.build(p_, intruder(), exec, NeighbourList::Search::Simd,
-            params_.sleep.enabled ? NeighbourList::Scope::Moved : NeighbourList::Scope::All);
+  // Only the lists that may have changed are searched (the same lists as a full build's).
+  nl_.build(p_, intruder(), exec, NeighbourList::Search::Simd, NeighbourList::Scope::Partial);
   const bool sorting = sort && nl_.cells().descents() * 64 > p_.size();
   if (sorting) {
     const std::vector<std::uint32_t> order = nl_.cells().items();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "engine/rng.hpp"
 #include "tests/kernel_scenes.hpp"
@@ -132,19 +133,19 @@ TEST(Neighbours, NoContactIsMissedDuringDynamics) {
   EXPECT_GT(sys.neighbours().builds(), 5u);
 }
 
-// A build of what moved (Scope::Moved) lists exactly what a full build lists, entry by entry, while a cluster of
+// A partial build (Scope::Partial) lists exactly what a full build lists, entry by entry, while a cluster of
 // grains moves about a still bed (a region stirred by less than the skin, one grain jumping several cells away,
 // whose old neighbours must forget it), with the SIMD and the scalar search; and it searches only around what
 // moved. A grain moved below the bed shifts the grid's origin, and with it every grain's cell: then everything is
 // searched.
-TEST(Neighbours, ABuildOfWhatMovedListsWhatAFullBuildLists) {
+TEST(Neighbours, APartialBuildListsWhatAFullBuildLists) {
   const double skin = 1.2e-3;
   for (const NeighbourList::Search how : {NeighbourList::Search::Simd, NeighbourList::Search::Reference}) {
     Particles p = dense(11, 1500, 0.15);
     Intruder in = paper_intruder();
     in.x = in.y = 0.07;
     NeighbourList moved(skin);
-    moved.build(p, &in, how, NeighbourList::Scope::Moved);
+    moved.build(p, &in, how, NeighbourList::Scope::Partial);
     EXPECT_EQ(moved.searched(), p.size());  // nothing to keep yet
     Rng rng(12);
     std::size_t partial = 0;
@@ -160,7 +161,7 @@ TEST(Neighbours, ABuildOfWhatMovedListsWhatAFullBuildLists) {
       p.x[jumper] = std::clamp(p.x[jumper] + (p.x[jumper] < 0.075 ? 0.02 : -0.02), 0.01, 0.14);
       const bool grid_changes = round == 7 || round == 8;
       if (round == 7) p.y[jumper] = -0.01;  // below every grain: the grid's origin moves (and moves back next)
-      moved.build(p, &in, how, NeighbourList::Scope::Moved);
+      moved.build(p, &in, how, NeighbourList::Scope::Partial);
       NeighbourList full(skin);
       full.build(p, &in, how);
       ASSERT_EQ(moved.offsets(), full.offsets());
@@ -178,6 +179,37 @@ TEST(Neighbours, ABuildOfWhatMovedListsWhatAFullBuildLists) {
     }
     EXPECT_GE(partial, 10u);
     ASSERT_EQ(listed(moved), brute(p, skin));
+  }
+}
+
+// A partial build must notice a grain that steps into another's stencil: no slack covers it, for it was no
+// candidate at that grain's search. Two large grains (their cut is the cell's size) on one row: j just beyond the
+// stencil of i, which sits at the edge of its cell; j then steps into the stencil within reach, or out of reach (it
+// becomes a candidate, whose gap joins the slack) and then, within its new cell, into reach.
+TEST(Neighbours, APartialBuildListsAGrainThatEnteredTheStencil) {
+  const double skin = 1.2e-3, cell = d2 + skin;
+  for (const NeighbourList::Search how : {NeighbourList::Search::Simd, NeighbourList::Search::Reference}) {
+    for (const std::vector<double>& path : {std::vector{3e-6}, std::vector{-0.5e-6, 3e-6}}) {
+      SCOPED_TRACE(std::to_string(path.size()) + " steps");
+      Particles p;
+      add_grain(p, 0.0, 0.0, d2, m2);  // the grid's corners: the cells stay where they are
+      add_grain(p, 10.5 * cell, 10.5 * cell, d2, m2);
+      add_grain(p, 2.0 * cell - 1e-6, 5.5 * cell, d2, m2);  // i, in cell 1
+      add_grain(p, 3.0 * cell + 1e-6, 5.5 * cell, d2, m2);  // j, in cell 3, 2 um beyond the cut
+      NeighbourList partial(skin);
+      partial.build(p, nullptr, how, NeighbourList::Scope::Partial);
+      ASSERT_EQ(partial.neighbours().size(), 0u);
+      for (const double overlap : path) {
+        p.x[3] = 3.0 * cell - 1e-6 - overlap;  // in cell 2, r = cut - overlap
+        partial.build(p, nullptr, how, NeighbourList::Scope::Partial);
+        EXPECT_LT(partial.searched(), p.size());
+        NeighbourList full(skin);
+        full.build(p, nullptr, how);
+        ASSERT_EQ(full.neighbours().size(), overlap > 0.0 ? 2u : 0u);
+        EXPECT_EQ(partial.offsets(), full.offsets());
+        EXPECT_EQ(partial.neighbours(), full.neighbours());
+      }
+    }
   }
 }
 

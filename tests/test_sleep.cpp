@@ -116,7 +116,7 @@ TEST(Sleep, SameBitsOnTheReferenceEveryTargetAndEveryThreadCount) {
   }
 }
 
-// Sleepers do not move, so a list build searches only around the awake grains (NeighbourList::Scope::Moved): at
+// Sleepers do not move, so a list build searches only around the awake grains (NeighbourList::Scope::Partial): at
 // every build of a drag through a sleeping bed the lists are a full build's, entry by entry, and the check covers
 // builds that search a part of the bed (this small bed keeps about half its grains awake around a circle at 0.1 m/s;
 // how many of its ~26 builds find enough of it asleep to search a part depends on the trajectory: 7 to 16 of them
@@ -141,6 +141,37 @@ TEST(Sleep, BuildsSearchAroundTheAwakeGrainsAndListWhatAFullBuildLists) {
   }
   EXPECT_GT(checked, 20u);
   EXPECT_GE(partial, 5u);
+}
+
+// Without sleep every grain moves a little between builds, yet a build searches only the lists that may have
+// changed (NeighbourList::Scope::Partial: around the intruder, and where a candidate sits near the cut): at every build
+// of a drag through this bed, at a slow and a fast speed, the lists are a full build's, entry by entry, and the check
+// covers builds that search a part of the bed. (This small bed is still settling and its intruder is a large part of
+// it: 15 of 57 builds are partial at 0.3 m/s, 126 of 625 at 3 m/s; on the paper's bed ~12 % of it is searched at
+// 1.03 m/s, docs/performance.md.)
+TEST(Sleep, AnAwakeDragsBuildsSearchAPartAndListWhatAFullBuildLists) {
+  const Settled& bed = settled();
+  for (const double speed : {0.3, 3.0}) {
+    SCOPED_TRACE("speed " + std::to_string(speed));
+    Intruder moving = bed.in;
+    moving.vx = speed;
+    System sys(bed.grains, moving, box_params(bed.spec.width));
+    std::size_t builds = sys.list_builds(), checked = 0, partial = 0;
+    for (int s = 0; s < 2500; ++s) {
+      sys.step();
+      if (sys.list_builds() == builds) continue;
+      builds = sys.list_builds();
+      NeighbourList full(sys.params().skin);
+      full.build(sys.grains(), sys.intruder());
+      ASSERT_EQ(sys.neighbours().offsets(), full.offsets()) << "step " << s;
+      ASSERT_EQ(sys.neighbours().neighbours(), full.neighbours()) << "step " << s;
+      ASSERT_EQ(sys.neighbours().intruder_candidates(), full.intruder_candidates()) << "step " << s;
+      ++checked;
+      partial += sys.neighbours().searched() < sys.grains().size();
+    }
+    EXPECT_GT(checked, speed > 1.0 ? 400u : 40u);
+    EXPECT_GE(partial, speed > 1.0 ? 50u : 8u);
+  }
 }
 
 // (The circle is held where it settled: grains within its radius plus the margin stay awake.)
