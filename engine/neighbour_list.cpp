@@ -103,16 +103,6 @@ void NeighbourList::assemble_all(const Particles& p, Executor& exec) {
 }
 
 namespace {
-// Reads the lists of a search, grain after grain, across its pieces.
-struct Reader {
-  const std::vector<std::vector<std::uint32_t>>& pieces;
-  std::size_t piece = 0, at = 0;
-  const std::uint32_t* next(std::uint32_t count) {
-    while (at + count > pieces[piece].size()) ++piece, at = 0;  // this piece is used up
-    at += count;
-    return pieces[piece].data() + (at - count);
-  }
-};
 // What each build spends of a kept list's slack beyond the displacements: a bound on their rounding, and on that of
 // the search's r^2 - cut^2 (~1e-18 m on this scale), with room to spare.
 constexpr double kRounding = 1e-12;  // m
@@ -129,15 +119,11 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
   const auto cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
   cell_moved_.resize(cells);
   due_.resize(n);
-  changers_.clear();
   // (Through local pointers: a store of a byte may alias anything, so members would be reloaded at every one.)
   const double *const x = p.x.data(), *const y = p.y.data(), *const x0 = x0_.data(), *const y0 = y0_.data();
   const std::uint32_t *const was = old_cell_.data(), *const now = cells_.cells_of();
   double *const cell_moved = cell_moved_.data(), *const slack = slack_.data();
   std::uint8_t* const due = due_.data();
-  for (std::size_t i = 0; i < n; ++i)
-    if (now[i] != was[i]) changers_.push_back(static_cast<std::uint32_t>(i));
-  if (4 * changers_.size() > n) return false;
   const Split by_cell = split_for(cells, exec);
   exec.run(by_cell.pieces, [&](std::size_t t) {  // the largest squared displacement per cell
     for (std::size_t c = by_cell.begin(t); c < by_cell.end(t); ++c) {
@@ -150,7 +136,8 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
     }
   });
   // Per cell, twice the largest displacement over its stencil (first along x, then along y).
-  std::vector<double> along_x(cells);
+  along_x_.resize(cells);
+  double* const along_x = along_x_.data();
   for (std::size_t c = 0; c < cells; ++c) {
     const auto cx = static_cast<int>(c % static_cast<std::size_t>(nx));
     double m = cell_moved[c];
@@ -165,13 +152,22 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
     if (c + row < cells) m = std::max(m, along_x[c + row]);
     cell_moved[c] = 2.0 * std::sqrt(m) + kRounding;
   }
+  // (If a full build follows, it searches every slack afresh.)
   const Split by_grain = split_for(n, exec);
+  changer_pieces_.resize(by_grain.pieces);
+  due_pieces_.resize(by_grain.pieces);
   exec.run(by_grain.pieces, [&](std::size_t t) {
+    std::vector<std::uint32_t>& changers = changer_pieces_[t];
+    changers.clear();
     for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i) {
       slack[i] -= cell_moved[now[i]];
       due[i] = (now[i] != was[i]) | !(slack[i] > 0.0);
+      if (now[i] != was[i]) changers.push_back(static_cast<std::uint32_t>(i));
     }
   });
+  changers_.clear();
+  for (const auto& piece : changer_pieces_) changers_.insert(changers_.end(), piece.begin(), piece.end());
+  if (4 * changers_.size() > n) return false;
   // The grains whose stencils a changer j left or entered, or in which it changed cells: those of the cells around
   // its old and its new cell, now (a grain that changed cells is due anyway).
   const double* const a = p.radius.data();
@@ -188,8 +184,9 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
     const std::uint32_t to = now[j], from = was[j];
     for (const std::uint32_t centre : {to, from}) {
       const int cx = static_cast<int>(centre % row), cy = static_cast<int>(centre / row);
+      const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, nx - 1);
       for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, ny - 1); ++gy)
-        for (const std::uint32_t* it = cells_.begin(std::max(cx - 1, 0), gy); it != cells_.end(std::min(cx + 1, nx - 1), gy); ++it) {
+        for (const std::uint32_t* it = cells_.begin(gx0, gy); it != cells_.end(gx1, gy); ++it) {
           const std::uint32_t i = *it;
           if (due[i]) continue;
           const bool before = in_stencil(from, now[i]), after = in_stencil(to, now[i]);
@@ -206,45 +203,72 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
         }
     }
   }
-  redo_.resize(n + 1);
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) {  // branch-free: write every slot, keep the due ones
-    redo_[count] = static_cast<std::uint32_t>(i);
-    count += due[i];
-  }
-  redo_.resize(count);
-  return 2 * count <= n;  // otherwise a full build is cheaper
+  // The due slots in order, piece by piece.
+  exec.run(by_grain.pieces, [&](std::size_t t) {
+    std::vector<std::uint32_t>& slots = due_pieces_[t];
+    slots.clear();
+    for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i)
+      if (due[i]) slots.push_back(static_cast<std::uint32_t>(i));
+  });
+  redo_.clear();
+  for (const auto& piece : due_pieces_) redo_.insert(redo_.end(), piece.begin(), piece.end());
+  return 2 * redo_.size() <= n;  // otherwise a full build is cheaper
 }
 
-// The due grains searched, and the lists assembled slot by slot: a searched grain's fresh list, or its kept one.
+// The due grains searched, and the lists assembled slot by slot, in the pieces of find_due: a searched grain's fresh
+// list, or its kept one (runs of kept lists are consecutive in the old list too).
 void NeighbourList::build_partial(const Particles& p, Executor& exec, Search how) {
   const std::size_t n = p.size();
   old_offsets_.swap(offsets_);
   old_neighbours_.swap(neighbours_);
   counts_.resize(n);
   search_all(p, redo_.data(), redo_.size(), exec, how, counts_.data(), pieces_);
+  // The fresh lists in one array, in the order of redo_, and where each piece's first one starts.
+  std::vector<std::size_t> piece_start(pieces_.size() + 1, 0);
+  for (std::size_t t = 0; t < pieces_.size(); ++t) piece_start[t + 1] = piece_start[t] + pieces_[t].size();
+  fresh_.resize(piece_start.back());
+  exec.run(pieces_.size(), [&](std::size_t t) {
+    std::copy(pieces_[t].begin(), pieces_[t].end(), fresh_.begin() + static_cast<std::ptrdiff_t>(piece_start[t]));
+  });
   const std::uint8_t* const due = due_.data();
+  const Split by_grain = split_for(n, exec);
+  std::vector<std::uint32_t> listed(by_grain.pieces + 1, 0), fresh_at(by_grain.pieces + 1, 0);
   offsets_.resize(n + 1);
   offsets_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    offsets_[i + 1] = offsets_[i] + (due[i] ? counts_[i] : old_offsets_[i + 1] - old_offsets_[i]);
-  neighbours_.resize(offsets_[n]);
-  Reader fresh{pieces_};
-  for (std::size_t i = 0; i < n;) {
-    if (due[i]) {
-      const std::uint32_t* list = fresh.next(counts_[i]);
-      std::copy(list, list + counts_[i], neighbours_.begin() + offsets_[i]);
-      ++i;
-    } else {  // a run of kept lists, consecutive in the old list too
-      std::size_t end = i + 1;
-      while (end < n && !due[end]) ++end;
-      std::copy(old_neighbours_.begin() + old_offsets_[i], old_neighbours_.begin() + old_offsets_[end],
-                neighbours_.begin() + offsets_[i]);
-      i = end;
+  exec.run(by_grain.pieces, [&](std::size_t t) {
+    std::uint32_t size = 0, fresh = 0;
+    for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i) {
+      const std::uint32_t count = due[i] ? counts_[i] : old_offsets_[i + 1] - old_offsets_[i];
+      size += count, fresh += due[i] ? count : 0;
+      offsets_[i + 1] = count;
     }
-  }
-  std::copy(p.x.begin(), p.x.end(), x0_.begin());
-  std::copy(p.y.begin(), p.y.end(), y0_.begin());
+    listed[t + 1] = size, fresh_at[t + 1] = fresh;
+  });
+  for (std::size_t t = 0; t < by_grain.pieces; ++t) listed[t + 1] += listed[t], fresh_at[t + 1] += fresh_at[t];
+  neighbours_.resize(listed[by_grain.pieces]);
+  exec.run(by_grain.pieces, [&](std::size_t t) {
+    const std::size_t begin = by_grain.begin(t), end = by_grain.end(t);
+    std::uint32_t at = listed[t];
+    for (std::size_t i = begin; i < end; ++i) offsets_[i + 1] = at += offsets_[i + 1];
+    // (offsets_[begin] is the piece before's to write: where grain i starts, from this piece's own.)
+    const auto start = [&](std::size_t i) { return i == begin ? listed[t] : offsets_[i]; };
+    const std::uint32_t* fresh = fresh_.data() + fresh_at[t];
+    for (std::size_t i = begin; i < end;) {
+      if (due[i]) {
+        std::copy(fresh, fresh + counts_[i], neighbours_.begin() + start(i));
+        fresh += counts_[i];
+        ++i;
+      } else {
+        std::size_t last = i + 1;
+        while (last < end && !due[last]) ++last;
+        std::copy(old_neighbours_.begin() + old_offsets_[i], old_neighbours_.begin() + old_offsets_[last],
+                  neighbours_.begin() + start(i));
+        i = last;
+      }
+    }
+    std::copy(p.x.begin() + begin, p.x.begin() + end, x0_.begin() + begin);
+    std::copy(p.y.begin() + begin, p.y.begin() + end, y0_.begin() + begin);
+  });
   searched_ = redo_.size();
 }
 
@@ -327,6 +351,17 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   x0_.swap(x0);
   y0_.swap(y0);
   cells_.renumber(order, new_slot);
+}
+
+std::size_t NeighbourList::bytes() const {
+  auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t pieces = 0;
+  for (const auto& piece : pieces_) pieces += b(piece);
+  for (const auto& piece : changer_pieces_) pieces += b(piece);
+  for (const auto& piece : due_pieces_) pieces += b(piece);
+  return b(offsets_) + b(neighbours_) + b(intruder_candidates_) + b(old_offsets_) + b(old_neighbours_) + b(old_cell_) +
+         b(counts_) + b(redo_) + b(changers_) + b(fresh_) + b(due_) + b(cell_moved_) + b(along_x_) + b(slack_) + b(slot_of_id_) +
+         pieces + b(cell_x_) + b(cell_y_) + b(cell_radius_) + b(cell_slot_) + b(x0_) + b(y0_) + cells_.bytes();
 }
 
 Motion NeighbourList::motion(const Particles& p, const Intruder* intruder) const {

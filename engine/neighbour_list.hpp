@@ -64,6 +64,8 @@ class NeighbourList {
   const std::vector<std::uint32_t>& neighbours() const { return neighbours_; }
   const std::vector<std::uint32_t>& intruder_candidates() const { return intruder_candidates_; }  // slots
   const CellList& cells() const { return cells_; }
+  // Bytes held: the lists, the cells, and the buffers of the search and of partial builds.
+  std::size_t bytes() const;
   // Positions at the last build, to measure motion from.
   const AlignedVector<double>& built_x() const { return x0_; }
   const AlignedVector<double>& built_y() const { return y0_; }
@@ -88,9 +90,10 @@ class NeighbourList {
   void build_partial(const Particles& p, Executor& exec, Search how);
 
   std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
-  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, changers_;  // Scope::Partial
+  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, changers_, fresh_;  // Partial
+  std::vector<std::vector<std::uint32_t>> changer_pieces_, due_pieces_;  // per piece of find_due
   std::vector<std::uint8_t> due_;
-  std::vector<double> cell_moved_;
+  std::vector<double> cell_moved_, along_x_;
   // Per slot, in m: a lower bound on the smallest |r - cut| over the candidates at the grain's last search
   // (slack_of, search_simd.hpp), less what has moved since.
   std::vector<double> slack_;

@@ -168,8 +168,7 @@ void System::step() {
 
 std::size_t System::buffer_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(nl_.offsets()) + bytes(nl_.neighbours()) + bytes(nl_.intruder_candidates()) + bytes(nl_.built_x()) +
-         bytes(nl_.built_y()) + nl_.cells().bytes() + simd_.bytes() + bytes(result_.contacts) + sleep_.bytes();
+  return nl_.bytes() + simd_.bytes() + bytes(result_.contacts) + sleep_.bytes();
 }
 
 }  // namespace gd
