@@ -116,6 +116,30 @@ TEST(Sleep, SameBitsOnTheReferenceEveryTargetAndEveryThreadCount) {
   }
 }
 
+// Steps sys and compares its lists with a full build's at every build: how many builds were checked, and how many
+// of them searched a part of the bed.
+struct Builds {
+  std::size_t checked = 0, partial = 0;
+};
+Builds every_build_lists_what_a_full_build_lists(System& sys, int steps) {
+  Builds b;
+  for (std::size_t builds = sys.list_builds(); steps-- > 0;) {
+    sys.step();
+    if (sys.list_builds() == builds) continue;
+    builds = sys.list_builds();
+    NeighbourList full(sys.params().skin);
+    full.build(sys.grains(), sys.intruder());
+    const NeighbourList& got = sys.neighbours();
+    const bool same = got.offsets() == full.offsets() && got.neighbours() == full.neighbours() &&
+                      got.intruder_candidates() == full.intruder_candidates();
+    EXPECT_TRUE(same) << "build " << builds;
+    if (!same) break;
+    ++b.checked;
+    b.partial += got.searched() < sys.grains().size();
+  }
+  return b;
+}
+
 // Sleepers do not move, so a list build searches only around the awake grains (NeighbourList::Scope::Partial): at
 // every build of a drag through a sleeping bed the lists are a full build's, entry by entry, and the check covers
 // builds that search a part of the bed (this small bed keeps about half its grains awake around a circle at 0.1 m/s;
@@ -126,21 +150,9 @@ TEST(Sleep, BuildsSearchAroundTheAwakeGrainsAndListWhatAFullBuildLists) {
   Intruder moving = bed.in;
   moving.vx = 0.1;
   System sys(bed.grains, moving, sleepy(bed.spec.width, 0.004, 2e-5, 100.0));
-  std::size_t builds = sys.list_builds(), checked = 0, partial = 0;
-  for (int s = 0; s < 2500; ++s) {
-    sys.step();
-    if (sys.list_builds() == builds) continue;
-    builds = sys.list_builds();
-    NeighbourList full(sys.params().skin);
-    full.build(sys.grains(), sys.intruder());
-    ASSERT_EQ(sys.neighbours().offsets(), full.offsets()) << "step " << s;
-    ASSERT_EQ(sys.neighbours().neighbours(), full.neighbours()) << "step " << s;
-    ASSERT_EQ(sys.neighbours().intruder_candidates(), full.intruder_candidates()) << "step " << s;
-    ++checked;
-    partial += sys.neighbours().searched() < sys.grains().size();
-  }
-  EXPECT_GT(checked, 20u);
-  EXPECT_GE(partial, 5u);
+  const Builds b = every_build_lists_what_a_full_build_lists(sys, 2500);
+  EXPECT_GT(b.checked, 20u);
+  EXPECT_GE(b.partial, 5u);
 }
 
 // Without sleep every grain moves a little between builds, yet a build searches only the lists that may have
@@ -156,21 +168,9 @@ TEST(Sleep, AnAwakeDragsBuildsSearchAPartAndListWhatAFullBuildLists) {
     Intruder moving = bed.in;
     moving.vx = speed;
     System sys(bed.grains, moving, box_params(bed.spec.width));
-    std::size_t builds = sys.list_builds(), checked = 0, partial = 0;
-    for (int s = 0; s < 2500; ++s) {
-      sys.step();
-      if (sys.list_builds() == builds) continue;
-      builds = sys.list_builds();
-      NeighbourList full(sys.params().skin);
-      full.build(sys.grains(), sys.intruder());
-      ASSERT_EQ(sys.neighbours().offsets(), full.offsets()) << "step " << s;
-      ASSERT_EQ(sys.neighbours().neighbours(), full.neighbours()) << "step " << s;
-      ASSERT_EQ(sys.neighbours().intruder_candidates(), full.intruder_candidates()) << "step " << s;
-      ++checked;
-      partial += sys.neighbours().searched() < sys.grains().size();
-    }
-    EXPECT_GT(checked, speed > 1.0 ? 400u : 40u);
-    EXPECT_GE(partial, speed > 1.0 ? 50u : 8u);
+    const Builds b = every_build_lists_what_a_full_build_lists(sys, 2500);
+    EXPECT_GT(b.checked, speed > 1.0 ? 400u : 40u);
+    EXPECT_GE(b.partial, speed > 1.0 ? 50u : 8u);
   }
 }
 
