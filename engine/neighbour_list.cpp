@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <cstdio>
-#include <cstdlib>
 
 #include "engine/search_simd.hpp"
 
@@ -106,6 +104,12 @@ namespace {
 // What each build spends of a kept list's slack beyond the displacements: a bound on their rounding, and on that of
 // the search's r^2 - cut^2 (~1e-18 m on this scale), with room to spare.
 constexpr double kRounding = 1e-12;  // m
+
+// The pieces one after the other.
+void flatten(const std::vector<std::vector<std::uint32_t>>& pieces, std::vector<std::uint32_t>& out) {
+  out.clear();
+  for (const auto& piece : pieces) out.insert(out.end(), piece.begin(), piece.end());
+}
 }  // namespace
 
 // A list is due when its grain changed cells (its stencil moved), when a grain of its list changed cells (its order
@@ -165,9 +169,9 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
       if (now[i] != was[i]) changers.push_back(static_cast<std::uint32_t>(i));
     }
   });
-  changers_.clear();
-  for (const auto& piece : changer_pieces_) changers_.insert(changers_.end(), piece.begin(), piece.end());
-  if (4 * changers_.size() > n) return false;
+  std::size_t changers = 0;
+  for (const auto& piece : changer_pieces_) changers += piece.size();
+  if (4 * changers > n) return false;
   // The grains whose stencils a changer j left or entered, or in which it changed cells: those of the cells around
   // its old and its new cell, now (a grain that changed cells is due anyway).
   const double* const a = p.radius.data();
@@ -180,27 +184,29 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
     return std::find(neighbours_.begin() + offsets_[i], neighbours_.begin() + offsets_[i + 1], j) !=
            neighbours_.begin() + offsets_[i + 1];
   };
-  for (const std::uint32_t j : changers_) {
-    const std::uint32_t to = now[j], from = was[j];
-    for (const std::uint32_t centre : {to, from}) {
-      const int cx = static_cast<int>(centre % row), cy = static_cast<int>(centre / row);
-      const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, nx - 1);
-      for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, ny - 1); ++gy)
-        for (const std::uint32_t* it = cells_.begin(gx0, gy); it != cells_.end(gx1, gy); ++it) {
-          const std::uint32_t i = *it;
-          if (due[i]) continue;
-          const bool before = in_stencil(from, now[i]), after = in_stencil(to, now[i]);
-          if (centre == from && after) continue;  // seen from `to`
-          if (before) {
-            due[i] = listed(i, j);  // its order, or it left
-          } else {  // it entered: a neighbour now, or a candidate
-            const double dx = x[i] - x[j], dy = y[i] - y[j];
-            const double cut = a[i] + a[j] + skin_;
-            const double r2 = dx * dx + dy * dy, cut2 = cut * cut;
-            if (r2 < cut2) due[i] = 1;
-            slack[i] = std::min(slack[i], slack_of(std::fabs(r2 - cut2), cells_.size()));
+  for (const auto& piece : changer_pieces_) {
+    for (const std::uint32_t j : piece) {
+      const std::uint32_t to = now[j], from = was[j];
+      for (const std::uint32_t centre : {to, from}) {
+        const int cx = static_cast<int>(centre % row), cy = static_cast<int>(centre / row);
+        const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, nx - 1);
+        for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, ny - 1); ++gy)
+          for (const std::uint32_t* it = cells_.begin(gx0, gy); it != cells_.end(gx1, gy); ++it) {
+            const std::uint32_t i = *it;
+            if (due[i]) continue;
+            const bool before = in_stencil(from, now[i]), after = in_stencil(to, now[i]);
+            if (centre == from && after) continue;  // seen from `to`
+            if (before) {
+              due[i] = listed(i, j);  // its order, or it left
+            } else {  // it entered: a neighbour now, or a candidate
+              const double dx = x[i] - x[j], dy = y[i] - y[j];
+              const double cut = a[i] + a[j] + skin_;
+              const double r2 = dx * dx + dy * dy, cut2 = cut * cut;
+              if (r2 < cut2) due[i] = 1;
+              slack[i] = std::min(slack[i], slack_of(std::fabs(r2 - cut2), cells_.size()));
+            }
           }
-        }
+      }
     }
   }
   // The due slots in order, piece by piece.
@@ -210,8 +216,7 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
     for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i)
       if (due[i]) slots.push_back(static_cast<std::uint32_t>(i));
   });
-  redo_.clear();
-  for (const auto& piece : due_pieces_) redo_.insert(redo_.end(), piece.begin(), piece.end());
+  flatten(due_pieces_, redo_);
   return 2 * redo_.size() <= n;  // otherwise a full build is cheaper
 }
 
@@ -223,13 +228,7 @@ void NeighbourList::build_partial(const Particles& p, Executor& exec, Search how
   old_neighbours_.swap(neighbours_);
   counts_.resize(n);
   search_all(p, redo_.data(), redo_.size(), exec, how, counts_.data(), pieces_);
-  // The fresh lists in one array, in the order of redo_, and where each piece's first one starts.
-  std::vector<std::size_t> piece_start(pieces_.size() + 1, 0);
-  for (std::size_t t = 0; t < pieces_.size(); ++t) piece_start[t + 1] = piece_start[t] + pieces_[t].size();
-  fresh_.resize(piece_start.back());
-  exec.run(pieces_.size(), [&](std::size_t t) {
-    std::copy(pieces_[t].begin(), pieces_[t].end(), fresh_.begin() + static_cast<std::ptrdiff_t>(piece_start[t]));
-  });
+  flatten(pieces_, fresh_);  // the fresh lists in the order of redo_
   const std::uint8_t* const due = due_.data();
   const Split by_grain = split_for(n, exec);
   std::vector<std::uint32_t> listed(by_grain.pieces + 1, 0), fresh_at(by_grain.pieces + 1, 0);
@@ -285,8 +284,8 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
     slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
   }
   // A kept list is ordered by the cells of its build (the grid's origin follows the grains, so a grain may change
-  // cells without moving): the cell of each grain before, to tell, on a grid of the same cells' size and columns
-  // (otherwise every list is searched).
+  // cells without moving): the cell of each grain before, to tell, on a grid of the same cells' size, columns and
+  // rows (otherwise every list is searched).
   const bool keep = scope == Scope::Partial && builds_ > 0 && x0_.size() == n && offsets_.size() == n + 1;
   const double size = cells_.size();
   const int columns = cells_.cells_x(), rows = cells_.cells_y();
@@ -359,9 +358,10 @@ std::size_t NeighbourList::bytes() const {
   for (const auto& piece : pieces_) pieces += b(piece);
   for (const auto& piece : changer_pieces_) pieces += b(piece);
   for (const auto& piece : due_pieces_) pieces += b(piece);
-  return b(offsets_) + b(neighbours_) + b(intruder_candidates_) + b(old_offsets_) + b(old_neighbours_) + b(old_cell_) +
-         b(counts_) + b(redo_) + b(changers_) + b(fresh_) + b(due_) + b(cell_moved_) + b(along_x_) + b(slack_) + b(slot_of_id_) +
-         pieces + b(cell_x_) + b(cell_y_) + b(cell_radius_) + b(cell_slot_) + b(x0_) + b(y0_) + cells_.bytes();
+  return b(offsets_) + b(neighbours_) + b(intruder_candidates_) + b(old_offsets_) + b(old_neighbours_) +
+         b(old_cell_) + b(counts_) + b(redo_) + b(fresh_) + b(due_) + b(cell_moved_) + b(along_x_) + b(slack_) +
+         b(slot_of_id_) + pieces + b(cell_x_) + b(cell_y_) + b(cell_radius_) + b(cell_slot_) + b(x0_) + b(y0_) +
+         cells_.bytes();
 }
 
 Motion NeighbourList::motion(const Particles& p, const Intruder* intruder) const {

@@ -33,9 +33,10 @@ class NeighbourList {
   // scalar reference of that kernel: the same lists).
   enum class Search { Simd, Reference };
   // Which grains are searched. Scope::Partial searches only the grains whose list may have changed since the last
-  // build and keeps every other list, which is then exactly what its search would give: no grain entered or left the
-  // cells of its stencil (the 3 x 3 cells its search reads), and no candidate there can have crossed the cut, since
-  // the grain's slack (how far its candidates were from the cut at its search) is more than what the grain and the
+  // build and keeps every other list, which is then exactly what its search would give: none of its neighbours
+  // changed cells or left the cells of its stencil (the 3 x 3 cells its search reads), no grain entered them within
+  // reach (one that entered out of reach joins its candidates), and no candidate can have crossed the cut, since the
+  // grain's slack (how far its candidates were from the cut at its search) is more than what the grain and the
   // farthest-moved grain of its stencil have moved since, summed over the builds. So the lists are those of
   // Scope::All, to the entry; only the cost differs: in a drag only the grains around the intruder, and the few whose
   // candidates sit at the cut, are searched (sleepers do not move at all). It searches everything at the first build,
@@ -76,7 +77,7 @@ class NeighbourList {
   std::size_t builds_ = 0, searched_ = 0;
   CellList cells_;
   // The neighbours of grains slots[begin .. end) (slots null: grains begin .. end) into out, grain i's count into
-  // counts[i].
+  // counts[i] and its slack into slack_[i].
   void search(const Particles& p, const std::uint32_t* slots, std::size_t begin, std::size_t end,
               std::vector<std::uint32_t>& out, std::uint32_t* counts);
   using Pieces = std::vector<std::vector<std::uint32_t>>;
@@ -90,8 +91,8 @@ class NeighbourList {
   void build_partial(const Particles& p, Executor& exec, Search how);
 
   std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
-  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, changers_, fresh_;  // Partial
-  std::vector<std::vector<std::uint32_t>> changer_pieces_, due_pieces_;  // per piece of find_due
+  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, fresh_;  // of Scope::Partial
+  Pieces changer_pieces_, due_pieces_;  // per piece of find_due: the grains that changed cells, the due ones
   std::vector<std::uint8_t> due_;
   std::vector<double> cell_moved_, along_x_;
   // Per slot, in m: a lower bound on the smallest |r - cut| over the candidates at the grain's last search
