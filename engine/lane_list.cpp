@@ -22,12 +22,16 @@ void LaneList::build(const NeighbourList& nl, std::uint32_t sentinel, Executor& 
     for (std::size_t b = split.begin(t); b < split.end(t); ++b) {
       std::int32_t* table = slots_.data() + std::size_t{row_begin_[b]} * lanes;
       const std::uint32_t rows = row_begin_[b + 1] - row_begin_[b];
+      // Row by row (the table's order): lane l reads grain (b lanes + l)'s list, then the sentinel.
+      const std::uint32_t* list[lanes];
+      std::uint32_t count[lanes];
       for (std::size_t l = 0; l < lanes; ++l) {
-        const std::size_t i = b * lanes + l;
-        const std::uint32_t count = i < n ? off[i + 1] - off[i] : 0;
-        for (std::uint32_t k = 0; k < rows; ++k)
-          table[k * lanes + l] = static_cast<std::int32_t>(k < count ? nb[off[i] + k] : sentinel);
+        const std::size_t i = std::min(b * lanes + l, n);
+        list[l] = nb.data() + (i < n ? off[i] : 0);
+        count[l] = i < n ? off[i + 1] - off[i] : 0;
       }
+      for (std::uint32_t k = 0; k < rows; ++k, table += lanes)
+        for (std::size_t l = 0; l < lanes; ++l) table[l] = static_cast<std::int32_t>(k < count[l] ? list[l][k] : sentinel);
     }
   });
 }

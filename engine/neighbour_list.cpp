@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -105,6 +106,16 @@ namespace {
 // the search's r^2 - cut^2 (~1e-18 m on this scale), with room to spare.
 constexpr double kRounding = 1e-12;  // m
 
+// The largest of v[0 .. n) (0 if n = 0), in four running maxima (no loop-carried chain through one comparison).
+double largest(const double* v, std::size_t n) {
+  double m[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t k = 0; k < 4; ++k) m[k] = std::max(m[k], v[i + k]);
+  for (; i < n; ++i) m[0] = std::max(m[0], v[i]);
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
 // The pieces one after the other.
 void flatten(const std::vector<std::vector<std::uint32_t>>& pieces, std::vector<std::uint32_t>& out) {
   out.clear();
@@ -128,74 +139,88 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
   const std::uint32_t *const was = old_cell_.data(), *const now = cells_.cells_of();
   double *const cell_moved = cell_moved_.data(), *const slack = slack_.data();
   std::uint8_t* const due = due_.data();
-  const Split by_cell = split_for(cells, exec);
-  exec.run(by_cell.pieces, [&](std::size_t t) {  // the largest squared displacement per cell
-    for (std::size_t c = by_cell.begin(t); c < by_cell.end(t); ++c) {
-      double m = 0.0;
-      for (const std::uint32_t* it = cells_.begin(c); it != cells_.end(c); ++it) {
-        const double dx = x[*it] - x0[*it], dy = y[*it] - y0[*it];
-        m = std::max(m, dx * dx + dy * dy);
-      }
-      cell_moved[c] = m;
+  // The largest squared displacement per cell: each share of the grains into its own copy of the cells (a grain
+  // may be in any cell), combined by max (in any order: the same number). Grain by grain, not cell by cell: the
+  // cells' few grains would make a branch mispredicted at nearly every cell.
+  const Split by_grain = split_for(n, exec), shares = split_for(n, exec, 1);
+  share_moved_.resize(shares.pieces - 1);
+  exec.run(shares.pieces, [&](std::size_t t) {
+    std::vector<double>& into = t == 0 ? cell_moved_ : share_moved_[t - 1];
+    into.assign(cells, 0.0);
+    double* const m = into.data();
+    for (std::size_t i = shares.begin(t); i < shares.end(t); ++i) {
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+      m[now[i]] = std::max(m[now[i]], dx * dx + dy * dy);
     }
   });
+  for (const std::vector<double>& share : share_moved_)
+    for (std::size_t c = 0; c < cells; ++c) cell_moved[c] = std::max(cell_moved[c], share[c]);
   // Per cell, twice the largest displacement over its stencil (first along x, then along y).
   along_x_.resize(cells);
   double* const along_x = along_x_.data();
-  for (std::size_t c = 0; c < cells; ++c) {
-    const auto cx = static_cast<int>(c % static_cast<std::size_t>(nx));
-    double m = cell_moved[c];
-    if (cx > 0) m = std::max(m, cell_moved[c - 1]);
-    if (cx + 1 < nx) m = std::max(m, cell_moved[c + 1]);
-    along_x[c] = m;
-  }
   const auto row = static_cast<std::size_t>(nx);
+  for (std::size_t c0 = 0; c0 < cells; c0 += row) {
+    const double* const m = cell_moved + c0;
+    double* const out = along_x + c0;
+    out[0] = nx > 1 ? std::max(m[0], m[1]) : m[0];
+    for (std::size_t cx = 1; cx + 1 < row; ++cx) out[cx] = std::max(std::max(m[cx - 1], m[cx]), m[cx + 1]);
+    if (nx > 1) out[row - 1] = std::max(m[row - 2], m[row - 1]);
+  }
   for (std::size_t c = 0; c < cells; ++c) {
     double m = along_x[c];
     if (c >= row) m = std::max(m, along_x[c - row]);
     if (c + row < cells) m = std::max(m, along_x[c + row]);
     cell_moved[c] = 2.0 * std::sqrt(m) + kRounding;
   }
+  // The slacks spent; the grains due so far (by slot, piece by piece) and those that changed cells.
   // (If a full build follows, it searches every slack afresh.)
-  const Split by_grain = split_for(n, exec);
   changer_pieces_.resize(by_grain.pieces);
   due_pieces_.resize(by_grain.pieces);
   exec.run(by_grain.pieces, [&](std::size_t t) {
-    std::vector<std::uint32_t>& changers = changer_pieces_[t];
-    changers.clear();
-    for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i) {
-      slack[i] -= cell_moved[now[i]];
-      due[i] = (now[i] != was[i]) | !(slack[i] > 0.0);
-      if (now[i] != was[i]) changers.push_back(static_cast<std::uint32_t>(i));
+    // Every grain written, the due and the changers kept: no branch on either.
+    const std::size_t begin = by_grain.begin(t), end = by_grain.end(t);
+    changer_pieces_[t].resize(end - begin);
+    due_pieces_[t].resize(end - begin);
+    std::uint32_t *const changers = changer_pieces_[t].data(), *const slots = due_pieces_[t].data();
+    std::size_t changed = 0, listed = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const double left = slack[i] - cell_moved[now[i]];
+      const bool moved_cells = now[i] != was[i], is_due = moved_cells | !(left > 0.0);
+      slack[i] = left;
+      due[i] = is_due;
+      slots[listed] = changers[changed] = static_cast<std::uint32_t>(i);
+      listed += is_due, changed += moved_cells;
     }
+    changer_pieces_[t].resize(changed);
+    due_pieces_[t].resize(listed);
   });
   std::size_t changers = 0;
   for (const auto& piece : changer_pieces_) changers += piece.size();
   if (4 * changers > n) return false;
   // The grains whose stencils a changer j left or entered, or in which it changed cells: those of the cells around
-  // its old and its new cell, now (a grain that changed cells is due anyway).
+  // its old and its new cell, now (a grain that changed cells is due anyway). Those it makes due join `extra_`.
   const double* const a = p.radius.data();
-  const auto in_stencil = [&](std::uint32_t c, std::uint32_t around) {
-    const auto dx = static_cast<int>(c % row) - static_cast<int>(around % row);
-    const auto dy = static_cast<int>(c / row) - static_cast<int>(around / row);
-    return dx >= -1 && dx <= 1 && dy >= -1 && dy <= 1;
-  };
   const auto listed = [&](std::uint32_t i, std::uint32_t j) {
     return std::find(neighbours_.begin() + offsets_[i], neighbours_.begin() + offsets_[i + 1], j) !=
            neighbours_.begin() + offsets_[i + 1];
   };
+  extra_.clear();
   for (const auto& piece : changer_pieces_) {
     for (const std::uint32_t j : piece) {
       const std::uint32_t to = now[j], from = was[j];
-      for (const std::uint32_t centre : {to, from}) {
-        const int cx = static_cast<int>(centre % row), cy = static_cast<int>(centre / row);
+      const auto to_x = static_cast<int>(to % row), to_y = static_cast<int>(to / row);
+      const auto from_x = static_cast<int>(from % row), from_y = static_cast<int>(from / row);
+      const auto near = [](int ax, int ay, int bx, int by) { return std::abs(ax - bx) <= 1 && std::abs(ay - by) <= 1; };
+      for (const bool around_to : {true, false}) {
+        const int cx = around_to ? to_x : from_x, cy = around_to ? to_y : from_y;
         const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, nx - 1);
         for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, ny - 1); ++gy)
           for (const std::uint32_t* it = cells_.begin(gx0, gy); it != cells_.end(gx1, gy); ++it) {
             const std::uint32_t i = *it;
             if (due[i]) continue;
-            const bool before = in_stencil(from, now[i]), after = in_stencil(to, now[i]);
-            if (centre == from && after) continue;  // seen from `to`
+            const int ix = static_cast<int>(now[i] - static_cast<std::uint32_t>(gy) * row);  // its cell is in row gy
+            const bool before = near(from_x, from_y, ix, gy), after = near(to_x, to_y, ix, gy);
+            if (!around_to && after) continue;  // seen from `to`
             if (before) {
               due[i] = listed(i, j);  // its order, or it left
             } else {  // it entered: a neighbour now, or a candidate
@@ -205,18 +230,18 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
               if (r2 < cut2) due[i] = 1;
               slack[i] = std::min(slack[i], slack_of(std::fabs(r2 - cut2), cells_.size()));
             }
+            if (due[i]) extra_.push_back(i);
           }
       }
     }
   }
-  // The due slots in order, piece by piece.
-  exec.run(by_grain.pieces, [&](std::size_t t) {
-    std::vector<std::uint32_t>& slots = due_pieces_[t];
-    slots.clear();
-    for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i)
-      if (due[i]) slots.push_back(static_cast<std::uint32_t>(i));
-  });
   flatten(due_pieces_, redo_);
+  if (!extra_.empty()) {  // in slot order
+    std::sort(extra_.begin(), extra_.end());
+    const auto middle = static_cast<std::ptrdiff_t>(redo_.size());
+    redo_.insert(redo_.end(), extra_.begin(), extra_.end());
+    std::inplace_merge(redo_.begin(), redo_.begin() + middle, redo_.end());
+  }
   return 2 * redo_.size() <= n;  // otherwise a full build is cheaper
 }
 
@@ -275,14 +300,18 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   const std::size_t n = p.size();
   // The serial parts of a build are kept serial: on two cores, a pass in pieces costs more than it saves on
   // loops of n (docs/performance.md, "Threads").
-  double a_max = 0.0;
-  slot_of_id_.assign(n, static_cast<std::uint32_t>(n));
-  for (std::size_t s = 0; s < n; ++s) {
-    a_max = std::max(a_max, p.radius[s]);
-    if (p.id[s] >= n || slot_of_id_[p.id[s]] != n)
-      throw std::invalid_argument("grain ids must be 0 .. n-1, each once (grain " + std::to_string(p.id[s]) + ")");
-    slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
+  // The slot of each id (checked once per arrangement of the grains: between sorts the ids stay in their slots, and
+  // a sequential comparison costs a tenth of the scattered pass).
+  if (!std::equal(p.id.begin(), p.id.end(), ids_.begin(), ids_.end())) {
+    slot_of_id_.assign(n, static_cast<std::uint32_t>(n));
+    for (std::size_t s = 0; s < n; ++s) {
+      if (p.id[s] >= n || slot_of_id_[p.id[s]] != n)
+        throw std::invalid_argument("grain ids must be 0 .. n-1, each once (grain " + std::to_string(p.id[s]) + ")");
+      slot_of_id_[p.id[s]] = static_cast<std::uint32_t>(s);
+    }
+    ids_ = p.id;
   }
+  const double a_max = largest(p.radius.data(), n);
   // A kept list is ordered by the cells of its build (the grid's origin follows the grains, so a grain may change
   // cells without moving): the cell of each grain before, to tell, on a grid of the same cells' size, columns and
   // rows (otherwise every list is searched).
@@ -358,9 +387,10 @@ std::size_t NeighbourList::bytes() const {
   for (const auto& piece : pieces_) pieces += b(piece);
   for (const auto& piece : changer_pieces_) pieces += b(piece);
   for (const auto& piece : due_pieces_) pieces += b(piece);
+  for (const auto& share : share_moved_) pieces += b(share);
   return b(offsets_) + b(neighbours_) + b(intruder_candidates_) + b(old_offsets_) + b(old_neighbours_) +
-         b(old_cell_) + b(counts_) + b(redo_) + b(fresh_) + b(due_) + b(cell_moved_) + b(along_x_) + b(slack_) +
-         b(slot_of_id_) + pieces + b(cell_x_) + b(cell_y_) + b(cell_radius_) + b(cell_slot_) + b(x0_) + b(y0_) +
+         b(old_cell_) + b(counts_) + b(redo_) + b(fresh_) + b(due_) + b(extra_) + b(cell_moved_) + b(along_x_) + b(slack_) +
+         b(slot_of_id_) + b(ids_) + pieces + b(cell_x_) + b(cell_y_) + b(cell_radius_) + b(cell_slot_) + b(x0_) + b(y0_) +
          cells_.bytes();
 }
 

@@ -94,11 +94,13 @@ class NeighbourList {
   std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, fresh_;  // of Scope::Partial
   Pieces changer_pieces_, due_pieces_;  // per piece of find_due: the grains that changed cells, the due ones
   std::vector<std::uint8_t> due_;
-  std::vector<double> cell_moved_, along_x_;
+  std::vector<std::uint32_t> extra_;   // find_due: the grains the changers make due
+  std::vector<double> cell_moved_, along_x_;  // find_due: per cell
+  std::vector<std::vector<double>> share_moved_;  // find_due: per share of the grains after the first, per cell
   // Per slot, in m: a lower bound on the smallest |r - cut| over the candidates at the grain's last search
   // (slack_of, search_simd.hpp), less what has moved since.
   std::vector<double> slack_;
-  std::vector<std::uint32_t> slot_of_id_;  // scratch of build(): stale after renumber()
+  std::vector<std::uint32_t> slot_of_id_, ids_;  // of build(): the slot of each id, for the ids in slot order ids_
   Pieces pieces_;  // per piece of the search, concatenated into neighbours_
   AlignedVector<double> cell_x_, cell_y_, cell_radius_;  // the grains in cell order, padded (CellOrdered)
   std::vector<std::uint32_t> cell_slot_;

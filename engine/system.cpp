@@ -52,7 +52,7 @@ void System::refresh() {
 // Grains in the order of the cells of the neighbour grid (row by row; within a cell by id), so that a grain's
 // neighbours sit close to it in memory, once the slots have drifted from that order (a slot in 64 out of
 // order). The lists are ordered by id, so this changes no result, and it is decided by the state alone.
-void System::build_lists(bool sort) {
+void System::build_lists(bool sort, bool drifted) {
   Executor& exec = executor();
   // Only the lists that may have changed are searched (the same lists as a full build's).
   nl_.build(p_, intruder(), exec, NeighbourList::Search::Simd, NeighbourList::Scope::Partial);
@@ -63,7 +63,9 @@ void System::build_lists(bool sort) {
     nl_.renumber(order);
     if (params_.sleep.enabled) sleep_.state.permute(order);
   }
-  if (params_.kernel == Kernel::Simd) simd_.rebuild(p_, nl_, exec, params_.law.precision, params_.sleep.enabled);
+  // The drift of this step wrote the double records, unless the grains were sorted since.
+  if (params_.kernel == Kernel::Simd)
+    simd_.rebuild(p_, nl_, exec, params_.law.precision, params_.sleep.enabled, drifted && !sorting);
   if (params_.sleep.enabled) {
     sleep_.mark(nl_);
     if (sorting) sleep_.activate_all();
@@ -153,7 +155,7 @@ void System::step() {
     throw BlowUp(msg.str(), steps_, id);
   }
   if (rebuild_requested_ || nl_.stale(m)) {
-    build_lists(params_.sort_grains);
+    build_lists(params_.sort_grains, params_.kernel == Kernel::Simd);
     rebuild_requested_ = false;
   }
   const SimdForces::HalfKick kick{dt, params_.g};

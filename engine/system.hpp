@@ -95,7 +95,7 @@ class System {
   void evaluate_forces(const SimdForces::HalfKick* kick = nullptr);
   void check_overlap() const;
   Motion kick_and_drift();  // of the grains since the last build (the fused pass measures it)
-  void build_lists(bool sort);
+  void build_lists(bool sort, bool drifted = false);  // drifted: by kick_and_drift since the last build
   Executor& executor();
 
   Particles p_;

@@ -160,18 +160,22 @@ TEST(Sleep, BuildsSearchAroundTheAwakeGrainsAndListWhatAFullBuildLists) {
 // of a drag through this bed, at a slow and a fast speed, the lists are a full build's, entry by entry, and the check
 // covers builds that search a part of the bed. (This small bed is still settling and its intruder is a large part of
 // it: 15 of 57 builds are partial at 0.3 m/s, 126 of 625 at 3 m/s; on the paper's bed ~12 % of it is searched at
-// 1.03 m/s, docs/performance.md.)
+// 1.03 m/s, docs/performance.md.) On two threads too: there the displacements per cell are found by each thread in its
+// own copy of the cells, then combined.
 TEST(Sleep, AnAwakeDragsBuildsSearchAPartAndListWhatAFullBuildLists) {
   const Settled& bed = settled();
-  for (const double speed : {0.3, 3.0}) {
-    SCOPED_TRACE("speed " + std::to_string(speed));
-    Intruder moving = bed.in;
-    moving.vx = speed;
-    System sys(bed.grains, moving, box_params(bed.spec.width));
-    const Builds b = every_build_lists_what_a_full_build_lists(sys, 2500);
-    EXPECT_GT(b.checked, speed > 1.0 ? 400u : 40u);
-    EXPECT_GE(b.partial, speed > 1.0 ? 50u : 8u);
-  }
+  gd::parallel::TbbExecutor two(2);
+  for (const double speed : {0.3, 3.0})
+    for (Executor* exec : {static_cast<Executor*>(nullptr), static_cast<Executor*>(&two)}) {
+      SCOPED_TRACE("speed " + std::to_string(speed) + (exec ? ", two threads" : ""));
+      Intruder moving = bed.in;
+      moving.vx = speed;
+      System sys(bed.grains, moving, box_params(bed.spec.width));
+      sys.set_executor(exec);
+      const Builds b = every_build_lists_what_a_full_build_lists(sys, 2500);
+      EXPECT_GT(b.checked, speed > 1.0 ? 400u : 40u);
+      EXPECT_GE(b.partial, speed > 1.0 ? 50u : 8u);
+    }
 }
 
 // (The circle is held where it settled: grains within its radius plus the margin stay awake.)
