@@ -37,13 +37,17 @@ void CellList::build(const double* x, const double* y, std::size_t n, double min
   const std::size_t ncells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   start_.assign(ncells + 1, 0);
   cell_of_.resize(n);
-  descents_ = 0;
+  // Through locals: a store of a count may alias the int members, which would then be reloaded at every one.
+  std::uint32_t *const cell = cell_of_.data(), *const count = start_.data() + 1;
+  const CellGrid grid = this->grid();
+  std::size_t descents = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t c = static_cast<std::uint32_t>(cell_y(y[i]) * nx_ + cell_x(x[i]));
-    cell_of_[i] = c;
-    ++start_[c + 1];
-    descents_ += i > 0 && c < cell_of_[i - 1];
+    const auto c = static_cast<std::uint32_t>(grid.cell_y(y[i]) * grid.nx + grid.cell_x(x[i]));
+    cell[i] = c;
+    ++count[c];
+    descents += i > 0 && c < cell[i - 1];
   }
+  descents_ = descents;
   for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
   items_.resize(n);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);

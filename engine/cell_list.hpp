@@ -7,6 +7,21 @@
 
 namespace gd {
 
+// The grid's geometry: which cell a point falls in (truncation is the floor for c >= 1; below, the cell is 0 either
+// way, with no call to floor()). Points outside the grid's box land in the edge cells.
+struct CellGrid {
+  double x0, y0, inv_size;
+  int nx, ny;
+  int cell_x(double x) const {
+    const double c = (x - x0) * inv_size;
+    return c < 1.0 ? 0 : c >= nx ? nx - 1 : static_cast<int>(c);
+  }
+  int cell_y(double y) const {
+    const double c = (y - y0) * inv_size;
+    return c < 1.0 ? 0 : c >= ny ? ny - 1 : static_cast<int>(c);
+  }
+};
+
 class CellList {
  public:
   // Bins the points; cells are at least min_size wide. Points outside the grid's box land in the edge cells.
@@ -16,15 +31,9 @@ class CellList {
 
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
-  // Truncation is the floor for c >= 1; below, the cell is 0 either way (no call to floor()).
-  int cell_x(double x) const {
-    const double c = (x - x0_) * inv_size_;
-    return c < 1.0 ? 0 : c >= nx_ ? nx_ - 1 : static_cast<int>(c);
-  }
-  int cell_y(double y) const {
-    const double c = (y - y0_) * inv_size_;
-    return c < 1.0 ? 0 : c >= ny_ ? ny_ - 1 : static_cast<int>(c);
-  }
+  int cell_x(double x) const { return grid().cell_x(x); }
+  int cell_y(double y) const { return grid().cell_y(y); }
+  CellGrid grid() const { return {x0_, y0_, inv_size_, nx_, ny_}; }
   // The grid: its lower corner, its cell size, and the cell (cy * cells_x() + cx) each slot was binned in.
   double x_origin() const { return x0_; }
   double y_origin() const { return y0_; }

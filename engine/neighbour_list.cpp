@@ -159,19 +159,24 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
   along_x_.resize(cells);
   double* const along_x = along_x_.data();
   const auto row = static_cast<std::size_t>(nx);
-  for (std::size_t c0 = 0; c0 < cells; c0 += row) {
-    const double* const m = cell_moved + c0;
-    double* const out = along_x + c0;
-    out[0] = nx > 1 ? std::max(m[0], m[1]) : m[0];
-    for (std::size_t cx = 1; cx + 1 < row; ++cx) out[cx] = std::max(std::max(m[cx - 1], m[cx]), m[cx + 1]);
-    if (nx > 1) out[row - 1] = std::max(m[row - 2], m[row - 1]);
-  }
-  for (std::size_t c = 0; c < cells; ++c) {
-    double m = along_x[c];
-    if (c >= row) m = std::max(m, along_x[c - row]);
-    if (c + row < cells) m = std::max(m, along_x[c + row]);
-    cell_moved[c] = 2.0 * std::sqrt(m) + kRounding;
-  }
+  const Split by_row = split_for(static_cast<std::size_t>(ny), exec), by_cell = split_for(cells, exec);
+  exec.run(by_row.pieces, [&](std::size_t t) {
+    for (std::size_t c0 = by_row.begin(t) * row; c0 < by_row.end(t) * row; c0 += row) {
+      const double* const m = cell_moved + c0;
+      double* const out = along_x + c0;
+      out[0] = nx > 1 ? std::max(m[0], m[1]) : m[0];
+      for (std::size_t cx = 1; cx + 1 < row; ++cx) out[cx] = std::max(std::max(m[cx - 1], m[cx]), m[cx + 1]);
+      if (nx > 1) out[row - 1] = std::max(m[row - 2], m[row - 1]);
+    }
+  });
+  exec.run(by_cell.pieces, [&](std::size_t t) {
+    for (std::size_t c = by_cell.begin(t); c < by_cell.end(t); ++c) {
+      double m = along_x[c];
+      if (c >= row) m = std::max(m, along_x[c - row]);
+      if (c + row < cells) m = std::max(m, along_x[c + row]);
+      cell_moved[c] = 2.0 * std::sqrt(m) + kRounding;
+    }
+  });
   // The slacks spent; the grains due so far (by slot, piece by piece) and those that changed cells.
   // (If a full build follows, it searches every slack afresh.)
   changer_pieces_.resize(by_grain.pieces);
