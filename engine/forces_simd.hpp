@@ -30,7 +30,7 @@ struct WallForces {
 
 class SimdForces {
  public:
-  // After every neighbour-list build (the lanes follow the list; the records must then be repacked), for the
+  // After every neighbour-list build (the lanes follow the list; the records follow the grains' slots), for the
   // precision of the pairs to come (Precision::Float also needs each lane entry's cell offset). The double
   // records are packed for Precision::Double, or when `double_records` asks for them (the sleep reads them),
   // unless `records_current` says they already hold the grains as they are (the drift wrote them, no sort since).

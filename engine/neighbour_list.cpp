@@ -303,8 +303,8 @@ void NeighbourList::build_partial(const Particles& p, Executor& exec, Search how
 
 void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor& exec, Search how, Scope scope) {
   const std::size_t n = p.size();
-  // The serial parts of a build are kept serial: on two cores, a pass in pieces costs more than it saves on
-  // loops of n (docs/performance.md, "Threads").
+  // Most serial parts of a build are kept serial: on two cores, a pass in pieces costs more than it saves on loops of
+  // n (docs/performance.md, "Threads"; the cell list in pieces was measured slower, "The rest of a build, cut").
   // The slot of each id (checked once per arrangement of the grains: between sorts the ids stay in their slots, and
   // a sequential comparison costs a tenth of the scattered pass).
   if (!std::equal(p.id.begin(), p.id.end(), ids_.begin(), ids_.end())) {
