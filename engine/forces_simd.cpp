@@ -290,11 +290,17 @@ void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& 
       for (std::size_t b = split.begin(t); b < split.end(t); ++b) {
         const std::int32_t* slot = lanes_.row(b);
         std::uint8_t* code = codes_.data() + (slot - lanes_.row(0));
-        for (std::size_t row = 0; row < lanes_.rows(b); ++row, slot += LaneList::lanes, code += LaneList::lanes)
+        // Branch-free (a branch on the padding would be mispredicted at the end of every shorter list): the padding's
+        // key is read too (corners_.key has one for slot n), and its code selected away. Lanes past the last grain
+        // hold only padding.
+        int own[LaneList::lanes];
+        for (std::size_t l = 0; l < LaneList::lanes; ++l) own[l] = b * LaneList::lanes + l < n ? key[b * LaneList::lanes + l] : 0;
+        const std::size_t rows = lanes_.rows(b);
+        for (std::size_t row = 0; row < rows; ++row, slot += LaneList::lanes, code += LaneList::lanes)
           for (std::size_t l = 0; l < LaneList::lanes; ++l) {
-            const std::size_t i = b * LaneList::lanes + l;
             const auto j = static_cast<std::uint32_t>(slot[l]);
-            code[l] = i < n && j < n ? FloatFrame::code_of_keys(key[i], key[j]) : FloatFrame::code(0, 0);
+            const std::uint8_t c = FloatFrame::code_of_keys(own[l], key[j]);
+            code[l] = j < n ? c : FloatFrame::code(0, 0);
           }
       }
     });

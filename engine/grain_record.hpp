@@ -58,11 +58,12 @@ using FloatRecords = AlignedVector<FloatRecord>;
 // The grains' cells at the last list build (FloatFrame), and their corners, for pack_float_records.
 struct Corners {
   AlignedVector<double> x, y;
-  std::vector<int> key;  // FloatFrame::key of the grain's cell
+  std::vector<int> key;  // FloatFrame::key of the grain's cell, then 0 for the padding slot n
 };
 inline void find_corners(const CellList& cells, std::size_t n, Corners& corners, Executor& exec) {
   const FloatFrame frame(cells);
-  corners.x.resize(n), corners.y.resize(n), corners.key.resize(n);
+  corners.x.resize(n), corners.y.resize(n), corners.key.resize(n + 1);
+  corners.key[n] = 0;
   const Split split = split_for(n, exec);
   exec.run(split.pieces, [&](std::size_t t) {
     for (std::size_t i = split.begin(t); i < split.end(t); ++i) {
