@@ -7,9 +7,6 @@
 
 namespace gd {
 
-namespace {
-// Smallest and largest of v[0 .. n), n > 0, in four independent running extremes (no loop-carried chain
-// through one comparison, unlike std::minmax_element).
 std::pair<double, double> extremes(const double* v, std::size_t n) {
   double lo[4] = {v[0], v[0], v[0], v[0]}, hi[4] = {v[0], v[0], v[0], v[0]};
   std::size_t i = 0;
@@ -18,7 +15,6 @@ std::pair<double, double> extremes(const double* v, std::size_t n) {
   for (; i < n; ++i) lo[0] = std::min(lo[0], v[i]), hi[0] = std::max(hi[0], v[i]);
   return {std::min(std::min(lo[0], lo[1]), std::min(lo[2], lo[3])), std::max(std::max(hi[0], hi[1]), std::max(hi[2], hi[3]))};
 }
-}  // namespace
 
 void CellList::build(const double* x, const double* y, std::size_t n, double min_size, const std::uint32_t* order) {
   double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;

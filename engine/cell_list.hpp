@@ -3,9 +3,14 @@
 // given (by slot unless told otherwise).
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace gd {
+
+// Smallest and largest of v[0 .. n), n > 0, in four independent running extremes (no loop-carried chain through one
+// comparison, unlike std::minmax_element).
+std::pair<double, double> extremes(const double* v, std::size_t n);
 
 // The grid's geometry: which cell a point falls in (truncation is the floor for c >= 1; below, the cell is 0 either
 // way, with no call to floor()). Points outside the grid's box land in the edge cells.

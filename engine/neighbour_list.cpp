@@ -106,16 +106,6 @@ namespace {
 // the search's r^2 - cut^2 (~1e-18 m on this scale), with room to spare.
 constexpr double kRounding = 1e-12;  // m
 
-// The largest of v[0 .. n) (0 if n = 0), in four running maxima (no loop-carried chain through one comparison).
-double largest(const double* v, std::size_t n) {
-  double m[4] = {0.0, 0.0, 0.0, 0.0};
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (std::size_t k = 0; k < 4; ++k) m[k] = std::max(m[k], v[i + k]);
-  for (; i < n; ++i) m[0] = std::max(m[0], v[i]);
-  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
-}
-
 // The pieces one after the other.
 void flatten(const std::vector<std::vector<std::uint32_t>>& pieces, std::vector<std::uint32_t>& out) {
   out.clear();
@@ -209,13 +199,13 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
     return std::find(neighbours_.begin() + offsets_[i], neighbours_.begin() + offsets_[i + 1], j) !=
            neighbours_.begin() + offsets_[i + 1];
   };
+  const auto near = [](int ax, int ay, int bx, int by) { return std::abs(ax - bx) <= 1 && std::abs(ay - by) <= 1; };
   extra_.clear();
   for (const auto& piece : changer_pieces_) {
     for (const std::uint32_t j : piece) {
       const std::uint32_t to = now[j], from = was[j];
       const auto to_x = static_cast<int>(to % row), to_y = static_cast<int>(to / row);
       const auto from_x = static_cast<int>(from % row), from_y = static_cast<int>(from / row);
-      const auto near = [](int ax, int ay, int bx, int by) { return std::abs(ax - bx) <= 1 && std::abs(ay - by) <= 1; };
       for (const bool around_to : {true, false}) {
         const int cx = around_to ? to_x : from_x, cy = around_to ? to_y : from_y;
         const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, nx - 1);
@@ -316,7 +306,7 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
     }
     ids_ = p.id;
   }
-  const double a_max = largest(p.radius.data(), n);
+  const double a_max = n > 0 ? std::max(0.0, extremes(p.radius.data(), n).second) : 0.0;
   // A kept list is ordered by the cells of its build (the grid's origin follows the grains, so a grain may change
   // cells without moving): the cell of each grain before, to tell, on a grid of the same cells' size, columns and
   // rows (otherwise every list is searched).
