@@ -47,7 +47,7 @@ Drag& drag(std::size_t n, Kernel kernel, bool sort, double skin = paper_params()
 
 void report(benchmark::State& state, const System& sys, std::size_t builds) {
   const double steps = static_cast<double>(state.iterations());
-  const double n = static_cast<double>(sys.grains().size());
+  const double n = static_cast<double>(sys.size());
   state.counters["particle_steps_per_s"] = benchmark::Counter(n * steps, benchmark::Counter::kIsRate);
   state.counters["rebuilds_per_step"] = static_cast<double>(builds) / steps;
   state.counters["bytes_per_grain"] =
@@ -63,7 +63,7 @@ void BM_DragStep(benchmark::State& state) {
   d.now.set_executor(&exec);
   std::size_t builds = 0, builds0 = d.now.list_builds();
   for (auto _ : state) {
-    d.now.step();
+    d.now.step(true);  // as a replica steps between two looks at the grains
     if (d.far()) {
       state.PauseTiming();
       builds += d.now.list_builds() - builds0;
@@ -111,7 +111,7 @@ double side_by_side(std::vector<System>& systems) {
     std::vector<std::thread> threads;
     for (System& s : systems)
       threads.emplace_back([&s] {
-        for (int k = 0; k < steps_per_turn; ++k) s.step();
+        for (int k = 0; k < steps_per_turn; ++k) s.step(true);
       });
     for (auto& t : threads) t.join();
   });
@@ -126,10 +126,10 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
   double t1 = 0.0, t2 = 0.0;
   for (auto _ : state) {
     t1 += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) one.step();
+      for (int k = 0; k < steps_per_turn; ++k) one.step(true);
     });
     t2 += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) two.step();
+      for (int k = 0; k < steps_per_turn; ++k) two.step(true);
     });
     if (one.intruder()->x > far_x) {
       state.PauseTiming();
@@ -142,6 +142,49 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
   state.counters["ratio"] = t1 / t2;
 }
 BENCHMARK(BM_TwoThreadsOverOne)->ArgName("grains")->Arg(31276)->Arg(46900)->Unit(benchmark::kMillisecond)->MinTime(4.0);
+
+// The next step's half kick in the kernel (System::step(true), as the replica and the benchmarks above step) against
+// steps taken apart (step(): the kick in the next step's drift pass, the forces stored), turn by turn; args: grains,
+// threads, float pairs (0/1).
+void BM_NextKickInKernel(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const System& warm = drag(n, Kernel::Simd, true).warm;
+  SystemParams params = warm.params();
+  if (state.range(2)) params.law.precision = Precision::Float;
+  const System start(warm.grains(), *warm.intruder(), params);
+  parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(1)));
+  System apart = start, kicked = start;
+  auto attach = [&] { apart.set_executor(&exec), kicked.set_executor(&exec); };
+  attach();
+  double t_apart = 0.0, t_kicked = 0.0;
+  for (auto _ : state) {
+    t_apart += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) apart.step();
+    });
+    t_kicked += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) kicked.step(true);
+    });
+    if (apart.intruder()->x > far_x) {
+      state.PauseTiming();
+      apart = kicked = start;
+      attach();
+      state.ResumeTiming();
+    }
+  }
+  apart.set_executor(nullptr), kicked.set_executor(nullptr);
+  const double particle_steps = static_cast<double>(state.iterations() * steps_per_turn) * static_cast<double>(n);
+  state.counters["ratio"] = t_apart / t_kicked;
+  state.counters["apart_particle_steps_per_s"] = particle_steps / t_apart;
+  state.counters["kicked_particle_steps_per_s"] = particle_steps / t_kicked;
+}
+BENCHMARK(BM_NextKickInKernel)
+    ->ArgNames({"grains", "threads", "float"})
+    ->Args({31276, 1, 0})
+    ->Args({31276, 2, 0})
+    ->Args({31276, 1, 1})
+    ->Args({46900, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(4.0);
 
 // Two replicas side by side on two cores against one alone (rates in particle-steps/s, and their ratio).
 void BM_TwoReplicasOverOne(benchmark::State& state) {
@@ -180,10 +223,10 @@ void BM_FloatOverDouble(benchmark::State& state) {
   double t_double = 0.0, t_float = 0.0;
   for (auto _ : state) {
     t_double += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) dbl.step();
+      for (int k = 0; k < steps_per_turn; ++k) dbl.step(true);
     });
     t_float += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) flt.step();
+      for (int k = 0; k < steps_per_turn; ++k) flt.step(true);
     });
     if (dbl.intruder()->x > far_x) {
       state.PauseTiming();
@@ -221,11 +264,11 @@ void BM_SleepOverAwake(benchmark::State& state) {
   double t_awake = 0.0, t_asleep = 0.0, awake_grain_steps = 0.0;
   for (auto _ : state) {
     t_awake += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) awake.step();
+      for (int k = 0; k < steps_per_turn; ++k) awake.step(true);
     });
     t_asleep += seconds_of([&] {
       for (int k = 0; k < steps_per_turn; ++k) {
-        asleep.step();
+        asleep.step(true);  // (sleeping grains: an ordinary step)
         awake_grain_steps += static_cast<double>(asleep.awake());
       }
     });
@@ -293,7 +336,7 @@ void BM_RebuildShareBySpeed(benchmark::State& state) {
   std::size_t plain = 0, rebuilt = 0;
   for (auto _ : state) {
     const std::size_t builds = sys.list_builds();
-    const double t = seconds_of([&] { sys.step(); });
+    const double t = seconds_of([&] { sys.step(true); });
     if (sys.list_builds() != builds)
       t_rebuilt += t, ++rebuilt;
     else

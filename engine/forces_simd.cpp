@@ -39,6 +39,7 @@ struct KernelArgs {
   const FloatRecord* float_records;  // Precision::Float: the records in float, and per lane entry its cell offset
   const std::uint8_t* codes;
   FloatFrame frame;
+  bool kick_next;  // and the next step's half kick (SimdForces::evaluate)
 };
 }  // namespace
 }  // namespace gd
@@ -204,14 +205,20 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   auto put = [&](V v, AlignedVector<double>& f) {
     count == lanes ? store(v, f.data() + base) : store_first(v, f.data() + base, count);
   };
-  put(fx, p.fx), put(fy, p.fy), put(tau, p.torque);
   // The end of the step, the half kick (kick.inl), unless the intruder's forces are still to come for these
-  // grains: the blocks of its candidates are kicked after them (SimdForces::evaluate).
-  if (a.kick && !a.intruder_block[b]) {
+  // grains: the blocks of its candidates are kicked after them (SimdForces::evaluate). With the next step's half
+  // kick too, nothing reads the forces before the next evaluation overwrites them: they are not stored.
+  const bool kicked = a.kick && !a.intruder_block[b];
+  if (!(kicked && a.kick_next)) put(fx, p.fx), put(fy, p.fy), put(tau, p.torque);
+  if (kicked) {
     auto [vx, vy, w] = half_kicked(i.vx, i.vy, omega, fx, fy, tau, i.inv_mass, inv_inertia, c.half_dt, c.g);
     if (a.mobile) {
       const V m = field(a.mobile, 0.0);
       vx = m * vx, vy = m * vy, w = m * w;
+    }
+    if (a.kick_next) {  // kick_drift_pack's half kick, on the same values: the same bits
+      const Kicked<V> next = half_kicked(vx, vy, w, fx, fy, tau, i.inv_mass, inv_inertia, c.half_dt, c.g);
+      vx = next.vx, vy = next.vy, w = next.omega;
     }
     put(vx, p.vx), put(vy, p.vy), put(w, p.omega);
   }
@@ -334,7 +341,10 @@ void WallForces::add_loads(ForceResult& out) const {
 }
 
 void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
-                          ForceResult& out, Executor& exec, const HalfKick* then_kick, const Sleep* sleep) {
+                          ForceResult& out, Executor& exec, const HalfKick* then_kick, const Sleep* sleep,
+                          bool kick_next) {
+  if (kick_next && (!then_kick || sleep))
+    throw std::logic_error("SimdForces: the next half kick follows the closing one, without sleeping grains");
   const std::size_t blocks = lanes_.blocks();
   const Split split = split_for(blocks, exec, 8);
   std::vector<TaskWorst> worst(split.pieces);
@@ -353,7 +363,8 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
                         sleep ? sleep->active_blocks() : nullptr,
                         in_float ? float_records_.data() : nullptr,
                         codes_.data(),
-                        FloatFrame(nl.cells())};
+                        FloatFrame(nl.cells()),
+                        kick_next};
   exec.run(split.pieces, [&](std::size_t t) {
     HWY_DYNAMIC_DISPATCH(evaluate_blocks)(args, split.begin(t), split.end(t), worst[t]);
   });
@@ -367,8 +378,9 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   if (then_kick)
     for (std::size_t b = 0; b < blocks; ++b)
       if (intruder_block_[b])
-        half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes),
-                  mobile);
+        for (int kick = 0; kick < (kick_next ? 2 : 1); ++kick)
+          half_kick(p, then_kick->dt, then_kick->g, b * LaneList::lanes, std::min(p.size(), (b + 1) * LaneList::lanes),
+                    mobile);
 }
 
 void SimdForces::add_wall_loads(ForceResult& out) const {

@@ -50,11 +50,15 @@ class SimdForces {
   // also applies half_kick(p, then_kick->dt, then_kick->g) (the end of a step) while the forces are in
   // registers: the same bits as calling half_kick afterwards, one pass over memory fewer. With `sleep`, only its
   // active blocks are evaluated and the kick keeps sleepers still.
+  // With kick_next as well (no sleep), the half kick that starts the next step follows at once, with the same forces
+  // (kick_drift_pack's operations: the same bits), and the forces are not stored; the next step then only drifts
+  // (drift_pack). System::step(true).
   struct HalfKick {
     double dt, g;
   };
   void evaluate(const ForceSetup& setup, Particles& p, const NeighbourList& nl, const Intruder* intruder,
-                ForceResult& out, Executor& exec, const HalfKick* then_kick = nullptr, const Sleep* sleep = nullptr);
+                ForceResult& out, Executor& exec, const HalfKick* then_kick = nullptr, const Sleep* sleep = nullptr,
+                bool kick_next = false);
 
   // The walls' loads of the last evaluation, as forces_reference sums them.
   void add_wall_loads(ForceResult& out) const;

@@ -28,5 +28,9 @@ void drift(Particles& p, double dt);
 Motion kick_drift_pack(Particles& p, double dt, double g, const double* x0, const double* y0, GrainRecord* records,
                        std::size_t begin, std::size_t end, const double* mobile = nullptr,
                        const std::uint8_t* awake_blocks = nullptr, const FloatRecordsOut& floats = {});
+// The same without the half kick, for a step whose half kick the force kernel did at the end of the step before
+// (SimdForces::evaluate's kick_next); no sleeping grains.
+Motion drift_pack(Particles& p, double dt, const double* x0, const double* y0, GrainRecord* records, std::size_t begin,
+                  std::size_t end, const FloatRecordsOut& floats = {});
 
 }  // namespace gd

@@ -91,6 +91,9 @@ inline unsigned lane_bits(M m) {
 struct Records {
   V x, y, vx, vy, rim_speed, radius, inv_mass, inv_rim_inertia;
 };
+// Which fields a store writes: all, or those that change as the grains move (x, y, vx, vy, rim_speed; the radius may be
+// rewritten with its own value), the others standing as last written (Records' inv_mass, inv_rim_inertia unread).
+enum class Fields { All, Moving };
 
 // The records of grains slot[0 .. lanes): one aligned load of a pair of fields per record, and an
 // in-register transpose (pairs of records interleaved), which beats eight gathers by 2x (docs/performance.md).
@@ -100,9 +103,11 @@ inline Records load_records(const GrainRecord* rec, const std::int32_t* slot) {
   return {set(r.x),         set(r.y),      set(r.vx),       set(r.vy),
           set(r.rim_speed), set(r.radius), set(r.inv_mass), set(r.inv_rim_inertia)};
 }
+template <Fields F = Fields::All>
 inline void store_records(const Records& g, GrainRecord* rec) {
-  *rec = {hn::GetLane(g.x),     hn::GetLane(g.y),      hn::GetLane(g.vx),       hn::GetLane(g.vy),
-          hn::GetLane(g.rim_speed), hn::GetLane(g.radius), hn::GetLane(g.inv_mass), hn::GetLane(g.inv_rim_inertia)};
+  rec->x = hn::GetLane(g.x), rec->y = hn::GetLane(g.y), rec->vx = hn::GetLane(g.vx), rec->vy = hn::GetLane(g.vy);
+  rec->rim_speed = hn::GetLane(g.rim_speed), rec->radius = hn::GetLane(g.radius);
+  if constexpr (F == Fields::All) rec->inv_mass = hn::GetLane(g.inv_mass), rec->inv_rim_inertia = hn::GetLane(g.inv_rim_inertia);
 }
 #else
 // Fields f, f + 1 of the records slot[0], slot[2], slot[4], ... side by side: lanes 2k, 2k + 1 hold those
@@ -130,6 +135,37 @@ inline Records load_records(const GrainRecord* rec, const std::int32_t* slot) {
 
 // The inverse of load_records for consecutive records: lane r of every field goes to rec[r]. A vector of
 // pairs of fields holds records 0, 2, 4, ... (lower interleave) or 1, 3, 5, ... (upper), one per 128 bits.
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+// AVX-512: an 8 x 8 transpose in registers (the pairs, their halves gathered, then each record's four pairs) and one
+// full-line store per record, instead of 32 stores of a pair of fields (docs/performance.md, "The next half kick in
+// the kernel").
+template <Fields F = Fields::All>
+inline void store_records(const Records& g, GrainRecord* rec) {
+  const __m512d v[record_fields] = {g.x.raw, g.y.raw, g.vx.raw, g.vy.raw, g.rim_speed.raw, g.radius.raw,
+                                    g.inv_mass.raw, g.inv_rim_inertia.raw};
+  __m512d pair[8], half[8];  // pair[2k + odd]: fields 2k, 2k + 1 of the even (odd) records, one per 128 bits
+  for (int k = 0; k < 4; ++k)
+    pair[2 * k] = _mm512_unpacklo_pd(v[2 * k], v[2 * k + 1]), pair[2 * k + 1] = _mm512_unpackhi_pd(v[2 * k], v[2 * k + 1]);
+  // half[4 odd + 2 k]: records 0 and 4 (even) or 1 and 5 (odd) of fields 4k .. 4k + 3; + 1: records 2 and 6 (3 and 7).
+  for (int odd = 0; odd < 2; ++odd)
+    for (int k = 0; k < 2; ++k) {
+      half[4 * odd + 2 * k] = _mm512_shuffle_f64x2(pair[4 * k + odd], pair[4 * k + 2 + odd], 0x88);
+      half[4 * odd + 2 * k + 1] = _mm512_shuffle_f64x2(pair[4 * k + odd], pair[4 * k + 2 + odd], 0xDD);
+    }
+  const auto put = [](GrainRecord* r, __m512d fields) {
+    if constexpr (F == Fields::All)
+      _mm512_store_pd(&r->x, fields);
+    else
+      _mm512_mask_store_pd(&r->x, 0x1F, fields);
+  };
+  for (int odd = 0; odd < 2; ++odd) {
+    put(rec + odd, _mm512_shuffle_f64x2(half[4 * odd], half[4 * odd + 2], 0x88));
+    put(rec + 4 + odd, _mm512_shuffle_f64x2(half[4 * odd], half[4 * odd + 2], 0xDD));
+    put(rec + 2 + odd, _mm512_shuffle_f64x2(half[4 * odd + 1], half[4 * odd + 3], 0x88));
+    put(rec + 6 + odd, _mm512_shuffle_f64x2(half[4 * odd + 1], half[4 * odd + 3], 0xDD));
+  }
+}
+#else
 template <class DD>
 HWY_INLINE void store_pairs_of_fields(DD dd, hn::Vec<DD> v, GrainRecord* rec, std::size_t f) {
   constexpr std::size_t n = hn::MaxLanes(DD());
@@ -141,14 +177,16 @@ HWY_INLINE void store_pairs_of_fields(DD dd, hn::Vec<DD> v, GrainRecord* rec, st
     store_pairs_of_fields(dh, hn::UpperHalf(dh, v), rec + n / 2, f);
   }
 }
+template <Fields F = Fields::All>
 inline void store_records(const Records& g, GrainRecord* rec) {
   const D d;
   const V v[record_fields] = {g.x, g.y, g.vx, g.vy, g.rim_speed, g.radius, g.inv_mass, g.inv_rim_inertia};
-  for (std::size_t f = 0; f < record_fields; f += 2) {
+  for (std::size_t f = 0; f < (F == Fields::All ? record_fields : 6); f += 2) {
     store_pairs_of_fields(d, hn::InterleaveLower(d, v[f], v[f + 1]), rec, f);
     store_pairs_of_fields(d, hn::InterleaveUpper(d, v[f], v[f + 1]), rec + 1, f);
   }
 }
+#endif
 #endif
 
 // Precision::Float: a full vector of floats holds two rows of neighbours of a part's grains (rows r and r + 1 in
@@ -240,6 +278,7 @@ inline FloatFields load_float_records(const FloatRecord* rec, const std::int32_t
 
 // The inverse for consecutive grains: the float records of Precision::Float, positions relative to the
 // corners (float_record_of's operations). AVX-512: the demoted fields transposed 8 x 8 in registers.
+template <Fields F = Fields::All>
 inline void store_float_records(const Records& g, const double* corner_x, const double* corner_y, FloatRecord* rec) {
   const D d;
   const hn::Rebind<float, D> df;
@@ -250,23 +289,33 @@ inline void store_float_records(const Records& g, const double* corner_x, const 
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
   const __m256 fields[8] = {f[0].raw, f[1].raw, f[2].raw, f[3].raw, f[4].raw, f[5].raw, f[6].raw, f[7].raw};
   const Transposed8x8 r = transpose8x8(fields);
-  for (int k = 0; k < 8; ++k) _mm256_store_ps(&rec[k].x, r.v[k]);
+  for (int k = 0; k < 8; ++k) {
+    if constexpr (F == Fields::All)
+      _mm256_store_ps(&rec[k].x, r.v[k]);
+    else
+      _mm256_mask_store_ps(&rec[k].x, 0x1F, r.v[k]);
+  }
 #elif HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
   // Four grains: fields 0-3 and 4-7 transposed 4 x 4 apart, then each record's halves joined.
   __m128 a0 = f[0].raw, a1 = f[1].raw, a2 = f[2].raw, a3 = f[3].raw;
   __m128 b0 = f[4].raw, b1 = f[5].raw, b2 = f[6].raw, b3 = f[7].raw;
   _MM_TRANSPOSE4_PS(a0, a1, a2, a3);
   _MM_TRANSPOSE4_PS(b0, b1, b2, b3);
-  _mm256_store_ps(&rec[0].x, _mm256_set_m128(b0, a0));
-  _mm256_store_ps(&rec[1].x, _mm256_set_m128(b1, a1));
-  _mm256_store_ps(&rec[2].x, _mm256_set_m128(b2, a2));
-  _mm256_store_ps(&rec[3].x, _mm256_set_m128(b3, a3));
+  const __m128 a[4] = {a0, a1, a2, a3}, b[4] = {b0, b1, b2, b3};
+  for (int k = 0; k < 4; ++k) {
+    if constexpr (F == Fields::All) {
+      _mm256_store_ps(&rec[k].x, _mm256_set_m128(b[k], a[k]));
+    } else {  // fields 0-3, then the rim speed and the radius
+      _mm_store_ps(&rec[k].x, a[k]);
+      _mm_storel_pi(reinterpret_cast<__m64*>(&rec[k].rim_speed), b[k]);
+    }
+  }
 #else
   HWY_ALIGN float buf[8][lanes];
   for (std::size_t k = 0; k < 8; ++k) hn::Store(f[k], df, buf[k]);
   for (std::size_t l = 0; l < lanes; ++l) {
     float* r = &rec[l].x;
-    for (std::size_t k = 0; k < 8; ++k) r[k] = buf[k][l];
+    for (std::size_t k = 0; k < (F == Fields::All ? 8 : 6); ++k) r[k] = buf[k][l];
   }
 #endif
 }

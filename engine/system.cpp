@@ -45,6 +45,7 @@ void System::restore_sleep(SleepState state) {
 }
 
 void System::refresh() {
+  whole();
   build_lists(false);
   evaluate_forces();
 }
@@ -72,14 +73,16 @@ void System::build_lists(bool sort, bool drifted) {
   }
 }
 
-// The forces, and with `kick` the half kick that ends a step: the SIMD kernel kicks while it holds the forces.
-void System::evaluate_forces(const SimdForces::HalfKick* kick) {
+// The forces, and with `kick` the half kick that ends a step: the SIMD kernel kicks while it holds the forces (and
+// with kick_next, the one that begins the next).
+void System::evaluate_forces(const SimdForces::HalfKick* kick, bool kick_next) {
   const double* mobile = params_.sleep.enabled ? sleep_.state.mobile.data() : nullptr;
   if (params_.kernel == Kernel::Reference) {
     forces_reference(setup_, p_, nl_, intruder(), result_);
     if (kick) half_kick(p_, kick->dt, kick->g, mobile);
   } else {
-    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), kick, params_.sleep.enabled ? &sleep_ : nullptr);
+    simd_.evaluate(setup_, p_, nl_, intruder(), result_, executor(), kick, params_.sleep.enabled ? &sleep_ : nullptr,
+                   kick_next);
     wall_loads_due_ = true;
   }
 }
@@ -101,16 +104,16 @@ void System::check_overlap() const {
   throw BlowUp(m.str(), steps_, p_.id[result_.worst_slot]);
 }
 
-// Half kick and drift of the grains, and their displacement since the last build. The SIMD kernel does it
-// in one pass per piece that also packs its records; the pieces' largest displacements combine by max (any
-// order), their sums serve only to detect a non-finite position.
+// Half kick and drift of the grains (the drift alone when the last step's kernel kicked them: kicked_), and their
+// displacement since the last build. The SIMD kernel does it in one pass per piece that also packs its records; the
+// pieces' largest displacements combine by max (any order), their sums serve only to detect a non-finite position.
 Motion System::kick_and_drift() {
   const double dt = params_.dt;
   const std::size_t n = p_.size();
   const bool sleeping = params_.sleep.enabled;
   const double* mobile = sleeping ? sleep_.state.mobile.data() : nullptr;
   if (params_.kernel == Kernel::Reference || nl_.built_x().size() != n) {
-    half_kick(p_, dt, params_.g, mobile);
+    if (!kicked_) half_kick(p_, dt, params_.g, mobile);
     drift(p_, dt);
     return nl_.motion(p_, nullptr);
   }
@@ -122,9 +125,10 @@ Motion System::kick_and_drift() {
   GrainRecord* records = in_float && !sleeping ? nullptr : simd_.records().data();
   const FloatRecordsOut floats = in_float ? simd_.float_records() : FloatRecordsOut{};
   exec.run(split.pieces, [&](std::size_t t) {
-    part[t] = kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), records,
-                              grain_at(split.begin(t), n), grain_at(split.end(t), n), mobile,
-                              sleeping ? sleep_.awake_blocks() : nullptr, floats);
+    const std::size_t begin = grain_at(split.begin(t), n), end = grain_at(split.end(t), n);
+    part[t] = kicked_ ? drift_pack(p_, dt, nl_.built_x().data(), nl_.built_y().data(), records, begin, end, floats)
+                      : kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), records, begin,
+                                        end, mobile, sleeping ? sleep_.awake_blocks() : nullptr, floats);
   });
   Motion motion;
   for (const Motion& m : part) {
@@ -134,9 +138,10 @@ Motion System::kick_and_drift() {
   return motion;
 }
 
-void System::step() {
+void System::step(bool next_follows) {
   const double dt = params_.dt;
   Motion m = kick_and_drift();
+  kicked_ = false;
   if (intruder_) {
     intruder_->x += dt * intruder_->vx;
     intruder_->y += dt * intruder_->vy;
@@ -159,7 +164,11 @@ void System::step() {
     rebuild_requested_ = false;
   }
   const SimdForces::HalfKick kick{dt, params_.g};
-  evaluate_forces(&kick);
+  // The next half kick is done here when that step follows unobserved, on the SIMD kernel's path (not with
+  // sleeping grains, whose state the sleep reads after the step).
+  const bool kick_next = next_follows && params_.kernel == Kernel::Simd && !params_.sleep.enabled;
+  evaluate_forces(&kick, kick_next);
+  kicked_ = kick_next;
   check_overlap();
   if (params_.sleep.enabled) {
     sleep_.update(params_.sleep, dt, steps_, p_, nl_, intruder(),

@@ -60,8 +60,12 @@ class System {
 
   // Rebuilds the lists and evaluates the forces from the current state (positions and velocities).
   void refresh();
-  // One time step. Throws BlowUp.
-  void step();
+  // One time step. Throws BlowUp. With `next_follows`, the caller promises that step() comes next, with no look at the
+  // grains in between: the SIMD kernel then also does the next step's half kick while it holds the forces, and stores
+  // no forces (docs/performance.md, "The next half kick in the kernel"). The bits are the same; until the next
+  // step, grains() throws.
+  void step(bool next_follows = false);
+  std::size_t size() const { return p_.size(); }
   // Sleeping grains (params().sleep.enabled): their state, for checkpoints, and how many are awake.
   const SleepState& sleep_state() const { return sleep_.state; }
   void restore_sleep(SleepState state);
@@ -69,8 +73,8 @@ class System {
   // The next step rebuilds the lists whatever they are (checkpoints rebuild, so a resumed run matches).
   void request_rebuild() { rebuild_requested_ = true; }
 
-  Particles& grains() { return p_; }
-  const Particles& grains() const { return p_; }
+  Particles& grains() { return whole(), p_; }
+  const Particles& grains() const { return whole(), p_; }
   Intruder* intruder() { return intruder_ ? &*intruder_ : nullptr; }
   const Intruder* intruder() const { return intruder_ ? &*intruder_ : nullptr; }
   // The walls' loads in it are summed on the first call after a step (SimdForces::add_wall_loads).
@@ -92,9 +96,12 @@ class System {
   void set_clock(double time, std::uint64_t steps) { time_ = time, steps_ = steps; }
 
  private:
-  void evaluate_forces(const SimdForces::HalfKick* kick = nullptr);
+  void evaluate_forces(const SimdForces::HalfKick* kick = nullptr, bool kick_next = false);
   void check_overlap() const;
   Motion kick_and_drift();  // of the grains since the last build (the fused pass measures it)
+  void whole() const {
+    if (kicked_) throw std::logic_error("System: the grains are between two steps (step(true) began the next one)");
+  }
   void build_lists(bool sort, bool drifted = false);  // drifted: by kick_and_drift since the last build
   Executor& executor();
 
@@ -113,6 +120,7 @@ class System {
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   bool rebuild_requested_ = false;
+  bool kicked_ = false;  // step(true) did the next step's half kick
 };
 
 }  // namespace gd

@@ -212,7 +212,7 @@ void Replica::report(const ProgressFn& progress, Clock::time_point t0, std::uint
   p.displacement = phase_ == Phase::Drag ? sys_->intruder()->x - spec_.start_x : 0.0;
   p.steps = sys_->steps();
   p.total_steps = phase_ == Phase::Drag ? spec_.drag_steps() : 0;
-  p.particle_steps_per_second = rate * static_cast<double>(sys_->grains().size());
+  p.particle_steps_per_second = rate * static_cast<double>(sys_->size());
   p.eta_seconds = p.total_steps && rate > 0 ? static_cast<double>(p.total_steps - p.steps) / rate : -1.0;
   p.ke_per_grain = last_check_.ke_per_grain;
   p.median_speed = last_check_.median_speed;
@@ -228,8 +228,11 @@ Replica::Stop Replica::settle_until_event(const ProgressFn& progress) {
   const Clock::time_point t0 = Clock::now();
   const std::uint64_t s0 = sys_->steps();
   System& sys = *sys_;
+  // After step k the grains are looked at (or the run stops) at the checks and checkpoints; before the other steps the
+  // kernel may begin the next one (System::step(true)).
+  const auto looked_at = [&](std::uint64_t k) { return k % check == 0 || k % checkpoint == 0; };
   for (;;) {
-    sys.step();
+    sys.step(!looked_at(sys.steps() + 1));
     const std::uint64_t n = sys.steps();
     if (n % 256 == 0) report(progress, t0, s0);
     if (n % check == 0) {
@@ -280,8 +283,16 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
   const Clock::time_point t0 = Clock::now();
   const std::uint64_t s0 = sys_->steps();
   System& sys = *sys_;
+  // After step k the grains are looked at, or the run stops, at the flow-field samples, the frames, the checkpoints and
+  // the end; before the other steps the kernel may begin the next one (System::step(true)). time() after step k is
+  // time() + dt, the same sum step() makes.
+  const double dt = sys.params().dt;
+  const auto looked_at = [&](std::uint64_t k) {
+    const bool frame = frames_.size() < snaps.size() && sys.time() + dt >= snaps[frames_.size()] - 0.5 * spec_.drag_dt();
+    return k % field == 0 || k % checkpoint == 0 || k >= total || frame;
+  };
   while (sys.steps() < total) {
-    sys.step();
+    sys.step(!looked_at(sys.steps() + 1));
     const std::uint64_t n = sys.steps();
     const Intruder& in = *sys.intruder();
     const double displacement = in.x - spec_.start_x;

@@ -72,6 +72,7 @@ add_test(NAME sweep_slurm COMMAND sh ${PROJECT_SOURCE_DIR}/tests/sweep/slurm_tes
                                      ${GRAINDRAG_SWEEP_REFERENCE})
 set_tests_properties(sweep_slurm PROPERTIES FIXTURES_REQUIRED sweep_reference TIMEOUT 600)
 graindrag_test(test_threads test_threads.cpp LINK graindrag_parallel)
+graindrag_test(test_next_step test_next_step.cpp LINK graindrag_parallel)
 
 # The Python package (python/graindrag) against the reference sweep's files, with Debian's python3.
 add_test(NAME python_package COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py
