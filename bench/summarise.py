@@ -53,6 +53,10 @@ def main():
         ratio = m.get('BM_TwoThreadsOverOne/grains:%d/min_time:4.000' % g)
         if ratio:
             summary['%d grains, 2 threads / 1 thread, turn by turn' % g] = ratio['ratio']
+    for g, th, fl in ((31276, 1, 0), (31276, 2, 0), (31276, 1, 1), (46900, 1, 0)):
+        r = m.get('BM_NextKickInKernel/grains:%d/threads:%d/float:%d/min_time:4.000' % (g, th, fl))
+        if r:
+            summary['%d grains, %d thread(s)%s, step(true) / step(), turn by turn' % (g, th, ', float' if fl else '')] = r['ratio']
     r = m.get('BM_TwoReplicasOverOne/min_time:4.000')
     if r:
         summary['1 replica alone [M particle-steps/s]'] = r['one_particle_steps_per_s'] / 1e6

@@ -33,6 +33,7 @@ struct KernelArgs {
   const LaneList* lanes;
   WallForces* walls;
   const std::uint8_t* intruder_block;
+  const std::uint8_t* near_walls;    // per block, bit w: a grain of it may touch wall w (SimdForces::find_near_walls)
   const SimdForces::HalfKick* kick;  // nullptr: forces only
   const double* mobile;              // sleeping grains: 0 keeps a sleeper still at the kick; nullptr: none sleep
   const std::uint8_t* active;        // sleeping grains: per block, evaluate it; nullptr: every block
@@ -186,6 +187,8 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   const M valid = hn::FirstN(D(), count);
   V wall_worst = zero();
   for (const Wall w : walls) {
+    const auto wi = static_cast<std::size_t>(w);
+    if (!(a.near_walls[b] >> wi & 1u)) continue;  // out of its reach until the next build
     const WallGap<V> g = wall_gap(w, i.x, i.y, c.width);
     const M touching = hn::And(g.dist < i.radius, valid);
     if (!any(touching)) continue;
@@ -196,7 +199,6 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
     fy = fy + f.fy;
     tau = tau + f.torque;
     wall_worst = Max(wall_worst, IfThenElseZero(touching, (i.radius - g.dist) / (c.two * i.radius)));
-    const auto wi = static_cast<std::size_t>(w);
     a.walls->touching[b * walls.size() + wi] |= static_cast<std::uint8_t>(lane_bits(touching) << (part * lanes));
     store(f.fx, a.walls->fx[wi].data() + base);
     store(f.fy, a.walls->fy[wi].data() + base);
@@ -316,6 +318,26 @@ void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& 
   intruder_block_.assign(lanes_.blocks(), 0);
   for (const std::uint32_t i : nl.intruder_candidates()) intruder_block_[i / LaneList::lanes] = 1;
   walls_.resize(lanes_.blocks());
+  near_walls_.clear();  // for the first evaluation to find (it knows the box)
+}
+
+// A grain at least its radius and half the skin from a wall at the build cannot touch it before the next one (no grain
+// moves farther between builds: NeighbourList::stale); 1 nm covers the roundings of the displacement's measure.
+void SimdForces::find_near_walls(const NeighbourList& nl, const Particles& p, double width, Executor& exec) {
+  const std::size_t n = p.size(), blocks = lanes_.blocks();
+  const double reach = 0.5 * nl.skin() + 1e-9;
+  const double *const x = nl.built_x().data(), *const y = nl.built_y().data(), *const a = p.radius.data();
+  near_walls_.resize(blocks);
+  const Split split = split_for(blocks, exec);
+  exec.run(split.pieces, [&](std::size_t t) {
+    for (std::size_t b = split.begin(t); b < split.end(t); ++b) {
+      unsigned near = 0;
+      for (std::size_t i = b * LaneList::lanes; i < std::min(n, (b + 1) * LaneList::lanes); ++i)
+        for (const Wall w : walls)
+          if (wall_gap(w, x[i], y[i], width).dist < a[i] + reach) near |= 1u << static_cast<unsigned>(w);
+      near_walls_[b] = static_cast<std::uint8_t>(near);
+    }
+  });
 }
 
 void WallForces::resize(std::size_t blocks) {
@@ -352,12 +374,14 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   const bool in_float = setup.law.precision == Precision::Float;
   if (in_float && codes_.size() != lanes_.padded_slots())
     throw std::logic_error("SimdForces: Precision::Float needs the lists rebuilt with it");
+  if (near_walls_.size() != blocks) find_near_walls(nl, p, setup.box.width, exec);
   const KernelArgs args{&setup,
                         &p,
                         records_.data(),
                         &lanes_,
                         &walls_,
                         intruder_block_.data(),
+                        near_walls_.data(),
                         then_kick,
                         mobile,
                         sleep ? sleep->active_blocks() : nullptr,
@@ -393,6 +417,7 @@ std::size_t SimdForces::bytes() const {
   for (std::size_t w = 0; w < walls.size(); ++w)
     wall_bytes += (walls_.fx[w].capacity() + walls_.fy[w].capacity()) * sizeof(double);
   return lanes_.bytes() + records_.capacity() * sizeof(GrainRecord) + wall_bytes + intruder_block_.capacity() +
+         near_walls_.capacity() +
          float_records_.capacity() * sizeof(FloatRecord) + codes_.capacity() +
          (corners_.x.capacity() + corners_.y.capacity()) * sizeof(double);
 }

@@ -70,6 +70,8 @@ class SimdForces {
   GrainRecords records_;
   WallForces walls_;
   std::vector<std::uint8_t> intruder_block_;  // per block: holds an intruder candidate (kicked after its forces)
+  std::vector<std::uint8_t> near_walls_;      // per block, bit w: a grain may touch wall w before the next build
+  void find_near_walls(const NeighbourList& nl, const Particles& p, double width, Executor& exec);
   FloatRecords float_records_;                // Precision::Float: the records in float (grain_record.hpp)
   std::vector<std::uint8_t> codes_;           // and per lane entry, the cell offset of its pair (FloatFrame)
   Corners corners_;                           // the corners of the grains' cells
