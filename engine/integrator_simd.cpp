@@ -62,17 +62,14 @@ Motion kick_drift_pack_blocks(Particles& p, double dt, double g, const double* x
     const Drifted<V> m = kick_drift<Sleeping, Kick>(d, p, dt, g, x0, y0, mobile, i);
     max_d2 = hn::Max(max_d2, m.d2);
     sum_d2 = sum_d2 + m.d2;
+    // The drift alone leaves the records' constant fields as they stand (two arrays fewer to read).
+    constexpr Fields written = Kick ? Fields::All : Fields::Moving;
     const V radius = hn::LoadU(d, p.radius.data() + i);
-    if constexpr (Kick) {
-      const V inv_mass = hn::LoadU(d, p.inv_mass.data() + i), inv_inertia = hn::LoadU(d, p.inv_inertia.data() + i);
-      const Records r{m.x, m.y, m.vx, m.vy, rim_speed(radius, m.omega), radius, inv_mass, inv_rim_inertia(radius, inv_inertia)};
-      if (records) store_records(r, records + i);
-      if (floats.records) store_float_records(r, floats.corner_x + i, floats.corner_y + i, floats.records + i);
-    } else {  // the drift alone: the records' constant fields stand (two arrays fewer to read)
-      const Records r{m.x, m.y, m.vx, m.vy, rim_speed(radius, m.omega), radius, zero(), zero()};
-      if (records) store_records<Fields::Moving>(r, records + i);
-      if (floats.records) store_float_records<Fields::Moving>(r, floats.corner_x + i, floats.corner_y + i, floats.records + i);
-    }
+    const V inv_mass = Kick ? hn::LoadU(d, p.inv_mass.data() + i) : zero();
+    const V inv_rim = Kick ? inv_rim_inertia(radius, hn::LoadU(d, p.inv_inertia.data() + i)) : zero();
+    const Records r{m.x, m.y, m.vx, m.vy, rim_speed(radius, m.omega), radius, inv_mass, inv_rim};
+    if (records) store_records<written>(r, records + i);
+    if (floats.records) store_float_records<written>(r, floats.corner_x + i, floats.corner_y + i, floats.records + i);
   }
   Motion m{hn::GetLane(hn::MaxOfLanes(d, max_d2)), hn::GetLane(hn::SumOfLanes(d, sum_d2)), 0.0};
   for (const hn::CappedTag<double, 1> one; i < end; ++i) {  // the last few grains, one at a time

@@ -133,8 +133,7 @@ inline Records load_records(const GrainRecord* rec, const std::int32_t* slot) {
   return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
 }
 
-// The inverse of load_records for consecutive records: lane r of every field goes to rec[r]. A vector of
-// pairs of fields holds records 0, 2, 4, ... (lower interleave) or 1, 3, 5, ... (upper), one per 128 bits.
+// The inverse of load_records for consecutive records: lane r of every field goes to rec[r].
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
 // AVX-512: an 8 x 8 transpose in registers (the pairs, their halves gathered, then each record's four pairs) and one
 // full-line store per record, instead of 32 stores of a pair of fields (docs/performance.md, "The next half kick in
@@ -166,6 +165,7 @@ inline void store_records(const Records& g, GrainRecord* rec) {
   }
 }
 #else
+// A vector of pairs of fields holds records 0, 2, 4, ... (lower interleave) or 1, 3, 5, ... (upper), one per 128 bits.
 template <class DD>
 HWY_INLINE void store_pairs_of_fields(DD dd, hn::Vec<DD> v, GrainRecord* rec, std::size_t f) {
   constexpr std::size_t n = hn::MaxLanes(DD());
