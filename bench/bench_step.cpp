@@ -105,6 +105,36 @@ double seconds_of(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Two systems stepped turn by turn, steps_per_turn steps each (step_first, step_second), both brought back to their
+// starts before the first comes near the far wall: each one's summed seconds, and the particle-steps of each.
+struct Turns {
+  double first = 0.0, second = 0.0, particle_steps = 0.0;
+};
+template <class StepFirst, class StepSecond>
+Turns turn_by_turn(benchmark::State& state, const System& start_first, const System& start_second, Executor* exec,
+                   StepFirst step_first, StepSecond step_second) {
+  System first = start_first, second = start_second;
+  auto attach = [&] { first.set_executor(exec), second.set_executor(exec); };
+  attach();
+  Turns t;
+  for (auto _ : state) {
+    t.first += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) step_first(first);
+    });
+    t.second += seconds_of([&] {
+      for (int k = 0; k < steps_per_turn; ++k) step_second(second);
+    });
+    if (first.intruder()->x > far_x) {
+      state.PauseTiming();
+      first = start_first, second = start_second;
+      attach();
+      state.ResumeTiming();
+    }
+  }
+  t.particle_steps = static_cast<double>(state.iterations() * steps_per_turn) * static_cast<double>(start_first.size());
+  return t;
+}
+
 // Every system steps steps_per_turn times, each on its own thread, all at once (the sweep's normal mode).
 double side_by_side(std::vector<System>& systems) {
   return seconds_of([&] {
@@ -153,29 +183,10 @@ void BM_NextKickInKernel(benchmark::State& state) {
   if (state.range(2)) params.law.precision = Precision::Float;
   const System start(warm.grains(), *warm.intruder(), params);
   parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(1)));
-  System apart = start, kicked = start;
-  auto attach = [&] { apart.set_executor(&exec), kicked.set_executor(&exec); };
-  attach();
-  double t_apart = 0.0, t_kicked = 0.0;
-  for (auto _ : state) {
-    t_apart += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) apart.step();
-    });
-    t_kicked += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) kicked.step(true);
-    });
-    if (apart.intruder()->x > far_x) {
-      state.PauseTiming();
-      apart = kicked = start;
-      attach();
-      state.ResumeTiming();
-    }
-  }
-  apart.set_executor(nullptr), kicked.set_executor(nullptr);
-  const double particle_steps = static_cast<double>(state.iterations() * steps_per_turn) * static_cast<double>(n);
-  state.counters["ratio"] = t_apart / t_kicked;
-  state.counters["apart_particle_steps_per_s"] = particle_steps / t_apart;
-  state.counters["kicked_particle_steps_per_s"] = particle_steps / t_kicked;
+  const Turns t = turn_by_turn(state, start, start, &exec, [](System& s) { s.step(); }, [](System& s) { s.step(true); });
+  state.counters["ratio"] = t.first / t.second;
+  state.counters["apart_particle_steps_per_s"] = t.particle_steps / t.first;
+  state.counters["kicked_particle_steps_per_s"] = t.particle_steps / t.second;
 }
 BENCHMARK(BM_NextKickInKernel)
     ->ArgNames({"grains", "threads", "float"})
@@ -217,29 +228,11 @@ void BM_FloatOverDouble(benchmark::State& state) {
   in_float.law.precision = Precision::Float;
   const System warm_float(warm.grains(), *warm.intruder(), in_float);
   parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(1)));
-  System dbl = warm, flt = warm_float;
-  auto attach = [&] { dbl.set_executor(&exec), flt.set_executor(&exec); };
-  attach();
-  double t_double = 0.0, t_float = 0.0;
-  for (auto _ : state) {
-    t_double += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) dbl.step(true);
-    });
-    t_float += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) flt.step(true);
-    });
-    if (dbl.intruder()->x > far_x) {
-      state.PauseTiming();
-      dbl = warm, flt = warm_float;
-      attach();
-      state.ResumeTiming();
-    }
-  }
-  dbl.set_executor(nullptr), flt.set_executor(nullptr);
-  const double particle_steps = static_cast<double>(state.iterations() * steps_per_turn) * static_cast<double>(n);
-  state.counters["ratio"] = t_double / t_float;
-  state.counters["double_particle_steps_per_s"] = particle_steps / t_double;
-  state.counters["float_particle_steps_per_s"] = particle_steps / t_float;
+  const auto step = [](System& s) { s.step(true); };
+  const Turns t = turn_by_turn(state, warm, warm_float, &exec, step, step);
+  state.counters["ratio"] = t.first / t.second;
+  state.counters["double_particle_steps_per_s"] = t.particle_steps / t.first;
+  state.counters["float_particle_steps_per_s"] = t.particle_steps / t.second;
 }
 BENCHMARK(BM_FloatOverDouble)
     ->ArgNames({"grains", "threads"})

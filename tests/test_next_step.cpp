@@ -20,7 +20,7 @@ struct Way {
   int observe_every = 0;  // step(false) at every such step as well (0: only at the last)
 };
 
-System run(const Particles& start, const Intruder& in, Executor* exec, int steps, const Way& how, bool begin_next) {
+System run(const Particles& start, const Intruder& in, Executor* exec, int steps, const Way& how, bool kick_next) {
   SystemParams params = box_params(0.12);
   params.law.precision = how.precision;
   params.sort_grains = how.sort;
@@ -28,7 +28,7 @@ System run(const Particles& start, const Intruder& in, Executor* exec, int steps
   sys.set_executor(exec);
   for (int s = 1; s <= steps; ++s) {
     const bool observed = s == steps || (how.observe_every > 0 && s % how.observe_every == 0);
-    sys.step(begin_next && !observed);
+    sys.step(kick_next && !observed);
   }
   sys.set_executor(nullptr);
   return sys;
@@ -56,12 +56,12 @@ TEST(NextStep, KickedInTheKernelGivesTheBitsOfStepsApart) {
       SCOPED_TRACE(threads);
       parallel::TbbExecutor exec(threads);
       const System apart = run(start, in, &exec, 1500, c.how, false);
-      const System begun = run(start, in, &exec, 1500, c.how, true);
+      const System kicked = run(start, in, &exec, 1500, c.how, true);
       ASSERT_GT(apart.list_builds(), 5u);
-      EXPECT_EQ(begun.list_builds(), apart.list_builds());
-      expect_same_grains(begun.grains(), apart.grains());
-      expect_same_result(begun.forces(), apart.forces());
-      EXPECT_EQ(begun.time(), apart.time());
+      EXPECT_EQ(kicked.list_builds(), apart.list_builds());
+      expect_same_grains(kicked.grains(), apart.grains());
+      expect_same_result(kicked.forces(), apart.forces());
+      EXPECT_EQ(kicked.time(), apart.time());
     }
   }
 }
