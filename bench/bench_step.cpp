@@ -105,16 +105,17 @@ double seconds_of(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Two systems stepped turn by turn, steps_per_turn steps each (step_first, step_second), both brought back to their
-// starts before the first comes near the far wall: each one's summed seconds, and the particle-steps of each.
+// Two systems stepped turn by turn, steps_per_turn steps each (step_first, step_second; each on its executor, nullptr:
+// serial), both brought back to their starts before the first comes near the far wall: each one's summed seconds, and
+// the particle-steps of each.
 struct Turns {
   double first = 0.0, second = 0.0, particle_steps = 0.0;
 };
 template <class StepFirst, class StepSecond>
-Turns turn_by_turn(benchmark::State& state, const System& start_first, const System& start_second, Executor* exec,
-                   StepFirst step_first, StepSecond step_second) {
+Turns turn_by_turn(benchmark::State& state, const System& start_first, const System& start_second, Executor* exec_first,
+                   Executor* exec_second, StepFirst step_first, StepSecond step_second) {
   System first = start_first, second = start_second;
-  auto attach = [&] { first.set_executor(exec), second.set_executor(exec); };
+  auto attach = [&] { first.set_executor(exec_first), second.set_executor(exec_second); };
   attach();
   Turns t;
   for (auto _ : state) {
@@ -151,25 +152,9 @@ double side_by_side(std::vector<System>& systems) {
 void BM_TwoThreadsOverOne(benchmark::State& state) {
   const System& warm = drag(static_cast<std::size_t>(state.range(0)), Kernel::Simd, true).warm;
   parallel::TbbExecutor exec(2);
-  System one = warm, two = warm;
-  two.set_executor(&exec);
-  double t1 = 0.0, t2 = 0.0;
-  for (auto _ : state) {
-    t1 += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) one.step(true);
-    });
-    t2 += seconds_of([&] {
-      for (int k = 0; k < steps_per_turn; ++k) two.step(true);
-    });
-    if (one.intruder()->x > far_x) {
-      state.PauseTiming();
-      one = two = warm;
-      two.set_executor(&exec);
-      state.ResumeTiming();
-    }
-  }
-  two.set_executor(nullptr);
-  state.counters["ratio"] = t1 / t2;
+  const auto step = [](System& s) { s.step(true); };
+  const Turns t = turn_by_turn(state, warm, warm, nullptr, &exec, step, step);
+  state.counters["ratio"] = t.first / t.second;
 }
 BENCHMARK(BM_TwoThreadsOverOne)->ArgName("grains")->Arg(31276)->Arg(46900)->Unit(benchmark::kMillisecond)->MinTime(4.0);
 
@@ -183,7 +168,8 @@ void BM_NextKickInKernel(benchmark::State& state) {
   if (state.range(2)) params.law.precision = Precision::Float;
   const System start(warm.grains(), *warm.intruder(), params);
   parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(1)));
-  const Turns t = turn_by_turn(state, start, start, &exec, [](System& s) { s.step(); }, [](System& s) { s.step(true); });
+  const Turns t =
+      turn_by_turn(state, start, start, &exec, &exec, [](System& s) { s.step(); }, [](System& s) { s.step(true); });
   state.counters["ratio"] = t.first / t.second;
   state.counters["apart_particle_steps_per_s"] = t.particle_steps / t.first;
   state.counters["kicked_particle_steps_per_s"] = t.particle_steps / t.second;
@@ -229,7 +215,7 @@ void BM_FloatOverDouble(benchmark::State& state) {
   const System warm_float(warm.grains(), *warm.intruder(), in_float);
   parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(1)));
   const auto step = [](System& s) { s.step(true); };
-  const Turns t = turn_by_turn(state, warm, warm_float, &exec, step, step);
+  const Turns t = turn_by_turn(state, warm, warm_float, &exec, &exec, step, step);
   state.counters["ratio"] = t.first / t.second;
   state.counters["double_particle_steps_per_s"] = t.particle_steps / t.first;
   state.counters["float_particle_steps_per_s"] = t.particle_steps / t.second;

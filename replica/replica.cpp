@@ -287,9 +287,9 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
   // the end; before the other steps the kernel may begin the next one (System::step(true)). time() after step k is
   // time() + dt, the same sum step() makes.
   const double dt = sys.params().dt;
+  const auto frame_due = [&](double t) { return frames_.size() < snaps.size() && t >= snaps[frames_.size()] - 0.5 * dt; };
   const auto looked_at = [&](std::uint64_t k) {
-    const bool frame = frames_.size() < snaps.size() && sys.time() + dt >= snaps[frames_.size()] - 0.5 * spec_.drag_dt();
-    return k % field == 0 || k % checkpoint == 0 || k >= total || frame;
+    return k % field == 0 || k % checkpoint == 0 || k >= total || frame_due(sys.time() + dt);
   };
   while (sys.steps() < total) {
     sys.step(!looked_at(sys.steps() + 1));
@@ -302,7 +302,7 @@ Replica::Stop Replica::drag_until_event(const ProgressFn& progress) {
       profiles_.add_step(sys.forces());
       if (n % field == 0) fields_.add_frame(sys.grains(), in);
     }
-    if (frames_.size() < snaps.size() && sys.time() >= snaps[frames_.size()] - 0.5 * spec_.drag_dt())
+    if (frame_due(sys.time()))
       frames_.push_back(capture(sys.grains(), in, sys.time(), static_cast<std::int64_t>(n)));
     if (n % 256 == 0) report(progress, t0, s0);
     if (n % checkpoint == 0 && n < total) {
