@@ -202,14 +202,22 @@ no_repeats "$dir"
 
 # 2. A task killed by its time limit (1 minute) in the middle of a replica. So that no minute of CPU is spent
 # on it, its graindrag is frozen (SIGSTOP) once a replica has written a checkpoint: a stand-in for a shard
-# whose work outlasts its --time. Then the same submission again, with time enough.
+# whose work outlasts its --time. Then the same submission again, with time enough. What is on disk is judged
+# while graindrag is stopped: a replica that ended between the look and the stop (its result written, its
+# checkpoint about to go or gone) is not in the middle of anything, so graindrag goes on to the next one.
 cat >"$tmp/frozen-graindrag" <<WRAPPER
 #!/bin/sh
 [ -n "\${SLURM_JOB_ID:-}" ] && [ "\$1" = sweep ] || exec "$graindrag" "\$@"
 "$graindrag" "\$@" &
 pid=\$!
-until ls "$tmp/killed/checkpoints/"r*.h5 >/dev/null 2>&1 || ! kill -0 \$pid 2>/dev/null; do sleep 0.05; done
-kill -STOP \$pid 2>/dev/null
+while kill -0 \$pid 2>/dev/null; do  # (no process started per look: the windows last ~0.1 s)
+  for checkpoint in "$tmp/killed/checkpoints/"r*.h5; do
+    [ -f "\$checkpoint" ] && kill -STOP \$pid 2>/dev/null || continue
+    [ -f "\$checkpoint" ] && [ ! -e "$tmp/killed/results/\${checkpoint##*/}" ] && { wait \$pid; exit; }
+    kill -CONT \$pid
+  done
+  sleep 0.01
+done
 wait \$pid
 WRAPPER
 chmod +x "$tmp/frozen-graindrag"
