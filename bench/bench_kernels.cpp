@@ -37,7 +37,7 @@ struct ForceScene {
 
 void pairs_counter(benchmark::State& state, const System& sys) {
   state.counters["pairs_per_s"] = benchmark::Counter(
-      static_cast<double>(sys.neighbours().neighbours().size()) * static_cast<double>(state.iterations()),
+      static_cast<double>(sys.neighbours().entries()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate);
   state.counters["grains_per_s"] = benchmark::Counter(
       static_cast<double>(sys.grains().size()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -65,7 +65,7 @@ void BM_ForcesSimd(benchmark::State& state) {
   for (auto _ : state) kernel.evaluate(f.s, f.p, f.sys.neighbours(), f.sys.intruder(), f.out, serial);
   pairs_counter(state, f.sys);
   state.counters["padded_slots_per_pair"] = static_cast<double>(kernel.lanes().padded_slots()) /
-                                            static_cast<double>(f.sys.neighbours().neighbours().size());
+                                            static_cast<double>(f.sys.neighbours().entries());
   force_simd_target(0);
 }
 BENCHMARK(BM_ForcesSimd)
@@ -99,8 +99,8 @@ void BM_FloatForceError(benchmark::State& state) {
   std::vector<double> force_error, torque_error;
   for (std::size_t i = 0; i < p.size(); ++i) {
     double size = 0.0, torque_size = 0.0;
-    for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
-      const std::uint32_t j = nl.neighbours()[e];
+    for (const std::uint32_t* e = nl.begin(i); e != nl.end(i); ++e) {
+      const std::uint32_t j = *e;
       const BodyForce<double> b = grain_grain<FrictionModel::SlipCap>(
           k, f.s.law.mu_pp, p.x[i] - p.x[j], p.y[i] - p.y[j], p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.radius[i],
           p.radius[j], rim_speed_of(p, i), rim_speed_of(p, j), p.inv_mass[i], p.inv_mass[j], inv_rim_inertia_of(p, i),
@@ -142,7 +142,7 @@ void BM_NeighbourBuild(benchmark::State& state) {
   parallel::TbbExecutor exec(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) nl.build(sys.grains(), sys.intruder(), exec);
   state.counters["neighbours_per_grain"] =
-      static_cast<double>(nl.neighbours().size()) / static_cast<double>(sys.grains().size());
+      static_cast<double>(nl.entries()) / static_cast<double>(sys.grains().size());
 }
 BENCHMARK(BM_NeighbourBuild)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 

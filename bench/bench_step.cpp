@@ -290,7 +290,7 @@ void BM_SleepingBuild(benchmark::State& state) {
     t_moved += seconds_of([&] { moved.build(sys.grains(), sys.intruder(), NeighbourList::Search::Simd,
                                             NeighbourList::Scope::Partial); });
     t_all += seconds_of([&] { all.build(sys.grains(), sys.intruder(), NeighbourList::Search::Simd); });
-    if (moved.neighbours() != all.neighbours()) state.SkipWithError("the lists differ");
+    if (moved.flat().neighbours != all.flat().neighbours) state.SkipWithError("the lists differ");
     searched = moved.searched();
   }
   const double turns = static_cast<double>(state.iterations());

@@ -14,12 +14,10 @@ namespace {
 template <FrictionModel FM>
 void grain_grain_reference(const LawTerms<double>& k, double mu, Particles& p, const NeighbourList& nl,
                            ForceResult& out) {
-  const auto& off = nl.offsets();
-  const auto& nb = nl.neighbours();
   for (std::size_t i = 0; i < p.size(); ++i) {
     double fx = 0.0, fy = 0.0, tau = 0.0, closest = 1.0;
-    for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
-      const std::uint32_t j = nb[e];
+    for (const std::uint32_t* e = nl.begin(i); e != nl.end(i); ++e) {
+      const std::uint32_t j = *e;
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
       const BodyForce<double> f = grain_grain<FM>(k, mu, dx, dy, p.vx[i] - p.vx[j], p.vy[i] - p.vy[j],
                                                   p.radius[i], p.radius[j], rim_speed_of(p, i), rim_speed_of(p, j),
@@ -44,15 +42,13 @@ template <FrictionModel FM>
 void grain_grain_float(const LawTerms<float>& k, float mu, Particles& p, const NeighbourList& nl, ForceResult& out) {
   const CellList& cells = nl.cells();
   const FloatFrame frame(cells);
-  const auto& off = nl.offsets();
-  const auto& nb = nl.neighbours();
   auto f32 = [](double v) { return static_cast<float>(v); };
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::uint32_t ci = cells.cell_of(i);
     const float xi = frame.rel_x(p.x[i], ci), yi = frame.rel_y(p.y[i], ci);
     float fx[2] = {0.0f, 0.0f}, fy[2] = {0.0f, 0.0f}, tau[2] = {0.0f, 0.0f}, closest = 1.0f;
-    for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
-      const std::uint32_t j = nb[e], cj = cells.cell_of(j);
+    for (const std::uint32_t* e = nl.begin(i); e != nl.end(i); ++e) {
+      const std::uint32_t j = *e, cj = cells.cell_of(j);
       const std::uint8_t code = frame.code(ci, cj);
       const float dx = (xi - frame.rel_x(p.x[j], cj)) + frame.offset_x(code);
       const float dy = (yi - frame.rel_y(p.y[j], cj)) + frame.offset_y(code);
@@ -61,7 +57,7 @@ void grain_grain_float(const LawTerms<float>& k, float mu, Particles& p, const N
           k, mu, dx, dy, f32(p.vx[i]) - f32(p.vx[j]), f32(p.vy[i]) - f32(p.vy[j]), ai, aj,
           f32(rim_speed_of(p, i)), f32(rim_speed_of(p, j)), f32(p.inv_mass[i]), f32(p.inv_mass[j]),
           f32(inv_rim_inertia_of(p, i)), f32(inv_rim_inertia_of(p, j)));
-      const std::size_t parity = (e - off[i]) % 2;
+      const auto parity = static_cast<std::size_t>(e - nl.begin(i)) % 2;
       fx[parity] = fx[parity] + f.fx;
       fy[parity] = fy[parity] + f.fy;
       tau[parity] = tau[parity] + f.torque;

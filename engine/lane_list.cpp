@@ -5,15 +5,13 @@
 namespace gd {
 
 void LaneList::build(const NeighbourList& nl, std::uint32_t sentinel, Executor& exec) {
-  const auto& off = nl.offsets();
-  const auto& nb = nl.neighbours();
-  const std::size_t n = off.empty() ? 0 : off.size() - 1;
+  const std::size_t n = nl.grains();
   const std::size_t nblocks = (n + lanes - 1) / lanes;
   // A block has as many rows as its grain with the most neighbours.
   row_begin_.assign(nblocks + 1, 0);
   for (std::size_t b = 0; b < nblocks; ++b) {
     std::uint32_t rows = 0;
-    for (std::size_t i = b * lanes; i < std::min(n, (b + 1) * lanes); ++i) rows = std::max(rows, off[i + 1] - off[i]);
+    for (std::size_t i = b * lanes; i < std::min(n, (b + 1) * lanes); ++i) rows = std::max(rows, nl.count(i));
     row_begin_[b + 1] = row_begin_[b] + rows;
   }
   slots_.resize(std::size_t{row_begin_[nblocks]} * lanes);
@@ -27,8 +25,8 @@ void LaneList::build(const NeighbourList& nl, std::uint32_t sentinel, Executor& 
       std::uint32_t count[lanes];
       for (std::size_t l = 0; l < lanes; ++l) {
         const std::size_t i = std::min(b * lanes + l, n);
-        list[l] = nb.data() + (i < n ? off[i] : 0);
-        count[l] = i < n ? off[i + 1] - off[i] : 0;
+        list[l] = nl.begin(i < n ? i : 0);
+        count[l] = i < n ? nl.count(i) : 0;
       }
       for (std::uint32_t k = 0; k < rows; ++k, table += lanes)
         for (std::size_t l = 0; l < lanes; ++l) table[l] = static_cast<std::int32_t>(k < count[l] ? list[l][k] : sentinel);

@@ -80,22 +80,55 @@ void NeighbourList::search_all(const Particles& p, const std::uint32_t* slots, s
   });
 }
 
-// The pieces' lists, one after the other, in the pass that copies them: each piece's offsets are its own
-// counts (in offsets_[i + 1]) summed from the sizes of the pieces before it, and the positions of the build are
-// copied with them.
-void NeighbourList::assemble_all(const Particles& p, Executor& exec) {
-  const std::size_t n = p.size();
+// The pieces' lists appended to the store, one piece after the other (so in the order of the slots searched, whatever
+// the number of pieces), each searched grain's list starting where its own lands.
+void NeighbourList::place_fresh(const std::uint32_t* slots, std::size_t m, Executor& exec) {
+  const Split split = split_for(m, exec);  // search_all's
+  std::vector<std::size_t> at(split.pieces + 1, neighbours_.size());
+  for (std::size_t t = 0; t < split.pieces; ++t) at[t + 1] = at[t] + pieces_[t].size();
+  neighbours_.resize(at[split.pieces]);
+  exec.run(split.pieces, [&](std::size_t t) {
+    auto where = static_cast<std::uint32_t>(at[t]);
+    for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
+      const std::size_t i = slots ? slots[k] : k;
+      start_[i] = where;
+      where += count_[i];
+    }
+    std::copy(pieces_[t].begin(), pieces_[t].end(), neighbours_.begin() + static_cast<std::ptrdiff_t>(at[t]));
+  });
+}
+
+// The live lists, grain after grain, into a store of their own size.
+void NeighbourList::compact(Executor& exec) {
+  const std::size_t n = count_.size();
   const Split split = split_for(n, exec);
-  std::vector<std::uint32_t> piece_start(split.pieces + 1, 0);
-  for (std::size_t t = 0; t < split.pieces; ++t)
-    piece_start[t + 1] = piece_start[t] + static_cast<std::uint32_t>(pieces_[t].size());
-  neighbours_.resize(piece_start[split.pieces]);
+  std::vector<std::uint32_t> at(split.pieces + 1, 0);
+  exec.run(split.pieces, [&](std::size_t t) {
+    std::uint32_t size = 0;
+    for (std::size_t i = split.begin(t); i < split.end(t); ++i) size += count_[i];
+    at[t + 1] = size;
+  });
+  for (std::size_t t = 0; t < split.pieces; ++t) at[t + 1] += at[t];
+  spare_.resize(at[split.pieces]);
+  exec.run(split.pieces, [&](std::size_t t) {
+    std::uint32_t where = at[t];
+    for (std::size_t i = split.begin(t); i < split.end(t); ++i) {
+      std::copy(begin(i), end(i), spare_.begin() + where);
+      start_[i] = where;
+      where += count_[i];
+    }
+  });
+  neighbours_.swap(spare_);
+  // Room for the fresh lists of the partial builds until the next compaction.
+  neighbours_.reserve(2 * neighbours_.size() + n);
+}
+
+void NeighbourList::copy_positions(const Particles& p, Executor& exec) {
+  const std::size_t n = p.size();
   x0_.resize(n);
   y0_.resize(n);
+  const Split split = split_for(n, exec);
   exec.run(split.pieces, [&](std::size_t t) {
-    std::uint32_t at = piece_start[t];
-    for (std::size_t i = split.begin(t); i < split.end(t); ++i) offsets_[i + 1] = at += offsets_[i + 1];
-    std::copy(pieces_[t].begin(), pieces_[t].end(), neighbours_.begin() + piece_start[t]);
     std::copy(p.x.begin() + split.begin(t), p.x.begin() + split.end(t), x0_.begin() + split.begin(t));
     std::copy(p.y.begin() + split.begin(t), p.y.begin() + split.end(t), y0_.begin() + split.begin(t));
   });
@@ -195,10 +228,7 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
   // The grains whose stencils a changer j left or entered, or in which it changed cells: those of the cells around
   // its old and its new cell, now (a grain that changed cells is due anyway). Those it makes due join `extra_`.
   const double* const a = p.radius.data();
-  const auto listed = [&](std::uint32_t i, std::uint32_t j) {
-    return std::find(neighbours_.begin() + offsets_[i], neighbours_.begin() + offsets_[i + 1], j) !=
-           neighbours_.begin() + offsets_[i + 1];
-  };
+  const auto listed = [&](std::uint32_t i, std::uint32_t j) { return std::find(begin(i), end(i), j) != end(i); };
   const auto near = [](int ax, int ay, int bx, int by) { return std::abs(ax - bx) <= 1 && std::abs(ay - by) <= 1; };
   extra_.clear();
   for (const auto& piece : changer_pieces_) {
@@ -240,54 +270,17 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
   return 2 * redo_.size() <= n;  // otherwise a full build is cheaper
 }
 
-// The due grains searched, and the lists assembled slot by slot, in the pieces of find_due: a searched grain's fresh
-// list, or its kept one (runs of kept lists are consecutive in the old list too).
+// The due grains searched, their fresh lists appended (the kept ones stay where they are), and the store compacted
+// once more than half of it is stale.
 void NeighbourList::build_partial(const Particles& p, Executor& exec, Search how) {
-  const std::size_t n = p.size();
-  old_offsets_.swap(offsets_);
-  old_neighbours_.swap(neighbours_);
-  counts_.resize(n);
-  search_all(p, redo_.data(), redo_.size(), exec, how, counts_.data(), pieces_);
-  flatten(pieces_, fresh_);  // the fresh lists in the order of redo_
-  const std::uint8_t* const due = due_.data();
-  const Split by_grain = split_for(n, exec);
-  std::vector<std::uint32_t> listed(by_grain.pieces + 1, 0), fresh_at(by_grain.pieces + 1, 0);
-  offsets_.resize(n + 1);
-  offsets_[0] = 0;
-  exec.run(by_grain.pieces, [&](std::size_t t) {
-    std::uint32_t size = 0, fresh = 0;
-    for (std::size_t i = by_grain.begin(t); i < by_grain.end(t); ++i) {
-      const std::uint32_t count = due[i] ? counts_[i] : old_offsets_[i + 1] - old_offsets_[i];
-      size += count, fresh += due[i] ? count : 0;
-      offsets_[i + 1] = count;
-    }
-    listed[t + 1] = size, fresh_at[t + 1] = fresh;
-  });
-  for (std::size_t t = 0; t < by_grain.pieces; ++t) listed[t + 1] += listed[t], fresh_at[t + 1] += fresh_at[t];
-  neighbours_.resize(listed[by_grain.pieces]);
-  exec.run(by_grain.pieces, [&](std::size_t t) {
-    const std::size_t begin = by_grain.begin(t), end = by_grain.end(t);
-    std::uint32_t at = listed[t];
-    for (std::size_t i = begin; i < end; ++i) offsets_[i + 1] = at += offsets_[i + 1];
-    // (offsets_[begin] is the piece before's to write: where grain i starts, from this piece's own.)
-    const auto start = [&](std::size_t i) { return i == begin ? listed[t] : offsets_[i]; };
-    const std::uint32_t* fresh = fresh_.data() + fresh_at[t];
-    for (std::size_t i = begin; i < end;) {
-      if (due[i]) {
-        std::copy(fresh, fresh + counts_[i], neighbours_.begin() + start(i));
-        fresh += counts_[i];
-        ++i;
-      } else {
-        std::size_t last = i + 1;
-        while (last < end && !due[last]) ++last;
-        std::copy(old_neighbours_.begin() + old_offsets_[i], old_neighbours_.begin() + old_offsets_[last],
-                  neighbours_.begin() + start(i));
-        i = last;
-      }
-    }
-    std::copy(p.x.begin() + begin, p.x.begin() + end, x0_.begin() + begin);
-    std::copy(p.y.begin() + begin, p.y.begin() + end, y0_.begin() + begin);
-  });
+  std::size_t replaced = 0;
+  for (const std::uint32_t i : redo_) replaced += count_[i];
+  search_all(p, redo_.data(), redo_.size(), exec, how, count_.data(), pieces_);
+  const std::size_t before = neighbours_.size();
+  place_fresh(redo_.data(), redo_.size(), exec);
+  entries_ = entries_ - replaced + (neighbours_.size() - before);
+  if (neighbours_.size() > 2 * entries_) compact(exec);
+  copy_positions(p, exec);
   searched_ = redo_.size();
 }
 
@@ -310,7 +303,7 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   // A kept list is ordered by the cells of its build (the grid's origin follows the grains, so a grain may change
   // cells without moving): the cell of each grain before, to tell, on a grid of the same cells' size, columns and
   // rows (otherwise every list is searched).
-  const bool keep = scope == Scope::Partial && builds_ > 0 && x0_.size() == n && offsets_.size() == n + 1;
+  const bool keep = scope == Scope::Partial && builds_ > 0 && x0_.size() == n && count_.size() == n;
   const double size = cells_.size();
   const int columns = cells_.cells_x(), rows = cells_.cells_y();
   if (keep) {
@@ -324,10 +317,13 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   if (keep && cells_.size() == size && cells_.cells_x() == columns && cells_.cells_y() == rows && find_due(p, exec)) {
     build_partial(p, exec, how);
   } else {
-    offsets_.resize(n + 1);
-    offsets_[0] = 0;
-    search_all(p, nullptr, n, exec, how, offsets_.data() + 1, pieces_);
-    assemble_all(p, exec);
+    start_.resize(n);
+    count_.resize(n);
+    search_all(p, nullptr, n, exec, how, count_.data(), pieces_);
+    neighbours_.clear();
+    place_fresh(nullptr, n, exec);
+    entries_ = neighbours_.size();
+    copy_positions(p, exec);
     searched_ = n;
   }
 
@@ -357,14 +353,18 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   std::vector<std::uint32_t> new_slot(n);
   for (std::size_t k = 0; k < n; ++k) new_slot[order[k]] = static_cast<std::uint32_t>(k);
-  std::vector<std::uint32_t> offsets(n + 1, 0), neighbours(neighbours_.size());
+  std::vector<std::uint32_t> start(n), count(n);
+  spare_.resize(entries_);
+  std::uint32_t at = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
-    offsets[k + 1] = offsets[k] + (offsets_[i + 1] - offsets_[i]);
-    for (std::uint32_t e = offsets_[i]; e < offsets_[i + 1]; ++e) neighbours[offsets[k] + (e - offsets_[i])] = new_slot[neighbours_[e]];
+    start[k] = at, count[k] = count_[i];
+    for (const std::uint32_t* j = begin(i); j != end(i); ++j) spare_[at++] = new_slot[*j];
   }
-  offsets_.swap(offsets);
-  neighbours_.swap(neighbours);
+  start_.swap(start);
+  count_.swap(count);
+  neighbours_.swap(spare_);
+  neighbours_.reserve(2 * neighbours_.size() + n);
   for (std::uint32_t& i : intruder_candidates_) i = new_slot[i];
   std::vector<double> slack(n);
   for (std::size_t k = 0; k < n; ++k) slack[k] = slack_[order[k]];
@@ -376,6 +376,16 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   cells_.renumber(order, new_slot);
 }
 
+NeighbourList::Flat NeighbourList::flat() const {
+  Flat f;
+  f.offsets.assign(1, 0);
+  for (std::size_t i = 0; i < grains(); ++i) {
+    f.neighbours.insert(f.neighbours.end(), begin(i), end(i));
+    f.offsets.push_back(static_cast<std::uint32_t>(f.neighbours.size()));
+  }
+  return f;
+}
+
 std::size_t NeighbourList::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t pieces = 0;
@@ -383,8 +393,8 @@ std::size_t NeighbourList::bytes() const {
   for (const auto& piece : changer_pieces_) pieces += b(piece);
   for (const auto& piece : due_pieces_) pieces += b(piece);
   for (const auto& share : share_moved_) pieces += b(share);
-  return b(offsets_) + b(neighbours_) + b(intruder_candidates_) + b(old_offsets_) + b(old_neighbours_) +
-         b(old_cell_) + b(counts_) + b(redo_) + b(fresh_) + b(due_) + b(extra_) + b(cell_moved_) + b(along_x_) + b(slack_) +
+  return b(start_) + b(count_) + b(neighbours_) + b(spare_) + b(intruder_candidates_) + b(old_cell_) + b(redo_) +
+         b(due_) + b(extra_) + b(cell_moved_) + b(along_x_) + b(slack_) +
          b(slot_of_id_) + b(ids_) + pieces + b(cell_x_) + b(cell_y_) + b(cell_radius_) + b(cell_slot_) + b(x0_) + b(y0_) +
          cells_.bytes();
 }

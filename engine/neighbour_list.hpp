@@ -60,9 +60,20 @@ class NeighbourList {
   double skin() const { return skin_; }
   std::size_t builds() const { return builds_; }
   std::size_t searched() const { return searched_; }  // grains searched at the last build
-  // Neighbours of grain i: neighbours()[offsets()[i] .. offsets()[i+1]).
-  const std::vector<std::uint32_t>& offsets() const { return offsets_; }
-  const std::vector<std::uint32_t>& neighbours() const { return neighbours_; }
+  // Grain i's neighbours: [begin(i), end(i)). Each list is contiguous, but the lists of consecutive grains need not be:
+  // a partial build appends the fresh lists and leaves the kept ones where they are (the store is compacted, grain
+  // after grain, once more than half of it is stale, and at every full build and sort).
+  const std::uint32_t* begin(std::size_t i) const { return neighbours_.data() + start_[i]; }
+  const std::uint32_t* end(std::size_t i) const { return neighbours_.data() + start_[i] + count_[i]; }
+  std::uint32_t count(std::size_t i) const { return count_[i]; }
+  std::size_t grains() const { return count_.size(); }
+  std::size_t entries() const { return entries_; }  // in all lists (each pair twice)
+  std::size_t stored() const { return neighbours_.size(); }  // entries in the store, the stale ones included
+  // Every list, grain after grain, in one array, and where each starts (grains() + 1 offsets): to compare builds.
+  struct Flat {
+    std::vector<std::uint32_t> offsets, neighbours;
+  };
+  Flat flat() const;
   const std::vector<std::uint32_t>& intruder_candidates() const { return intruder_candidates_; }  // slots
   const CellList& cells() const { return cells_; }
   // Bytes held: the lists, the cells, and the buffers of the search and of partial builds.
@@ -85,13 +96,19 @@ class NeighbourList {
   // The searches of grains slots[0 .. m) (null: all m) into pieces, in that order, their counts into counts.
   void search_all(const Particles& p, const std::uint32_t* slots, std::size_t m, Executor& exec, Search how,
                   std::uint32_t* counts, Pieces& pieces);
-  void assemble_all(const Particles& p, Executor& exec);
   // Scope::Partial: the grains whose lists are due (redo_, by slot), or false when a full build is; then the build.
   bool find_due(const Particles& p, Executor& exec);
   void build_partial(const Particles& p, Executor& exec, Search how);
 
-  std::vector<std::uint32_t> offsets_, neighbours_, intruder_candidates_;
-  std::vector<std::uint32_t> old_offsets_, old_neighbours_, old_cell_, counts_, redo_, fresh_;  // of Scope::Partial
+  // The lists: grain i's count_[i] neighbours from neighbours_[start_[i]] on; entries_ of them are live (the rest of
+  // neighbours_ is stale: lists a partial build replaced).
+  std::vector<std::uint32_t> start_, count_, neighbours_, intruder_candidates_;
+  std::size_t entries_ = 0;
+  std::vector<std::uint32_t> spare_;  // the compacted lists, before they become neighbours_
+  void place_fresh(const std::uint32_t* slots, std::size_t m, Executor& exec);  // pieces_ appended, as lists of slots
+  void compact(Executor& exec);
+  void copy_positions(const Particles& p, Executor& exec);  // into x0_, y0_
+  std::vector<std::uint32_t> old_cell_, redo_;  // of Scope::Partial
   Pieces changer_pieces_, due_pieces_;  // per piece of find_due: the grains that changed cells, the due ones
   std::vector<std::uint8_t> due_;
   std::vector<std::uint32_t> extra_;   // find_due: the grains the changers make due
@@ -101,7 +118,7 @@ class NeighbourList {
   // (slack_of, search_simd.hpp), less what has moved since.
   std::vector<double> slack_;
   std::vector<std::uint32_t> slot_of_id_, ids_;  // of build(): the slot of each id, for the ids in slot order ids_
-  Pieces pieces_;  // per piece of the search, concatenated into neighbours_
+  Pieces pieces_;  // per piece of the search, appended to neighbours_
   AlignedVector<double> cell_x_, cell_y_, cell_radius_;  // the grains in cell order, padded (CellOrdered)
   std::vector<std::uint32_t> cell_slot_;
   AlignedVector<double> x0_, y0_;

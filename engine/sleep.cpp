@@ -83,10 +83,8 @@ void Sleep::remark(const NeighbourList& nl) {
 void Sleep::expose_neighbours(std::uint32_t i, const NeighbourList& nl) {
   awake_block_[i / LaneList::lanes] = 1;
   active_block_[i / LaneList::lanes] = 1;
-  const auto& off = nl.offsets();
-  const auto& nb = nl.neighbours();
-  for (std::uint32_t e = off[i]; e < off[i + 1]; ++e) {
-    const std::uint32_t j = nb[e];
+  for (const std::uint32_t* k = nl.begin(i); k != nl.end(i); ++k) {
+    const std::uint32_t j = *k;
     active_block_[j / LaneList::lanes] = 1;
     if (state.mobile[j] == 0.0 && !exposed_[j]) {
       exposed_[j] = 1;

@@ -48,8 +48,8 @@ void check_contents(const std::filesystem::path& path, const Particles& p, const
   NeighbourList nl(0.0);
   nl.build(p, nullptr);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
-      const std::uint32_t j = nl.neighbours()[e];
+    for (const std::uint32_t* e = nl.begin(i); e != nl.end(i); ++e) {
+      const std::uint32_t j = *e;
       const double a = p.radius[i] + p.radius[j];
       const double overlap = (a - std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j])) / a;
       if (overlap > max_overlap)

@@ -68,8 +68,8 @@ double reference_overlap(const Particles& p) {
   nl.build(p, nullptr);
   std::vector<double> overlaps;
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
-      const std::uint32_t j = nl.neighbours()[e];
+    for (const std::uint32_t* e = nl.begin(i); e != nl.end(i); ++e) {
+      const std::uint32_t j = *e;
       const double delta = p.radius[i] + p.radius[j] - std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j]);
       if (delta > 0) overlaps.push_back(delta);
     }

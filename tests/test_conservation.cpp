@@ -63,11 +63,10 @@ double max_energy_error(double dt, double duration, long* collisions = nullptr) 
     worst = std::max(worst, std::fabs(total_energy(sys) - e0) / e0);
     if (s % 20 == 0) {
       const auto& p = sys.grains();
-      const auto& off = sys.neighbours().offsets();
-      const auto& nb = sys.neighbours().neighbours();
+      const NeighbourList& nl = sys.neighbours();
       for (std::size_t i = 0; i < p.size(); ++i)
-        for (auto e = off[i]; e < off[i + 1]; ++e)
-          contacts += std::hypot(p.x[i] - p.x[nb[e]], p.y[i] - p.y[nb[e]]) < p.radius[i] + p.radius[nb[e]];
+        for (const std::uint32_t* j = nl.begin(i); j != nl.end(i); ++j)
+          contacts += std::hypot(p.x[i] - p.x[*j], p.y[i] - p.y[*j]) < p.radius[i] + p.radius[*j];
     }
   }
   if (collisions) *collisions = contacts;

@@ -118,8 +118,8 @@ TEST(Kernels, TheWorstOverlapIsTheLargestOfTheContacts) {
   nl.build(p, nullptr);
   std::vector<double> own(p.size(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
-      const std::uint32_t j = nl.neighbours()[e];
+    for (const std::uint32_t* e = nl.begin(i); e != nl.end(i); ++e) {
+      const std::uint32_t j = *e;
       const double a_sum = p.radius[i] + p.radius[j];
       own[i] = std::max(own[i], (a_sum - std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j])) / a_sum);
     }
@@ -161,8 +161,8 @@ TEST(Kernels, FloatPairsErrByTheRoundingOfCellRelativePositions) {
   std::size_t contacts = 0, small = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
     double bound = 0.0;
-    for (std::uint32_t e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) {
-      const std::uint32_t j = nl.neighbours()[e];
+    for (const std::uint32_t* e = nl.begin(i); e != nl.end(i); ++e) {
+      const std::uint32_t j = *e;
       const double delta = q.radius[i] + q.radius[j] - std::hypot(q.x[i] - q.x[j], q.y[i] - q.y[j]);
       if (delta <= 0.0) continue;
       ++contacts;
@@ -254,18 +254,18 @@ TEST(Kernels, LanesHoldEveryGrainsNeighboursInListOrder) {
   std::size_t listed = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t b = i / LaneList::lanes, l = i % LaneList::lanes;
-    const std::uint32_t count = nl.offsets()[i + 1] - nl.offsets()[i];
+    const std::uint32_t count = nl.count(i);
     ASSERT_LE(count, lanes.rows(b));
     for (std::uint32_t k = 0; k < lanes.rows(b); ++k) {
       const std::int32_t slot = lanes.row(b)[k * LaneList::lanes + l];
       if (k < count)
-        ASSERT_EQ(static_cast<std::uint32_t>(slot), nl.neighbours()[nl.offsets()[i] + k]);
+        ASSERT_EQ(static_cast<std::uint32_t>(slot), nl.begin(i)[k]);
       else
         ASSERT_EQ(static_cast<std::uint32_t>(slot), sentinel);
     }
     listed += count;
   }
-  EXPECT_EQ(listed, nl.neighbours().size());
+  EXPECT_EQ(listed, nl.entries());
   EXPECT_GE(lanes.padded_slots(), listed);
 }
 

@@ -46,8 +46,8 @@ Pairs brute(const Particles& p, double extra) {
 
 Pairs listed(const NeighbourList& nl) {
   Pairs out;
-  for (std::uint32_t i = 0; i + 1 < nl.offsets().size(); ++i)
-    for (auto e = nl.offsets()[i]; e < nl.offsets()[i + 1]; ++e) out.insert({i, nl.neighbours()[e]});
+  for (std::uint32_t i = 0; i < nl.grains(); ++i)
+    for (const std::uint32_t* j = nl.begin(i); j != nl.end(i); ++j) out.insert({i, *j});
   return out;
 }
 
@@ -63,7 +63,7 @@ TEST(Neighbours, ExactlyThePairsWithinReachAndEveryContactAfterMotion) {
     const Pairs got = listed(nl);
     ASSERT_EQ(got, expect);
     // No duplicates: the list is exactly as long as the set.
-    ASSERT_EQ(nl.neighbours().size(), expect.size());
+    ASSERT_EQ(nl.entries(), expect.size());
     ASSERT_GT(expect.size(), 1500u);
 
     // Move every grain by less than half the skin in a random direction: still valid, still complete.
@@ -137,7 +137,8 @@ TEST(Neighbours, NoContactIsMissedDuringDynamics) {
 // grains moves about a still bed (a region stirred by less than the skin, one grain jumping several cells away,
 // whose old neighbours must forget it), with the SIMD and the scalar search; and it searches only around what
 // moved. A grain moved below the bed shifts the grid's origin, and with it every grain's cell: then everything is
-// searched.
+// searched. The fresh lists are appended to the store (the kept ones stay where they are) until more than half of it
+// is stale, and it is then compacted: both happen along the way.
 TEST(Neighbours, APartialBuildListsWhatAFullBuildLists) {
   const double skin = 1.2e-3;
   for (const NeighbourList::Search how : {NeighbourList::Search::Simd, NeighbourList::Search::Reference}) {
@@ -148,8 +149,8 @@ TEST(Neighbours, APartialBuildListsWhatAFullBuildLists) {
     moved.build(p, &in, how, NeighbourList::Scope::Partial);
     EXPECT_EQ(moved.searched(), p.size());  // nothing to keep yet
     Rng rng(12);
-    std::size_t partial = 0;
-    for (int round = 0; round < 12; ++round) {
+    std::size_t partial = 0, appended = 0, compacted = 0;
+    for (int round = 0; round < 24; ++round) {
       SCOPED_TRACE("round " + std::to_string(round));
       const double cx = rng.uniform(0.03, 0.12), cy = rng.uniform(0.03, 0.12);
       for (std::size_t i = 0; i < p.size(); ++i)
@@ -161,11 +162,16 @@ TEST(Neighbours, APartialBuildListsWhatAFullBuildLists) {
       p.x[jumper] = std::clamp(p.x[jumper] + (p.x[jumper] < 0.075 ? 0.02 : -0.02), 0.01, 0.14);
       const bool grid_changes = round == 7 || round == 8;
       if (round == 7) p.y[jumper] = -0.01;  // below every grain: the grid's origin moves (and moves back next)
+      const std::size_t stale_before = moved.stored() - moved.entries();
       moved.build(p, &in, how, NeighbourList::Scope::Partial);
       NeighbourList full(skin);
       full.build(p, &in, how);
-      ASSERT_EQ(moved.offsets(), full.offsets());
-      ASSERT_EQ(moved.neighbours(), full.neighbours());
+      ASSERT_EQ(full.stored(), full.entries());
+      ASSERT_LE(moved.stored(), 2 * moved.entries());
+      appended += moved.stored() > moved.entries();
+      compacted += !grid_changes && stale_before > 0 && moved.stored() == moved.entries();
+      ASSERT_EQ(moved.flat().offsets, full.flat().offsets);
+      ASSERT_EQ(moved.flat().neighbours, full.flat().neighbours);
       ASSERT_EQ(moved.intruder_candidates(), full.intruder_candidates());
       ASSERT_EQ(moved.built_x(), full.built_x());
       ASSERT_EQ(moved.built_y(), full.built_y());
@@ -177,7 +183,9 @@ TEST(Neighbours, APartialBuildListsWhatAFullBuildLists) {
       }
       if (round == 7) p.y[jumper] = 0.075;
     }
-    EXPECT_GE(partial, 10u);
+    EXPECT_GE(partial, 20u);
+    EXPECT_GE(appended, 10u);
+    EXPECT_GE(compacted, 1u);
     ASSERT_EQ(listed(moved), brute(p, skin));
   }
 }
@@ -198,16 +206,16 @@ TEST(Neighbours, APartialBuildListsAGrainThatEnteredTheStencil) {
       add_grain(p, 3.0 * cell + 1e-6, 5.5 * cell, d2, m2);  // j, in cell 3, 2 um beyond the cut
       NeighbourList partial(skin);
       partial.build(p, nullptr, how, NeighbourList::Scope::Partial);
-      ASSERT_EQ(partial.neighbours().size(), 0u);
+      ASSERT_EQ(partial.entries(), 0u);
       for (const double overlap : path) {
         p.x[3] = 3.0 * cell - 1e-6 - overlap;  // in cell 2, r = cut - overlap
         partial.build(p, nullptr, how, NeighbourList::Scope::Partial);
         EXPECT_LT(partial.searched(), p.size());
         NeighbourList full(skin);
         full.build(p, nullptr, how);
-        ASSERT_EQ(full.neighbours().size(), overlap > 0.0 ? 2u : 0u);
-        EXPECT_EQ(partial.offsets(), full.offsets());
-        EXPECT_EQ(partial.neighbours(), full.neighbours());
+        ASSERT_EQ(full.entries(), overlap > 0.0 ? 2u : 0u);
+        EXPECT_EQ(partial.flat().offsets, full.flat().offsets);
+        EXPECT_EQ(partial.flat().neighbours, full.flat().neighbours);
       }
     }
   }
@@ -228,14 +236,14 @@ TEST(Neighbours, VectorSearchListsTheReferencesNeighboursInItsOrderOnEveryTarget
     for (const double skin : {0.2 * d1, 1.2e-3}) {
       NeighbourList want(skin);
       want.build(*p, nullptr, NeighbourList::Search::Reference);
-      ASSERT_GT(want.neighbours().size(), 2 * p->size());
+      ASSERT_GT(want.entries(), 2 * p->size());
       for (const std::int64_t target : each.targets) {
         SCOPED_TRACE(simd_target_name(target) + " skin " + std::to_string(skin) + (p == &sorted ? "" : " shuffled"));
         force_simd_target(target);
         NeighbourList got(skin);
         got.build(*p, nullptr, NeighbourList::Search::Simd);
-        EXPECT_EQ(got.offsets(), want.offsets());
-        EXPECT_EQ(got.neighbours(), want.neighbours());
+        EXPECT_EQ(got.flat().offsets, want.flat().offsets);
+        EXPECT_EQ(got.flat().neighbours, want.flat().neighbours);
       }
     }
 }

@@ -130,7 +130,8 @@ Builds every_build_lists_what_a_full_build_lists(System& sys, int steps) {
     NeighbourList full(sys.params().skin);
     full.build(sys.grains(), sys.intruder());
     const NeighbourList& got = sys.neighbours();
-    const bool same = got.offsets() == full.offsets() && got.neighbours() == full.neighbours() &&
+    const NeighbourList::Flat lists = got.flat(), want = full.flat();
+    const bool same = lists.offsets == want.offsets && lists.neighbours == want.neighbours &&
                       got.intruder_candidates() == full.intruder_candidates();
     EXPECT_TRUE(same) << "build " << builds;
     if (!same) break;

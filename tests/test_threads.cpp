@@ -66,8 +66,8 @@ TEST(Threads, ListsDoNotDependOnTheThreadCount) {
     parallel::TbbExecutor exec(threads);
     NeighbourList nl(0.2 * d1);
     nl.build(p, &in, exec);
-    EXPECT_EQ(nl.offsets(), serial.offsets());
-    EXPECT_EQ(nl.neighbours(), serial.neighbours());
+    EXPECT_EQ(nl.flat().offsets, serial.flat().offsets);
+    EXPECT_EQ(nl.flat().neighbours, serial.flat().neighbours);
     EXPECT_EQ(nl.intruder_candidates(), serial.intruder_candidates());
     EXPECT_EQ(nl.cells().items(), serial.cells().items());
     EXPECT_EQ(nl.cells().descents(), serial.cells().descents());
