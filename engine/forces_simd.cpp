@@ -131,7 +131,7 @@ HWY_INLINE Sums float_pairs(const KernelArgs& a, const Broadcast& c, std::size_t
   const FloatFields i = load_float_records(a.float_records, own, own);
   VF sx[2] = {hn::Zero(df), hn::Zero(df)}, sy[2] = {sx[0], sx[0]}, st[2] = {sx[0], sx[0]}, closest = c.k_float.one;
   const std::int32_t* slot = a.lanes->row(b) + part * lanes;
-  const std::uint8_t* code = a.codes + (slot - a.lanes->row(0));
+  const std::uint8_t* code = a.codes + (slot - a.lanes->table());
   const std::uint32_t rows = a.lanes->rows(b);
   for (std::uint32_t row = 0; row < rows; row += float_rows) {
     const bool second = float_rows == 2 && row + 1 < rows;
@@ -289,16 +289,20 @@ void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& 
   lanes_.build(nl, n, exec);
   if ((precision == Precision::Double || double_records) && !(records_current && records_.size() == n + 1))
     pack_records(p, records_, exec);
-  codes_.clear();
   if (precision == Precision::Float) {  // each lane entry's cell offset (FloatFrame::code; the padding's: none)
     find_corners(nl.cells(), n, corners_, exec);
     const int* key = corners_.key.data();
-    codes_.resize(lanes_.padded_slots());
-    const Split split = split_for(lanes_.blocks(), exec);
+    // Only the blocks the lanes wrote, if the other blocks have their codes from the last build: their lists, and so
+    // their grains' and neighbours' cells, are as they were.
+    const bool every = codes_.empty();
+    codes_.resize(lanes_.stored_slots());
+    const std::vector<std::uint32_t>& written = lanes_.written();
+    const Split split = split_for(every ? lanes_.blocks() : written.size(), exec);
     exec.run(split.pieces, [&](std::size_t t) {
-      for (std::size_t b = split.begin(t); b < split.end(t); ++b) {
+      for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
+        const std::size_t b = every ? k : written[k];
         const std::int32_t* slot = lanes_.row(b);
-        std::uint8_t* code = codes_.data() + (slot - lanes_.row(0));
+        std::uint8_t* code = codes_.data() + (slot - lanes_.table());
         // Branch-free (a branch on the padding would be mispredicted at the end of every shorter list): the padding's
         // key is read too (corners_.key has one for slot n), and its code selected away. Lanes past the last grain
         // hold only padding.
@@ -314,6 +318,8 @@ void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& 
       }
     });
     pack_float_records(p, corners_, float_records_, exec);
+  } else {
+    codes_.clear();
   }
   intruder_block_.assign(lanes_.blocks(), 0);
   for (const std::uint32_t i : nl.intruder_candidates()) intruder_block_[i / LaneList::lanes] = 1;
@@ -372,7 +378,7 @@ void SimdForces::evaluate(const ForceSetup& setup, Particles& p, const Neighbour
   std::vector<TaskWorst> worst(split.pieces);
   const double* mobile = sleep ? sleep->state.mobile.data() : nullptr;
   const bool in_float = setup.law.precision == Precision::Float;
-  if (in_float && codes_.size() != lanes_.padded_slots())
+  if (in_float && codes_.size() != lanes_.stored_slots())
     throw std::logic_error("SimdForces: Precision::Float needs the lists rebuilt with it");
   if (near_walls_.size() != blocks) find_near_walls(nl, p, setup.box.width, exec);
   const KernelArgs args{&setup,

@@ -314,7 +314,9 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
 
   if (how == Search::Simd) order_cells(p, exec);
   slack_.resize(n);
-  if (keep && cells_.size() == size && cells_.cells_x() == columns && cells_.cells_y() == rows && find_due(p, exec)) {
+  last_partial_ = keep && cells_.size() == size && cells_.cells_x() == columns && cells_.cells_y() == rows &&
+                  find_due(p, exec);
+  if (last_partial_) {
     build_partial(p, exec, how);
   } else {
     start_.resize(n);
@@ -347,6 +349,7 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
     iy0_ = intruder->y;
   }
   ++builds_;
+  ++changes_;
 }
 
 void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
@@ -374,6 +377,8 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   x0_.swap(x0);
   y0_.swap(y0);
   cells_.renumber(order, new_slot);
+  ++changes_;
+  last_partial_ = false;
 }
 
 NeighbourList::Flat NeighbourList::flat() const {

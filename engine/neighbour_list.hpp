@@ -60,6 +60,11 @@ class NeighbourList {
   double skin() const { return skin_; }
   std::size_t builds() const { return builds_; }
   std::size_t searched() const { return searched_; }  // grains searched at the last build
+  // How many times the lists changed (builds and renumberings), and, when the last change was a partial build, the
+  // slots of the grains it searched, in slot order: every other list is as it was at change changes() - 1 (null
+  // otherwise). What mirrors the lists (LaneList) then redoes only those grains'.
+  std::size_t changes() const { return changes_; }
+  const std::vector<std::uint32_t>* searched_last() const { return last_partial_ ? &redo_ : nullptr; }
   // Grain i's neighbours: [begin(i), end(i)). Each list is contiguous, but the lists of consecutive grains need not be:
   // a partial build appends the fresh lists and leaves the kept ones where they are (the store is compacted, grain
   // after grain, once more than half of it is stale, and at every full build and sort).
@@ -85,7 +90,8 @@ class NeighbourList {
 
  private:
   double skin_;
-  std::size_t builds_ = 0, searched_ = 0;
+  std::size_t builds_ = 0, searched_ = 0, changes_ = 0;
+  bool last_partial_ = false;
   CellList cells_;
   // The neighbours of grains slots[begin .. end) (slots null: grains begin .. end) into out, grain i's count into
   // counts[i] and its slack into slack_[i].

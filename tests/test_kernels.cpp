@@ -243,30 +243,90 @@ TEST(Kernels, SortingTheGrainsChangesNoResult) {
   EXPECT_NEAR(sorted.forces().floor.y, unsorted.forces().floor.y, 1e-12 * std::fabs(unsorted.forces().floor.y));
 }
 
+// Every block of `lanes` holds its grains' lists, in list order, in as many rows as its longest one, padded with the
+// sentinel: how many entries that makes.
+std::size_t expect_lanes_hold_the_lists(const LaneList& lanes, const NeighbourList& nl, std::uint32_t sentinel) {
+  const std::size_t n = nl.grains();
+  EXPECT_EQ(lanes.blocks(), (n + LaneList::lanes - 1) / LaneList::lanes);
+  std::size_t listed = 0, rows = 0;
+  for (std::size_t b = 0; b < lanes.blocks(); ++b) {
+    std::uint32_t longest = 0;
+    for (std::size_t l = 0; l < LaneList::lanes; ++l) {
+      const std::size_t i = b * LaneList::lanes + l;
+      const std::uint32_t count = i < n ? nl.count(i) : 0;
+      longest = std::max(longest, count);
+      for (std::uint32_t k = 0; k < lanes.rows(b); ++k) {
+        const auto slot = static_cast<std::uint32_t>(lanes.row(b)[k * LaneList::lanes + l]);
+        if (k < count ? slot != nl.begin(i)[k] : slot != sentinel) {
+          ADD_FAILURE() << "block " << b << " lane " << l << " row " << k << ": " << slot;
+          return listed;
+        }
+      }
+      listed += count;
+    }
+    EXPECT_EQ(lanes.rows(b), longest) << "block " << b;
+    rows += lanes.rows(b);
+  }
+  EXPECT_EQ(lanes.padded_slots(), rows * LaneList::lanes);
+  return listed;
+}
+
 TEST(Kernels, LanesHoldEveryGrainsNeighboursInListOrder) {
   const Particles p = random_dense(5, 333, 0.08, 0.08, std::nullopt);
   NeighbourList nl(0.2 * d1);
   nl.build(p, nullptr);
   LaneList lanes;
-  const std::uint32_t sentinel = static_cast<std::uint32_t>(p.size());
+  const auto sentinel = static_cast<std::uint32_t>(p.size());
   lanes.build(nl, sentinel);
-  ASSERT_EQ(lanes.blocks(), (p.size() + LaneList::lanes - 1) / LaneList::lanes);
-  std::size_t listed = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::size_t b = i / LaneList::lanes, l = i % LaneList::lanes;
-    const std::uint32_t count = nl.count(i);
-    ASSERT_LE(count, lanes.rows(b));
-    for (std::uint32_t k = 0; k < lanes.rows(b); ++k) {
-      const std::int32_t slot = lanes.row(b)[k * LaneList::lanes + l];
-      if (k < count)
-        ASSERT_EQ(static_cast<std::uint32_t>(slot), nl.begin(i)[k]);
-      else
-        ASSERT_EQ(static_cast<std::uint32_t>(slot), sentinel);
-    }
-    listed += count;
-  }
+  const std::size_t listed = expect_lanes_hold_the_lists(lanes, nl, sentinel);
   EXPECT_EQ(listed, nl.entries());
   EXPECT_GE(lanes.padded_slots(), listed);
+}
+
+// After a partial build of the lists the lanes rewrite only the blocks of the grains it searched: in place while their
+// rows fit, else at the end, and the table is laid out anew once the moved blocks hold a fifth of its rows, or when
+// the lists changed twice since the lanes were built. Each of these happens while grains are stirred and some jump
+// into the crowd (gaining neighbours); the lanes hold the lists throughout.
+TEST(Kernels, LanesFollowPartialBuildsBlockByBlock) {
+  Particles p = random_dense(9, 1500, 0.15, 0.15, std::nullopt);
+  const double skin = 1.2e-3;
+  NeighbourList nl(skin);
+  nl.build(p, nullptr, NeighbourList::Search::Simd, NeighbourList::Scope::Partial);
+  LaneList lanes;
+  const auto sentinel = static_cast<std::uint32_t>(p.size());
+  lanes.build(nl, sentinel);
+  Rng rng(4);
+  std::size_t kept = 0, moved = 0, laid_out = 0;
+  for (int round = 0; round < 40; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    const double cx = rng.uniform(0.03, 0.12), cy = rng.uniform(0.03, 0.12);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (std::hypot(p.x[i] - cx, p.y[i] - cy) < 0.015) {
+        p.x[i] += rng.uniform(-0.5, 0.5) * skin;
+        p.y[i] += rng.uniform(-0.5, 0.5) * skin;
+      }
+    for (int k = 0; k < 3; ++k) {  // into the crowd: onto another grain's place, beside it
+      const std::size_t jumper = rng.below(static_cast<std::uint32_t>(p.size()));
+      const std::size_t onto = rng.below(static_cast<std::uint32_t>(p.size()));
+      p.x[jumper] = p.x[onto] + 0.5 * p.radius[onto], p.y[jumper] = p.y[onto];
+    }
+    const std::size_t stored = lanes.stored_slots();
+    nl.build(p, nullptr, NeighbourList::Search::Simd, NeighbourList::Scope::Partial);
+    if (round % 5 == 4) {  // two builds since the lanes': all of it is laid out anew
+      p.x[round] += 0.01;
+      nl.build(p, nullptr, NeighbourList::Search::Simd, NeighbourList::Scope::Partial);
+    }
+    lanes.build(nl, sentinel);
+    ASSERT_EQ(expect_lanes_hold_the_lists(lanes, nl, sentinel), nl.entries());
+    if (!nl.searched_last()) continue;
+    const bool all = lanes.written().size() == lanes.blocks();
+    kept += !all;
+    moved += !all && lanes.stored_slots() > stored;
+    laid_out += all;
+  }
+  EXPECT_GE(kept, 20u);
+  EXPECT_GE(moved, 5u);
+  EXPECT_GE(laid_out, 1u);
 }
 
 // The fused start of a step, on every target and on ranges that do not fill whole vectors.
