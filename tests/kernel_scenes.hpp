@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -47,6 +48,17 @@ inline Particles random_dense(std::uint64_t seed, int n, double width, double he
 }
 
 // The paper's law with gravity in a box of the given width.
+// A region stirred between two list builds: the grains within `radius` of a point drawn in [0.03, 0.12]^2, each moved
+// by up to half the skin along x and along y.
+inline void stir(Particles& p, Rng& rng, double radius, double skin) {
+  const double cx = rng.uniform(0.03, 0.12), cy = rng.uniform(0.03, 0.12);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (std::hypot(p.x[i] - cx, p.y[i] - cy) < radius) {
+      p.x[i] += rng.uniform(-0.5, 0.5) * skin;
+      p.y[i] += rng.uniform(-0.5, 0.5) * skin;
+    }
+}
+
 inline SystemParams box_params(double width) {
   SystemParams s = quiet_params(1.749e-5);
   s.g = 9.81;

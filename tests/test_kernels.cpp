@@ -299,12 +299,7 @@ TEST(Kernels, LanesFollowPartialBuildsBlockByBlock) {
   std::size_t kept = 0, moved = 0, laid_out = 0;
   for (int round = 0; round < 40; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
-    const double cx = rng.uniform(0.03, 0.12), cy = rng.uniform(0.03, 0.12);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (std::hypot(p.x[i] - cx, p.y[i] - cy) < 0.015) {
-        p.x[i] += rng.uniform(-0.5, 0.5) * skin;
-        p.y[i] += rng.uniform(-0.5, 0.5) * skin;
-      }
+    stir(p, rng, 0.015, skin);
     for (int k = 0; k < 3; ++k) {  // into the crowd: onto another grain's place, beside it
       const std::size_t jumper = rng.below(static_cast<std::uint32_t>(p.size()));
       const std::size_t onto = rng.below(static_cast<std::uint32_t>(p.size()));

@@ -152,12 +152,7 @@ TEST(Neighbours, APartialBuildListsWhatAFullBuildLists) {
     std::size_t partial = 0, appended = 0, compacted = 0;
     for (int round = 0; round < 24; ++round) {
       SCOPED_TRACE("round " + std::to_string(round));
-      const double cx = rng.uniform(0.03, 0.12), cy = rng.uniform(0.03, 0.12);
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (std::hypot(p.x[i] - cx, p.y[i] - cy) < 0.02) {
-          p.x[i] += rng.uniform(-0.5, 0.5) * skin;
-          p.y[i] += rng.uniform(-0.5, 0.5) * skin;
-        }
+      stir(p, rng, 0.02, skin);
       const auto jumper = static_cast<std::size_t>(rng.below(static_cast<std::uint32_t>(p.size())));
       p.x[jumper] = std::clamp(p.x[jumper] + (p.x[jumper] < 0.075 ? 0.02 : -0.02), 0.01, 0.14);
       const bool grid_changes = round == 7 || round == 8;
