@@ -317,7 +317,10 @@ void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& 
           }
       }
     });
-    pack_float_records(p, corners_, float_records_, exec);
+    if (records_current && float_records_.size() == n + 2)
+      move_float_records(p, corners_, float_records_, exec);
+    else
+      pack_float_records(p, corners_, float_records_, exec);
   } else {
     codes_.clear();
   }

@@ -101,4 +101,16 @@ inline void pack_float_records(const Particles& p, const Corners& corners, Float
   records[n + 1] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f};
 }
 
+// Records the drift has just written with the corners before (every other field as pack_float_records makes it):
+// the positions taken relative to the new corners.
+inline void move_float_records(const Particles& p, const Corners& corners, FloatRecords& records, Executor& exec) {
+  const Split split = split_for(p.size(), exec);
+  exec.run(split.pieces, [&](std::size_t t) {
+    for (std::size_t i = split.begin(t); i < split.end(t); ++i) {
+      records[i].x = FloatFrame::relative(p.x[i], corners.x[i]);
+      records[i].y = FloatFrame::relative(p.y[i], corners.y[i]);
+    }
+  });
+}
+
 }  // namespace gd
