@@ -118,9 +118,14 @@ void NeighbourList::compact(Executor& exec) {
       where += count_[i];
     }
   });
+  take_spare();
+}
+
+// The compacted lists in spare_ become the store, with room for the fresh lists of the partial builds until the next
+// compaction.
+void NeighbourList::take_spare() {
   neighbours_.swap(spare_);
-  // Room for the fresh lists of the partial builds until the next compaction.
-  neighbours_.reserve(2 * neighbours_.size() + n);
+  neighbours_.reserve(2 * neighbours_.size() + count_.size());
 }
 
 void NeighbourList::copy_positions(const Particles& p, Executor& exec) {
@@ -366,8 +371,7 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   }
   start_.swap(start);
   count_.swap(count);
-  neighbours_.swap(spare_);
-  neighbours_.reserve(2 * neighbours_.size() + n);
+  take_spare();
   for (std::uint32_t& i : intruder_candidates_) i = new_slot[i];
   std::vector<double> slack(n);
   for (std::size_t k = 0; k < n; ++k) slack[k] = slack_[order[k]];

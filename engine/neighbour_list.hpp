@@ -113,6 +113,7 @@ class NeighbourList {
   std::vector<std::uint32_t> spare_;  // the compacted lists, before they become neighbours_
   void place_fresh(const std::uint32_t* slots, std::size_t m, Executor& exec);  // pieces_ appended, as lists of slots
   void compact(Executor& exec);
+  void take_spare();
   void copy_positions(const Particles& p, Executor& exec);  // into x0_, y0_
   std::vector<std::uint32_t> old_cell_, redo_;  // of Scope::Partial
   Pieces changer_pieces_, due_pieces_;  // per piece of find_due: the grains that changed cells, the due ones
