@@ -230,39 +230,33 @@ bool NeighbourList::find_due(const Particles& p, Executor& exec) {
   std::size_t changers = 0;
   for (const auto& piece : changer_pieces_) changers += piece.size();
   if (4 * changers > n) return false;
-  // The grains whose stencils a changer j left or entered, or in which it changed cells: those of the cells around
-  // its old and its new cell, now (a grain that changed cells is due anyway). Those it makes due join `extra_`.
+  // The grains whose lists a changer j may change. Those that list it (its order in their lists is by cell, or it
+  // left them): its own list's grains, since the lists are symmetric (each is what a full build would list). And those
+  // whose stencils it entered, a neighbour now or a candidate: the grains of the cells around its new cell that are
+  // not around its old one. (A grain that changed cells is due anyway.) Those it makes due join `extra_`.
   const double* const a = p.radius.data();
-  const auto listed = [&](std::uint32_t i, std::uint32_t j) { return std::find(begin(i), end(i), j) != end(i); };
   const auto near = [](int ax, int ay, int bx, int by) { return std::abs(ax - bx) <= 1 && std::abs(ay - by) <= 1; };
   extra_.clear();
   for (const auto& piece : changer_pieces_) {
     for (const std::uint32_t j : piece) {
+      for (const std::uint32_t* it = begin(j); it != end(j); ++it)
+        if (!due[*it]) due[*it] = 1, extra_.push_back(*it);
       const std::uint32_t to = now[j], from = was[j];
       const auto to_x = static_cast<int>(to % row), to_y = static_cast<int>(to / row);
       const auto from_x = static_cast<int>(from % row), from_y = static_cast<int>(from / row);
-      for (const bool around_to : {true, false}) {
-        const int cx = around_to ? to_x : from_x, cy = around_to ? to_y : from_y;
-        const int gx0 = std::max(cx - 1, 0), gx1 = std::min(cx + 1, nx - 1);
-        for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, ny - 1); ++gy)
-          for (const std::uint32_t* it = cells_.begin(gx0, gy); it != cells_.end(gx1, gy); ++it) {
+      for (int gy = std::max(to_y - 1, 0); gy <= std::min(to_y + 1, ny - 1); ++gy)
+        for (int gx = std::max(to_x - 1, 0); gx <= std::min(to_x + 1, nx - 1); ++gx) {
+          if (near(from_x, from_y, gx, gy)) continue;
+          for (const std::uint32_t* it = cells_.begin(gx, gy); it != cells_.end(gx, gy); ++it) {
             const std::uint32_t i = *it;
             if (due[i]) continue;
-            const int ix = static_cast<int>(now[i] - static_cast<std::uint32_t>(gy) * row);  // its cell is in row gy
-            const bool before = near(from_x, from_y, ix, gy), after = near(to_x, to_y, ix, gy);
-            if (!around_to && after) continue;  // seen from `to`
-            if (before) {
-              due[i] = listed(i, j);  // its order, or it left
-            } else {  // it entered: a neighbour now, or a candidate
-              const double dx = x[i] - x[j], dy = y[i] - y[j];
-              const double cut = a[i] + a[j] + skin_;
-              const double r2 = dx * dx + dy * dy, cut2 = cut * cut;
-              if (r2 < cut2) due[i] = 1;
-              slack[i] = std::min(slack[i], slack_of(std::fabs(r2 - cut2), cells_.size()));
-            }
-            if (due[i]) extra_.push_back(i);
+            const double dx = x[i] - x[j], dy = y[i] - y[j];
+            const double cut = a[i] + a[j] + skin_;
+            const double r2 = dx * dx + dy * dy, cut2 = cut * cut;
+            if (r2 < cut2) due[i] = 1, extra_.push_back(i);
+            slack[i] = std::min(slack[i], slack_of(std::fabs(r2 - cut2), cells_.size()));
           }
-      }
+        }
     }
   }
   flatten(due_pieces_, redo_);
