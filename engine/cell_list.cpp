@@ -37,11 +37,12 @@ void CellList::build(const double* x, const double* y, std::size_t n, double min
   std::uint32_t *const cell = cell_of_.data(), *const count = start_.data() + 1;
   const CellGrid grid = this->grid();
   std::size_t descents = 0;
+  // The cells first, in a loop of its own (vectorised); the counts after (a chain through memory whenever two
+  // grains in a row share a cell).
+  for (std::size_t i = 0; i < n; ++i) cell[i] = static_cast<std::uint32_t>(grid.cell_y(y[i]) * grid.nx + grid.cell_x(x[i]));
   for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<std::uint32_t>(grid.cell_y(y[i]) * grid.nx + grid.cell_x(x[i]));
-    cell[i] = c;
-    ++count[c];
-    descents += i > 0 && c < cell[i - 1];
+    ++count[cell[i]];
+    descents += i > 0 && cell[i] < cell[i - 1];
   }
   descents_ = descents;
   for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];

@@ -1,6 +1,7 @@
 #pragma once
 // Grains binned into square cells (counting sort); cells listed row by row, the grains of a cell in the order
 // given (by slot unless told otherwise).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -12,18 +13,15 @@ namespace gd {
 // comparison, unlike std::minmax_element).
 std::pair<double, double> extremes(const double* v, std::size_t n);
 
-// The grid's geometry: which cell a point falls in (truncation is the floor for c >= 1; below, the cell is 0 either
-// way, with no call to floor()). Points outside the grid's box land in the edge cells.
+// The grid's geometry: which cell a point falls in (the coordinate in cells clamped into the grid, then truncated: the
+// floor, with no call to floor() and no branch). Points outside the grid's box land in the edge cells.
 struct CellGrid {
   double x0, y0, inv_size;
   int nx, ny;
-  int cell_x(double x) const {
-    const double c = (x - x0) * inv_size;
-    return c < 1.0 ? 0 : c >= nx ? nx - 1 : static_cast<int>(c);
-  }
-  int cell_y(double y) const {
-    const double c = (y - y0) * inv_size;
-    return c < 1.0 ? 0 : c >= ny ? ny - 1 : static_cast<int>(c);
+  int cell_x(double x) const { return clamp((x - x0) * inv_size, nx); }
+  int cell_y(double y) const { return clamp((y - y0) * inv_size, ny); }
+  static int clamp(double c, int cells) {
+    return static_cast<int>(std::min(std::max(c, 0.0), static_cast<double>(cells - 1)));
   }
 };
 
