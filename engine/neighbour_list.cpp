@@ -351,27 +351,38 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   ++changes_;
 }
 
-void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
+// In pieces: first each piece's grains into their new slots (with the size of their lists), then their lists, each
+// piece's from where the pieces before it end.
+void NeighbourList::renumber(const std::vector<std::uint32_t>& order, Executor& exec) {
   const std::size_t n = order.size();
-  std::vector<std::uint32_t> new_slot(n);
-  for (std::size_t k = 0; k < n; ++k) new_slot[order[k]] = static_cast<std::uint32_t>(k);
-  std::vector<std::uint32_t> start(n), count(n);
+  const Split split = split_for(n, exec);
+  std::vector<std::uint32_t> new_slot(n), start(n), count(n), at(split.pieces + 1, 0);
+  std::vector<double> slack(n);
+  AlignedVector<double> x0(n), y0(n);
+  exec.run(split.pieces, [&](std::size_t t) {
+    std::uint32_t size = 0;
+    for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
+      const std::uint32_t i = order[k];
+      new_slot[i] = static_cast<std::uint32_t>(k);
+      count[k] = count_[i], slack[k] = slack_[i], x0[k] = x0_[i], y0[k] = y0_[i];
+      size += count_[i];
+    }
+    at[t + 1] = size;
+  });
+  for (std::size_t t = 0; t < split.pieces; ++t) at[t + 1] += at[t];
   spare_.resize(entries_);
-  std::uint32_t at = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = order[k];
-    start[k] = at, count[k] = count_[i];
-    for (const std::uint32_t* j = begin(i); j != end(i); ++j) spare_[at++] = new_slot[*j];
-  }
+  exec.run(split.pieces, [&](std::size_t t) {
+    std::uint32_t where = at[t];
+    for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
+      start[k] = where;
+      for (const std::uint32_t* j = begin(order[k]); j != end(order[k]); ++j) spare_[where++] = new_slot[*j];
+    }
+  });
   start_.swap(start);
   count_.swap(count);
   take_spare();
   for (std::uint32_t& i : intruder_candidates_) i = new_slot[i];
-  std::vector<double> slack(n);
-  for (std::size_t k = 0; k < n; ++k) slack[k] = slack_[order[k]];
   slack_.swap(slack);
-  AlignedVector<double> x0(n), y0(n);
-  for (std::size_t k = 0; k < n; ++k) x0[k] = x0_[order[k]], y0[k] = y0_[order[k]];
   x0_.swap(x0);
   y0_.swap(y0);
   cells_.renumber(order, new_slot);

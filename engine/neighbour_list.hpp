@@ -50,8 +50,8 @@ class NeighbourList {
   }
   Motion motion(const Particles& p, const Intruder* intruder) const;
   // The grains were reordered (Particles::permute(order)): the same lists, in the new slots, exactly as a
-  // build would make them (they are ordered by id), at the cost of a copy.
-  void renumber(const std::vector<std::uint32_t>& order);
+  // build would make them (they are ordered by id), at the cost of a copy (in pieces on exec).
+  void renumber(const std::vector<std::uint32_t>& order, Executor& exec);
   bool stale(const Motion& m) const {
     const double h = 0.5 * skin_;
     return m.max_d2 > h * h || m.intruder_d2 > h * h;

@@ -61,7 +61,7 @@ void System::build_lists(bool sort, bool drifted) {
   if (sorting) {
     const std::vector<std::uint32_t> order = nl_.cells().items();
     p_.permute(order, exec);
-    nl_.renumber(order);
+    nl_.renumber(order, exec);
     if (params_.sleep.enabled) sleep_.state.permute(order);
   }
   // The drift of this step wrote the double records, unless the grains were sorted since.
