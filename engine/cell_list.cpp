@@ -39,7 +39,8 @@ void CellList::build(const double* x, const double* y, std::size_t n, double min
   std::size_t descents = 0;
   // The cells first, in a loop of its own (vectorised); the counts after (a chain through memory whenever two
   // grains in a row share a cell).
-  for (std::size_t i = 0; i < n; ++i) cell[i] = static_cast<std::uint32_t>(grid.cell_y(y[i]) * grid.nx + grid.cell_x(x[i]));
+  for (std::size_t i = 0; i < n; ++i)
+    cell[i] = static_cast<std::uint32_t>(grid.cell_y(y[i]) * grid.nx + grid.cell_x(x[i]));
   for (std::size_t i = 0; i < n; ++i) {
     ++count[cell[i]];
     descents += i > 0 && cell[i] < cell[i - 1];
