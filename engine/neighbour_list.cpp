@@ -98,26 +98,38 @@ void NeighbourList::place_fresh(const std::uint32_t* slots, std::size_t m, Execu
   });
 }
 
-// The live lists, grain after grain, into a store of their own size.
-void NeighbourList::compact(Executor& exec) {
+// The lists of grains order[0 .. n) (null: 0 .. n - 1), one after the other, into spare_, each entry through new_slot
+// (null: as it is), and where the k-th starts into start[k] (which may be start_ itself when order is null: each list is
+// read before its start is overwritten). In pieces: the pieces' sizes, then each piece from where those before it end.
+void NeighbourList::gather_lists(const std::uint32_t* order, const std::uint32_t* new_slot,
+                                 std::vector<std::uint32_t>& start, Executor& exec) {
   const std::size_t n = count_.size();
   const Split split = split_for(n, exec);
+  const auto grain = [&](std::size_t k) { return order ? order[k] : static_cast<std::uint32_t>(k); };
   std::vector<std::uint32_t> at(split.pieces + 1, 0);
   exec.run(split.pieces, [&](std::size_t t) {
     std::uint32_t size = 0;
-    for (std::size_t i = split.begin(t); i < split.end(t); ++i) size += count_[i];
+    for (std::size_t k = split.begin(t); k < split.end(t); ++k) size += count_[grain(k)];
     at[t + 1] = size;
   });
   for (std::size_t t = 0; t < split.pieces; ++t) at[t + 1] += at[t];
   spare_.resize(at[split.pieces]);
   exec.run(split.pieces, [&](std::size_t t) {
     std::uint32_t where = at[t];
-    for (std::size_t i = split.begin(t); i < split.end(t); ++i) {
-      std::copy(begin(i), end(i), spare_.begin() + where);
-      start_[i] = where;
-      where += count_[i];
+    for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
+      const std::uint32_t *from = begin(grain(k)), *to = end(grain(k));
+      start[k] = where;
+      if (new_slot)
+        for (; from != to; ++from) spare_[where++] = new_slot[*from];
+      else
+        where = static_cast<std::uint32_t>(std::copy(from, to, spare_.begin() + where) - spare_.begin());
     }
   });
+}
+
+// The live lists, grain after grain, into a store of their own size.
+void NeighbourList::compact(Executor& exec) {
+  gather_lists(nullptr, nullptr, start_, exec);
   take_spare();
 }
 
@@ -351,33 +363,21 @@ void NeighbourList::build(const Particles& p, const Intruder* intruder, Executor
   ++changes_;
 }
 
-// In pieces: first each piece's grains into their new slots (with the size of their lists), then their lists, each
-// piece's from where the pieces before it end.
+// In pieces: first each grain's count, slack and positions into its new slot, then the lists (gather_lists).
 void NeighbourList::renumber(const std::vector<std::uint32_t>& order, Executor& exec) {
   const std::size_t n = order.size();
   const Split split = split_for(n, exec);
-  std::vector<std::uint32_t> new_slot(n), start(n), count(n), at(split.pieces + 1, 0);
+  std::vector<std::uint32_t> new_slot(n), start(n), count(n);
   std::vector<double> slack(n);
   AlignedVector<double> x0(n), y0(n);
   exec.run(split.pieces, [&](std::size_t t) {
-    std::uint32_t size = 0;
     for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
       const std::uint32_t i = order[k];
       new_slot[i] = static_cast<std::uint32_t>(k);
       count[k] = count_[i], slack[k] = slack_[i], x0[k] = x0_[i], y0[k] = y0_[i];
-      size += count_[i];
-    }
-    at[t + 1] = size;
-  });
-  for (std::size_t t = 0; t < split.pieces; ++t) at[t + 1] += at[t];
-  spare_.resize(entries_);
-  exec.run(split.pieces, [&](std::size_t t) {
-    std::uint32_t where = at[t];
-    for (std::size_t k = split.begin(t); k < split.end(t); ++k) {
-      start[k] = where;
-      for (const std::uint32_t* j = begin(order[k]); j != end(order[k]); ++j) spare_[where++] = new_slot[*j];
     }
   });
+  gather_lists(order.data(), new_slot.data(), start, exec);
   start_.swap(start);
   count_.swap(count);
   take_spare();

@@ -112,6 +112,8 @@ class NeighbourList {
   std::size_t entries_ = 0;
   std::vector<std::uint32_t> spare_;  // the compacted lists, before they become neighbours_
   void place_fresh(const std::uint32_t* slots, std::size_t m, Executor& exec);  // pieces_ appended, as lists of slots
+  void gather_lists(const std::uint32_t* order, const std::uint32_t* new_slot, std::vector<std::uint32_t>& start,
+                    Executor& exec);  // into spare_
   void compact(Executor& exec);
   void take_spare();
   void copy_positions(const Particles& p, Executor& exec);  // into x0_, y0_
