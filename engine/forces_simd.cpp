@@ -284,10 +284,10 @@ HWY_EXPORT(evaluate_blocks);
 HWY_EXPORT(target_name);
 
 void SimdForces::rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision,
-                         bool double_records, bool records_current) {
+                         bool records_current) {
   const auto n = static_cast<std::uint32_t>(p.size());
   lanes_.build(nl, n, exec);
-  if ((precision == Precision::Double || double_records) && !(records_current && records_.size() == n + 1))
+  if (precision == Precision::Double && !(records_current && records_.size() == n + 1))
     pack_records(p, records_, exec);
   if (precision == Precision::Float) {  // each lane entry's cell offset (FloatFrame::code; the padding's: none)
     find_corners(nl.cells(), n, corners_, exec);

@@ -31,12 +31,12 @@ struct WallForces {
 class SimdForces {
  public:
   // After every neighbour-list build (the lanes follow the list; the records follow the grains' slots), for the
-  // precision of the pairs to come (Precision::Float also needs each lane entry's cell offset). The double
-  // records are packed for Precision::Double, or when `double_records` asks for them (the sleep reads them),
-  // unless `records_current` says they already hold the grains as they are (the drift wrote them, no sort since;
-  // the float records then only have their positions taken relative to the new cells' corners).
+  // precision of the pairs to come (Precision::Float also needs each lane entry's cell offset). The records of
+  // that precision are packed (the kernel reads no others), unless `records_current` says they already hold the
+  // grains as they are (the drift wrote them, no sort since; the float records then only have their positions taken
+  // relative to the new cells' corners).
   void rebuild(const Particles& p, const NeighbourList& nl, Executor& exec, Precision precision = Precision::Double,
-               bool double_records = true, bool records_current = false);
+               bool records_current = false);
   // The per-step copy of the grains the kernel reads; the drift fills it (pack_records fills it whole).
   GrainRecords& records() { return records_; }
   // Precision::Float: the records in float (the drift fills them; rebuild packs them whole) and what they need.

@@ -89,6 +89,17 @@ inline FloatRecord float_record_of(const Particles& p, const double* corner_x, c
           static_cast<float>(rim_speed_of(p, i)),   static_cast<float>(p.radius[i]),
           static_cast<float>(p.inv_mass[i]),        static_cast<float>(inv_rim_inertia_of(p, i))};
 }
+
+// The records the SIMD kernel reads (the double ones for Precision::Double, the float ones for Precision::Float;
+// the other stays null), for whoever changes a grain where the drift will not write it again (the sleep).
+struct KernelRecords {
+  GrainRecord* doubles = nullptr;
+  FloatRecordsOut floats;
+  void write(const Particles& p, std::size_t i) const {
+    if (doubles) doubles[i] = record_of(p, i);
+    if (floats.records) floats.records[i] = float_record_of(p, floats.corner_x, floats.corner_y, i);
+  }
+};
 inline void pack_float_records(const Particles& p, const Corners& corners, FloatRecords& records, Executor& exec) {
   const std::size_t n = p.size();
   records.resize(n + 2);

@@ -94,7 +94,7 @@ void Sleep::expose_neighbours(std::uint32_t i, const NeighbourList& nl) {
 }
 
 void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particles& p, const NeighbourList& nl,
-                   const Intruder* intruder, GrainRecords* records) {
+                   const Intruder* intruder, const KernelRecords& records) {
   SleepState& s = state;
   const double reach = intruder ? intruder->radius + sp.intruder_margin : 0.0;
   woken_.clear();
@@ -162,7 +162,7 @@ void Sleep::update(const SleepParams& sp, double dt, std::uint64_t step, Particl
       p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
       s.rest_fx[i] = s.mean_fx[i];
       s.rest_fy[i] = s.mean_fy[i];
-      if (records) (*records)[i] = record_of(p, i);
+      records.write(p, i);
       continue;
     }
     awake_list_[kept++] = i;

@@ -64,9 +64,9 @@ class Sleep {
   // the walls' forces no longer belong to the blocks' grains). Changes no decision.
   void activate_all() { std::fill(active_block_.begin(), active_block_.end(), 1); }
   // The end of a step, after the forces and the closing half kick: wakes, then puts to sleep, then marks.
-  // A grain put to sleep gets its record rewritten (its block may not be drifted again).
+  // A grain put to sleep gets its kernel record rewritten (its block may not be drifted again).
   void update(const SleepParams& sp, double dt, std::uint64_t step, Particles& p, const NeighbourList& nl,
-              const Intruder* intruder, GrainRecords* records);
+              const Intruder* intruder, const KernelRecords& records);
 
   std::size_t bytes() const;
 

@@ -66,7 +66,7 @@ void System::build_lists(bool sort, bool drifted) {
   }
   // The drift of this step wrote the double records, unless the grains were sorted since.
   if (params_.kernel == Kernel::Simd)
-    simd_.rebuild(p_, nl_, exec, params_.law.precision, params_.sleep.enabled, drifted && !sorting);
+    simd_.rebuild(p_, nl_, exec, params_.law.precision, drifted && !sorting);
   if (params_.sleep.enabled) {
     sleep_.mark(nl_);
     if (sorting) sleep_.activate_all();
@@ -107,6 +107,12 @@ void System::check_overlap() const {
 // Half kick and drift of the grains (the drift alone when the last step's kernel kicked them: kicked_), and their
 // displacement since the last build. The SIMD kernel does it in one pass per piece that also packs its records; the
 // pieces' largest displacements combine by max (any order), their sums serve only to detect a non-finite position.
+KernelRecords System::kernel_records() {
+  if (params_.kernel != Kernel::Simd) return {};
+  if (params_.law.precision == Precision::Float) return {nullptr, simd_.float_records()};
+  return {simd_.records().data(), {}};
+}
+
 Motion System::kick_and_drift() {
   const double dt = params_.dt;
   const std::size_t n = p_.size();
@@ -120,15 +126,13 @@ Motion System::kick_and_drift() {
   Executor& exec = executor();
   const Split split = grain_pieces(n, exec);
   std::vector<Motion> part(split.pieces);
-  // The float kernel reads only the float records; the sleep's tests read the double ones.
-  const bool in_float = params_.law.precision == Precision::Float;
-  GrainRecord* records = in_float && !sleeping ? nullptr : simd_.records().data();
-  const FloatRecordsOut floats = in_float ? simd_.float_records() : FloatRecordsOut{};
+  const KernelRecords out = kernel_records();
   exec.run(split.pieces, [&](std::size_t t) {
     const std::size_t begin = grain_at(split.begin(t), n), end = grain_at(split.end(t), n);
-    part[t] = kicked_ ? drift_pack(p_, dt, nl_.built_x().data(), nl_.built_y().data(), records, begin, end, floats)
-                      : kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), records, begin,
-                                        end, mobile, sleeping ? sleep_.awake_blocks() : nullptr, floats);
+    part[t] = kicked_ ? drift_pack(p_, dt, nl_.built_x().data(), nl_.built_y().data(), out.doubles, begin, end,
+                                   out.floats)
+                      : kick_drift_pack(p_, dt, params_.g, nl_.built_x().data(), nl_.built_y().data(), out.doubles,
+                                        begin, end, mobile, sleeping ? sleep_.awake_blocks() : nullptr, out.floats);
   });
   Motion motion;
   for (const Motion& m : part) {
@@ -171,8 +175,7 @@ void System::step(bool next_follows) {
   kicked_ = kick_next;
   check_overlap();
   if (params_.sleep.enabled) {
-    sleep_.update(params_.sleep, dt, steps_, p_, nl_, intruder(),
-                  params_.kernel == Kernel::Simd ? &simd_.records() : nullptr);
+    sleep_.update(params_.sleep, dt, steps_, p_, nl_, intruder(), kernel_records());
     result_.awake_fraction = static_cast<double>(sleep_.awake()) / static_cast<double>(p_.size());
   }
 }

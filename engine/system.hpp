@@ -104,6 +104,7 @@ class System {
   }
   void build_lists(bool sort, bool drifted = false);  // drifted: by kick_and_drift since the last build
   Executor& executor();
+  KernelRecords kernel_records();  // the SIMD kernel's records of the pairs' precision (none with Kernel::Reference)
 
   Particles p_;
   std::optional<Intruder> intruder_;

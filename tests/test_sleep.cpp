@@ -82,13 +82,15 @@ void expect_same_motion(const System& a, const System& b) {
 
 // The settled bed with the circle dragged through it at 0.5 m/s: most of the bed falls asleep, the grains ahead
 // of the intruder wake.
-TEST(Sleep, SameBitsOnTheReferenceEveryTargetAndEveryThreadCount) {
+class SleepSameBits : public testing::TestWithParam<Precision> {};
+TEST_P(SleepSameBits, OnTheReferenceEveryTargetAndEveryThreadCount) {
   const Settled& bed = settled();
   Intruder moving = bed.in;
   moving.vx = 0.5;
   const int steps = 2500;
   SystemParams rp = sleepy(bed.spec.width, 0.004, 2e-5, 100.0);
   rp.kernel = Kernel::Reference;
+  rp.law.precision = GetParam();
   System ref(bed.grains, moving, rp);
   std::size_t least_awake = bed.grains.size(), most_awake_late = 0;
   for (int s = 0; s < steps; ++s) {
@@ -115,6 +117,10 @@ TEST(Sleep, SameBitsOnTheReferenceEveryTargetAndEveryThreadCount) {
     }
   }
 }
+INSTANTIATE_TEST_SUITE_P(Sleep, SleepSameBits, testing::Values(Precision::Double, Precision::Float),
+                         [](const testing::TestParamInfo<Precision>& p) {
+                           return p.param == Precision::Float ? std::string("Float") : std::string("Double");
+                         });
 
 // Steps sys and compares its lists with a full build's at every build: how many builds were checked, and how many
 // of them searched a part of the bed.
