@@ -2,19 +2,13 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "io/csv.hpp"
 
 namespace gd::analysis {
 
 namespace {
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  for (std::string f; std::getline(in, f, ',');) out.push_back(f);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 bool as_number(const std::string& s, double& v) {
   if (s.empty()) return false;
   std::size_t used = 0;
@@ -33,9 +27,9 @@ Table read_csv(const std::filesystem::path& path) {
   Table t;
   constexpr std::string_view kUnits = "# units: ";
   for (std::string line; std::getline(in, line);) {
-    if (line.starts_with(kUnits)) t.units = split(line.substr(kUnits.size()));
+    if (line.starts_with(kUnits)) t.units = io::csv_fields(line.substr(kUnits.size()));
     if (line.empty() || line[0] == '#') continue;
-    (t.header.empty() ? t.header : t.rows.emplace_back()) = split(line);
+    (t.header.empty() ? t.header : t.rows.emplace_back()) = io::csv_fields(line);
   }
   if (t.header.empty()) throw std::invalid_argument(path.string() + ": no header line");
   if (t.units.size() != t.header.size()) t.units.clear();

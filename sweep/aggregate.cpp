@@ -11,6 +11,7 @@
 
 #include "config/load.hpp"
 #include "io/atomic.hpp"
+#include "io/csv.hpp"
 #include "io/h5.hpp"
 #include "io/provenance.hpp"  // project_version
 #include "replica/result_schema.hpp"
@@ -59,14 +60,6 @@ std::vector<double> count_weighted(const std::vector<Result>& runs, std::vector<
 std::string plain(std::string text) {
   if (text.size() >= 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, text.size() - 2);
   return text;
-}
-
-// A CSV field, quoted when it holds a comma, quote or line break.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 // A config key's unit in H5MD's notation ("m/s^2" -> "m s-2"; "1" for a dimensionless number, "" for what is no
@@ -126,14 +119,14 @@ std::string csv_text(const PlanTable& t, const std::vector<Row>& rows) {
   const std::vector<Column> cols = columns(t);
   for (std::size_t c = 0; c < cols.size(); ++c) {
     if (c > 0) names += ',', units += ',';
-    names += csv_field(cols[c].name);
+    names += io::csv_field(cols[c].name);
     units += cols[c].unit;
   }
   std::string out = "# units: " + units + "\n" + names + "\n";
   for (const Row& row : rows) {
     const PlannedReplica& first = t.replicas[row.replicas.front()];
-    out += fmt::format("{},{},{}", csv_field(plain(first.shape)), real_text(first.speed), real_text(first.depth));
-    for (const std::string& v : first.extras) out += fmt::format(",{}", csv_field(plain(v)));
+    out += fmt::format("{},{},{}", io::csv_field(plain(first.shape)), real_text(first.speed), real_text(first.depth));
+    for (const std::string& v : first.extras) out += fmt::format(",{}", io::csv_field(plain(v)));
     out += fmt::format(",{},{},{},{},{}", real_text(first.froude), row.found.size(), row.replicas.size(), row.failed,
                        row.found.size() == row.replicas.size() ? "true" : "false");
     for (const MeanSem& s : row.stats) out += fmt::format(",{},{}", real_text(s.mean), real_text(s.sem));

@@ -1,12 +1,15 @@
 // The fits of analysis/fit.hpp against exact answers: a polynomial through exact points is recovered, a weighted
 // constant is the weighted mean with error 1/sqrt(sum 1/sigma^2), a straight line's slope error is the textbook
-// one, and the unweighted errors scale with the residuals.
+// one, and the unweighted errors scale with the residuals. The tables they read follow RFC 4180's quoting.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "analysis/fit.hpp"
 #include "analysis/table.hpp"
+#include "io/csv.hpp"
 
 namespace gd::test {
 namespace {
@@ -52,6 +55,30 @@ TEST(Fit, StraightLineSlopeErrorIsTheTextbookOne) {
 TEST(Fit, TooFewPointsOrBadSigmaAreRefused) {
   EXPECT_THROW(fit_polynomial({1, 2}, {1, 2}, {}, 2), std::invalid_argument);
   EXPECT_THROW(fit_polynomial({1, 2}, {1, 2}, {0.1, 0.0}, 1), std::invalid_argument);
+}
+
+// Every field comes back as it was, whatever commas, quotes or emptiness it holds.
+TEST(Csv, FieldsWrittenThenReadComeBackWhole) {
+  const std::vector<std::string> fields{"circle", "[0.1, 0.5]", "", "say \"hi\"", "a,\"b\",c", "\"", ",", "1e-3"};
+  std::string line;
+  for (std::size_t k = 0; k < fields.size(); ++k) line += (k ? "," : "") + io::csv_field(fields[k]);
+  EXPECT_EQ(io::csv_fields(line), fields) << line;
+  EXPECT_EQ(io::csv_fields("a,,b,"), (std::vector<std::string>{"a", "", "b", ""}));
+}
+
+// A table as RFC 4180 quotes it (an array key's column, as a sweep over snapshots.times writes it): the quoted
+// cells are one column each, and a row is matched by its text.
+TEST(Csv, ATableWithQuotedCellsIsReadByColumn) {
+  const auto path = std::filesystem::path(testing::TempDir()) / "quoted.csv";
+  std::ofstream(path) << "# units: ,s,N\nshape,snapshots.times,drag_mean\n"
+                         "circle,\"[0.1, 0.5]\",3\ncircle,[],5\n\"half,circle\",\"[0.1, 0.5]\",7\n";
+  const analysis::Table t = analysis::read_csv(path);
+  ASSERT_EQ(t.header.size(), 3u);
+  EXPECT_EQ(t.unit("snapshots.times"), "s");
+  const std::vector<std::size_t> rows = t.where({{"snapshots.times", "[0.1, 0.5]"}});
+  EXPECT_EQ(rows, (std::vector<std::size_t>{0, 2}));
+  EXPECT_EQ(t.numbers("drag_mean", rows), (std::vector<double>{3, 7}));
+  EXPECT_EQ(t.rows[2][0], "half,circle");
 }
 
 }  // namespace

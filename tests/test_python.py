@@ -75,7 +75,66 @@ class Made:
         return cls
 
 
+VARIED = """base = "{base}"
+
+[axes]
+"drag.speed" = [0.5, 1.0]
+"drag.precision" = ["double", "float"]
+"sleep.enabled" = [false, true]
+"snapshots.times" = [[], [0.0, 0.04]]
+"""
+
+
+def varied_sweep():
+    """A sweep whose table has a text, a boolean and an array column (16 replicas from the reference sweep's seed-3
+    bed, ~4 s), made once."""
+    if getattr(varied_sweep, "dir", None) is None:
+        varied_sweep.tmp = tempfile.TemporaryDirectory()
+        varied_sweep.dir = os.path.join(varied_sweep.tmp.name, "sweep")
+        os.makedirs(varied_sweep.dir)
+        shutil.copytree(os.path.join(SWEEP, "beds"), os.path.join(varied_sweep.dir, "beds"))
+        plan = os.path.join(varied_sweep.tmp.name, "varied.toml")
+        with open(plan, "w") as f:
+            f.write(VARIED.format(base=SMALL))
+        subprocess.run([GRAINDRAG, "sweep", plan, "--dir", varied_sweep.dir], check=True, capture_output=True)
+    return varied_sweep.dir
+
+
 class Readers(unittest.TestCase):
+    def test_a_table_of_text_boolean_and_array_keys_is_read_row_by_row(self):
+        sweep = varied_sweep()
+        t = graindrag.load_results(sweep)
+        self.assertEqual(len(t.columns["shape"]), 16)
+        self.assertEqual(t.columns["sleep.enabled"].dtype, np.bool_)
+        self.assertEqual(sorted(set(t.columns["drag.precision"])), ["double", "float"])
+        self.assertEqual(sorted(set(t.columns["snapshots.times"])), ["[0.0, 0.04]", "[]"])
+        self.assertEqual(t.units["snapshots.times"], "s")
+        # Each row against its one replica (one seed), found by the replica's own configuration.
+        reps = [graindrag.load_replica(p) for p in glob.glob(os.path.join(sweep, "results", "*.h5"))]
+        self.assertEqual(len(reps), 16)
+        for i in range(16):
+            mine = [r for r in reps if math.isclose(r.summary["speed"], t.columns["speed"][i])
+                    and r.config["drag.precision"] == t.columns["drag.precision"][i]
+                    and bool(r.config["sleep.enabled"]) == t.columns["sleep.enabled"][i]
+                    and (len(r.config["snapshots.times"]) == 0) == (t.columns["snapshots.times"][i] == "[]")]
+            self.assertEqual(len(mine), 1, i)
+            self.assertEqual(mine[0].summary["drag_mean"], t.columns["drag_mean"][i])
+        self.assertEqual(len(t.rows(**{"drag.precision": "float", "sleep.enabled": True})), 4)
+        # The table named by its .h5 is the same table.
+        by_h5 = graindrag.load_results(os.path.join(sweep, "results.h5"))
+        self.assertEqual(list(by_h5.columns), list(t.columns))
+        self.assertEqual(len(by_h5.row_cells), 16)
+        # The fit reads the quoted array cells as one column each.
+        fit = subprocess.run([GRAINDRAG, "fit", os.path.join(sweep, "results.csv"), "--x", "speed", "--y",
+                              "drag_mean", "--degree", "1", "--where", "snapshots.times=[0.0, 0.04]"],
+                             capture_output=True, text=True)
+        self.assertEqual(fit.returncode, 0, fit.stderr)
+        self.assertIn('"points": 8', fit.stdout)
+        # A series per value of the swept keys: 8 of 2 points each.
+        with tempfile.TemporaryDirectory() as out, figures_drawn() as figs, contextlib.redirect_stderr(io.StringIO()):
+            self.assertEqual(len(plot.plot_sweep(sweep, out)), 2)
+        self.assertEqual([len(c.lines[0].get_xdata()) for c in figs["drag_vs_speed"].axes[0].containers], [2] * 8)
+
     def test_replicas_give_back_the_results_table(self):
         table = graindrag.load_results(SWEEP)
         reps = [graindrag.load_replica(p) for p in sorted(glob.glob(os.path.join(SWEEP, "results", "*.h5")))]

@@ -261,34 +261,41 @@ UNITS_LINE = "# units: "
 COUNTS = ("runs", "planned", "failed")
 
 
+def _column(name, values):
+    """A table column as numbers, booleans or text: the counts are integers, a column of "true" and "false" (complete,
+    or a swept boolean key) booleans, one that reads as numbers floats, any other (shape, a swept text or array key
+    such as drag.precision or snapshots.times) text as written."""
+    if name in COUNTS:
+        return np.array([int(v) for v in values])
+    if values and all(v in ("true", "false") for v in values):
+        return np.array([v == "true" for v in values])
+    try:
+        return np.array([float(v) for v in values])
+    except ValueError:
+        return np.array(values)
+
+
 def load_results(path):
     """Reads DIR/results.csv or a table X.csv (and the seed-averaged profiles and fields of the .h5 beside it). The
     comment line "# units: ..." above the header gives each column's unit; other comment lines are skipped."""
-    directory = path if os.path.isdir(path) else os.path.dirname(path)
-    csv_path = path if path.endswith(".csv") else os.path.join(directory, "results.csv")
+    if os.path.isdir(path):
+        csv_path = os.path.join(path, "results.csv")
+    else:
+        csv_path = os.path.splitext(path)[0] + ".csv"  # X.csv, or the X.csv beside X.h5
     with open(csv_path, newline="") as fh:
         lines = fh.read().splitlines()
     unit_fields = next((line[len(UNITS_LINE):].split(",") for line in lines if line.startswith(UNITS_LINE)), None)
     rows = list(csv.reader(line for line in lines if not line.startswith("#")))
     header, body = (rows[0], rows[1:]) if rows else ([], [])
-    columns = {}
-    for c, name in enumerate(header):
-        vals = [r[c] for r in body]
-        if name == "shape":
-            columns[name] = np.array(vals)
-        elif name == "complete":
-            columns[name] = np.array([v == "true" for v in vals])
-        elif name in COUNTS:
-            columns[name] = np.array([int(v) for v in vals])
-        else:
-            columns[name] = np.array([float(v) for v in vals])
+    columns = {name: _column(name, [r[c] for r in body]) for c, name in enumerate(header)}
     units = dict(zip(header, unit_fields)) if unit_fields and len(unit_fields) == len(header) else {}
     cells = {}
     h5_path = path if path.endswith(".h5") else os.path.splitext(csv_path)[0] + ".h5"  # X.csv beside X.h5
     if os.path.exists(h5_path):
         with h5py.File(h5_path, "r") as f:
             row_cells = []
-            for name, c in sorted(f.get("cells", {}).items()):  # cNNNN: row NNNN of the table
+            # cN: row N of the table (N has 4 digits or more: sorted as a number).
+            for name, c in sorted(f.get("cells", {}).items(), key=lambda item: int(item[0][1:])):
                 key = (_text(c.attrs["shape"]), float(c.attrs["speed"]), float(c.attrs["depth"]))
                 row_cells.append({g: {k: c[g][k][:] for k in c[g]} for g in ("profiles", "fields") if g in c})
                 cells[key] = row_cells[-1]

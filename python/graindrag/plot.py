@@ -260,6 +260,14 @@ def check_out(out):
         raise BadInput(f"--out {out}: {there} is not writable ({e.strerror})") from None
 
 
+def _equal(column, value):
+    return np.isclose(column, value) if column.dtype.kind in "fiu" else column == value
+
+
+def _shown(value):
+    return f"{value:g}" if isinstance(value, (float, np.floating)) else str(value)
+
+
 def plot_sweep(directory, out, fmt="png"):
     """Drag and lift against V (one series per depth) and against D (one per speed), one panel per shape. A series
     of one point is drawn as its marker; a picture whose abscissa has one value in the whole table (a sweep of one
@@ -273,7 +281,7 @@ def plot_sweep(directory, out, fmt="png"):
     os.makedirs(out, exist_ok=True)
     made = []
     shapes = [s for s in SHAPE_LABEL if s in set(c["shape"][done])]
-    extra = [k for k in c if "." in k]  # the grids' own keys (docs/sweep.md), numeric
+    extra = [k for k in c if "." in k]  # the swept keys (docs/sweep.md): numbers, booleans or text
     for against, series, unit_x in (("speed", "depth", "V (cm/s)"), ("depth", "speed", "D (cm)")):
         if len(np.unique(c[against][done])) < 2:
             print(f"graindrag plot: drag_vs_{against} and lift_vs_{against} not drawn: every row has "
@@ -290,12 +298,12 @@ def plot_sweep(directory, out, fmt="png"):
                 told = [i for i, k in enumerate(extra) if len({g[i] for g in groups}) == len(groups)][:1] or \
                     [i for i, k in enumerate(extra) if len({g[i] for g in groups}) > 1]
                 for i, (g, v) in enumerate((g, v) for g in groups for v in sorted(set(c[series][rows]))):
-                    r = rows[np.isclose(c[series][rows], v) & np.all([np.isclose(c[k][rows], x)
+                    r = rows[np.isclose(c[series][rows], v) & np.all([_equal(c[k][rows], x)
                                                                        for k, x in zip(extra, g)], axis=0)]
                     if len(r) == 0:
                         continue
                     r = r[np.argsort(c[against][r])]
-                    label = SWEPT[series].format(v * 100) + "".join(f", {extra[i]} = {g[i]:g}" for i in told)
+                    label = SWEPT[series].format(v * 100) + "".join(f", {extra[i]} = {_shown(g[i])}" for i in told)
                     ax.errorbar(c[against][r] * 100, c[f"{q}_mean"][r], yerr=c[f"{q}_sem"][r], marker="os^vD<>"[i % 7],
                                 ms=4, capsize=2, label=label)
                 ax.axhline(0, color="k", lw=0.5)
