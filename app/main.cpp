@@ -10,6 +10,7 @@
 #include "app/presets_command.hpp"
 #include "app/replica_commands.hpp"
 #include "app/sweep_commands.hpp"
+#include "app/threads_check.hpp"
 #include "config/schema_doc.hpp"
 #include "io/provenance.hpp"
 #include "replica/schema.hpp"
@@ -30,22 +31,15 @@ int main(int argc, char** argv) {
   add_config(settle);
   settle->add_option("--out", ra.out, "settled bed (HDF5)")->required();
   settle->add_option("--bed", ra.bed, "settle these grains (a LAMMPS data file, or a bed) instead of a random gas");
-  // CLI11's own range check prints "Value 0 not in range 0.000000 to 1.79e308"; say what is allowed.
-  const CLI::Validator threads_check(
-      [](std::string& v) {
-        int n = 0;
-        return CLI::detail::lexical_cast(v, n) && n >= 1 && n <= 4096 ? std::string{}
-                                                                      : "--threads must be a whole number from 1 to 4096, not '" + v + "'";
-      },
-      "1..4096");
-  settle->add_option("--threads", ra.threads, "threads for this replica")->check(threads_check);
+  const CLI::Validator threads = gd::app::threads_check();
+  settle->add_option("--threads", ra.threads, "threads for this replica")->check(threads);
 
   CLI::App* run = app.add_subcommand("run", "one replica: settle (or reuse a bed), drag, measure");
   add_config(run);
   run->add_option("--out", ra.out, "result (HDF5; snapshots add .xdmf files beside it)")->required();
   run->add_option("--bed", ra.bed, "start from this settled bed (HDF5, or a LAMMPS data file) instead of settling");
   run->add_option("--checkpoint", ra.checkpoint, "write checkpoints here; resume from it if it exists");
-  run->add_option("--threads", ra.threads, "threads for this replica")->check(threads_check);
+  run->add_option("--threads", ra.threads, "threads for this replica")->check(threads);
 
   CLI::App* show = app.add_subcommand("config", "print the resolved config (every key) as TOML");
   add_config(show);

@@ -7,6 +7,7 @@
 
 #include "app/exit_codes.hpp"
 #include "app/guarded.hpp"
+#include "app/threads_check.hpp"
 #include "config/error.hpp"
 #include "replica/schema.hpp"
 #include "sweep/adopt.hpp"
@@ -30,7 +31,7 @@ SweepCommands::SweepCommands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sweep_->add_option("--dir", sweep_args_.dir, "sweep directory: made if new, resumed if it exists")->required();
   sweep_->add_option("--threads", sweep_args_.threads, "replicas running at once (default: every core)")
-      ->check(CLI::PositiveNumber);
+      ->check(threads_check());
   sweep_->add_option("--shard", sweep_args_.shard, "run only slice I of N of the plan, 0 <= I < N (e.g. 3/16)");
   sweep_->add_flag("--retry-failed", sweep_args_.retry_failed, "run again the replicas recorded as failed");
   sweep_->add_flag("--dry-run", sweep_args_.dry_run, "check the sweep and print the plan; run nothing");

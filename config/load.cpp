@@ -9,8 +9,6 @@
 namespace gd::cfg {
 namespace {
 
-constexpr std::string_view set_source = "--set";
-
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t");
   if (first == std::string_view::npos) return {};

@@ -215,10 +215,13 @@ const KeySpec& Schema::lookup(std::string_view key, std::string_view source) con
   std::string members;
   for (const auto& k : keys_)
     if (k.key.starts_with(table)) members += (members.empty() ? "" : ", ") + k.key;
-  if (!members.empty())
+  if (!members.empty()) {
+    // On the command line the fix is a member's full name; in a file, the table's header.
+    const std::string fix = source == set_source ? "set one of them, --set " + std::string(key) + ".NAME=VALUE"
+                                              : "write [" + std::string(key) + "] with key = value lines under it";
     throw Error(std::string(source), std::string(key),
-                std::string(key) + " is a table of keys (" + members + "), not a value or an array of tables: write [" +
-                    std::string(key) + "] with key = value lines under it");
+                std::string(key) + " is a table of keys (" + members + "), not a value or an array of tables: " + fix);
+  }
   // A misspelling, or the right name in the wrong table ("speed" for "drag.speed"). Distances are doubled so
   // that a right name in the wrong table (2 e + 1) ranks just after the same number e of typos.
   const KeySpec* best = nullptr;

@@ -52,6 +52,9 @@ struct KeySpec {
 
 // Built once, by the caller, in the order keys should print, then left alone: every Config keeps a pointer
 // to its schema, which must outlive it. Declaring an invalid key or default throws std::invalid_argument.
+// The source named by the errors of a --set override (the others name their file and line).
+inline constexpr std::string_view set_source = "--set";
+
 class Schema {
  public:
   Schema& real(std::string key, double def, std::string units, std::string help, Range range = {});

@@ -190,7 +190,7 @@ TEST(Cli, BedWithDamagedContentsIsRefusedNamingWhatIsWrong) {
   }
 }
 
-// settle uses no drag key, so a drag that could not run does not stop it; --threads says what it accepts.
+// settle uses no drag key, so a drag that could not run does not stop it; every --threads says what it accepts.
 TEST(Cli, SettleIgnoresTheDragKeysAndThreadsNamesItsRange) {
   const auto dir = scratch("cli-settle-drag");
   for (const char* drag : {"--set drag.distance=5 --set drag.speed=1e4", "--set drag.speed=1e-9"}) {
@@ -198,11 +198,15 @@ TEST(Cli, SettleIgnoresTheDragKeysAndThreadsNamesItsRange) {
     EXPECT_EQ(ok.status, 0) << drag << ": " << ok.err;
     std::filesystem::remove(dir / "b.h5");
   }
-  for (const char* threads : {"0", "abc", "-2"}) {
-    const Outcome o = graindrag("run " + small + " --threads " + threads + " --out " + (dir / "o.h5").string());
-    EXPECT_EQ(o.status, 2) << o.err;
-    EXPECT_NE(o.err.find("--threads must be a whole number from 1 to 4096"), std::string::npos) << o.err;
-  }
+  const std::string sweep = std::string(GRAINDRAG_SOURCE_DIR) + "/tests/sweep/small.toml";
+  for (const char* threads : {"0", "abc", "-2"})
+    for (const std::string& command : {"run " + small + " --out " + (dir / "o.h5").string(),
+                                       "sweep " + sweep + " --dir " + (dir / "sweep").string()}) {
+      const Outcome o = graindrag(command + " --threads " + threads);
+      EXPECT_EQ(o.status, 2) << command << ": " << o.err;
+      EXPECT_NE(o.err.find("--threads must be a whole number from 1 to 4096"), std::string::npos) << o.err;
+      EXPECT_FALSE(std::filesystem::exists(dir / "sweep")) << command;
+    }
 }
 
 // A full file system during each kind of write (a bed, a result, a checkpoint, a sweep's files), made with a file
@@ -311,7 +315,13 @@ TEST(Cli, ATableUsedAsAKeyIsNamedAsATable) {
   const Outcome o = graindrag("config " + (dir / "t.toml").string());
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.err.find("bed is a table of keys (bed.grains"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("write [bed] with key = value lines"), std::string::npos) << o.err;
   EXPECT_EQ(o.err.find("did you mean seed"), std::string::npos) << o.err;
+  // On the command line the remedy is a member's full name.
+  const Outcome set = graindrag("config " + small + " --set drag=1");
+  EXPECT_EQ(set.status, 2);
+  EXPECT_NE(set.err.find("--set: drag is a table of keys (drag.speed"), std::string::npos) << set.err;
+  EXPECT_NE(set.err.find("--set drag.NAME=VALUE"), std::string::npos) << set.err;
 }
 
 TEST(Cli, MalformedTomlNamesTheLine) {
