@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""results/stability.png from results/stability.csv (made by build/studies/study_stability > results/stability.csv).
+"""results/stability.png from results/stability.csv, both written whole or not at all: the table by
+    build/studies/study_stability > results/stability.csv.tmp && mv results/stability.csv.tmp results/stability.csv
 
 Energy error per collision against the steps a contact lasts, every case on one chart: impacts grain-grain and
 grain-intruder of both species at 0.01-6.2 m/s, and a resting contact loaded as at the bottom of the deep bed.
@@ -38,4 +39,6 @@ ax.set_title("Leapfrog with the paper's Hertz contacts: dt = 1-24 x 1.749e-5 s, 
 ax.grid(True, which="both", alpha=0.3)
 ax.legend(fontsize=7, loc="lower left")
 fig.tight_layout()
-fig.savefig(os.path.join(HERE, "stability.png"), dpi=120)
+tmp = os.path.join(HERE, "stability.tmp.png")
+fig.savefig(tmp, dpi=120)
+os.replace(tmp, os.path.join(HERE, "stability.png"))
