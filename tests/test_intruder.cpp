@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/rng.hpp"
+#include "engine/shape.hpp"
 #include "tests/support.hpp"
 
 namespace gd::test {
@@ -43,7 +44,8 @@ TEST(Intruder, CircleContactIsThePapersDiskLawWithAnImmovableDisk) {
 }
 
 // Grains packed around the intruder (each shape): the load equals minus the change the intruder makes to
-// the grains' forces, its moment the sum of the contact points' moments; phi and the side are geometric.
+// the grains' forces, its moment that of those changes at the closest points of the outline; phi and the side are
+// geometric.
 TEST(Intruder, LoadIsTheReactionAndContactsAreClassified) {
   for (Shape shape : {Shape::Circle, Shape::HalfCircle, Shape::InvertedHalfCircle}) {
     SystemParams params = quiet_params(1.749e-5);
@@ -72,9 +74,15 @@ TEST(Intruder, LoadIsTheReactionAndContactsAreClassified) {
     const double scale = std::fabs(f.intruder.fx) + std::fabs(f.intruder.fy);
     EXPECT_NEAR(f.intruder.fx, -fx, 1e-12 * scale);
     EXPECT_NEAR(f.intruder.fy, -fy, 1e-12 * scale);
+    // The moment about the centre of the forces the grains feel from the intruder, reversed, each at its grain's
+    // closest point of the outline (tested against brute force in test_shapes.cpp), summed over the grains.
     double moment = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const SurfacePoint sp = closest_point(shape, in.radius, p.x[i] - in.x, p.y[i] - in.y);
+      const double dfx = with.grains().fx[i] - without.grains().fx[i], dfy = with.grains().fy[i] - without.grains().fy[i];
+      moment -= sp.px * dfy - sp.py * dfx;
+    }
     for (const IntruderContact& c : f.contacts) {
-      moment += c.px * c.fy - c.py * c.fx;
       const double gx = p.x[c.slot] - in.x, gy = p.y[c.slot] - in.y;
       EXPECT_DOUBLE_EQ(c.phi, std::atan2(gy, gx));
       EXPECT_EQ(c.top, gy > 0);
@@ -84,7 +92,8 @@ TEST(Intruder, LoadIsTheReactionAndContactsAreClassified) {
         EXPECT_GT(shape == Shape::HalfCircle ? c.fy : -c.fy, 0.0);
       }
     }
-    EXPECT_NEAR(f.intruder.torque, moment, 1e-15);
+    EXPECT_NEAR(f.intruder.torque, moment, 1e-12 * scale * in.radius);
+    EXPECT_GT(std::fabs(moment), 1e-3 * scale * in.radius);  // the friction of the spinning grains gives one
   }
 }
 
