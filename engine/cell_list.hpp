@@ -46,9 +46,6 @@ class CellList {
   // Slots of the grains in cell (cx, cy).
   const std::uint32_t* begin(int cx, int cy) const { return items_.data() + start_[cy * nx_ + cx]; }
   const std::uint32_t* end(int cx, int cy) const { return items_.data() + start_[cy * nx_ + cx + 1]; }
-  // Slots of the grains in cell c (cy * cells_x() + cx).
-  const std::uint32_t* begin(std::size_t c) const { return items_.data() + start_[c]; }
-  const std::uint32_t* end(std::size_t c) const { return items_.data() + start_[c + 1]; }
   // Every slot, cell after cell.
   const std::vector<std::uint32_t>& items() const { return items_; }
   // How far the slots are from cell order: the number of slots whose cell comes before the previous slot's.

@@ -37,8 +37,6 @@ class Rng {
     const u128 m = static_cast<u128>(next()) * n;
     return static_cast<std::uint64_t>(m >> 64);
   }
-  const std::array<std::uint64_t, 4>& state() const { return s_; }
-  void set_state(const std::array<std::uint64_t, 4>& s) { s_ = s; }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -18,17 +18,12 @@ inline R Min(R a, R b) { return a < b ? a : b; }
 template <std::floating_point R>
 inline R Abs(R v) { return std::fabs(v); }
 template <std::floating_point R>
-inline R Neg(R v) { return -v; }
-template <std::floating_point R>
 inline R CopySign(R magnitude, R sign) { return std::copysign(magnitude, sign); }
-template <std::floating_point R>
-inline R IfThenElse(bool m, R yes, R no) { return m ? yes : no; }
 template <std::floating_point R>
 inline R IfThenElseZero(bool m, R yes) { return m ? yes : R{0}; }
 template <std::floating_point R>
 inline R Fma(R a, R b, R c) { return std::fma(a, b, c); }
 template <std::floating_point R>
 inline R Fnma(R a, R b, R c) { return std::fma(-a, b, c); }
-inline bool And(bool a, bool b) { return a && b; }
 
 }  // namespace gd

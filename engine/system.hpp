@@ -84,7 +84,6 @@ class System {
   // Runs the pieces of a step (Kernel::Simd) through exec, e.g. a oneTBB arena (parallel/); nullptr: in
   // order on the calling thread. Results do not depend on it. exec must outlive its use by the System.
   void set_executor(Executor* exec) { exec_ = exec; }
-  // The SIMD kernel's lists and records (empty with Kernel::Reference).
   // Bytes held by the System beyond the grains' own arrays: neighbour lists, kernel buffers, results.
   std::size_t buffer_bytes() const;
 

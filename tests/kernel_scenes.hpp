@@ -47,7 +47,6 @@ inline Particles random_dense(std::uint64_t seed, int n, double width, double he
   return p;
 }
 
-// The paper's law with gravity in a box of the given width.
 // A region stirred between two list builds: the grains within `radius` of a point drawn in [0.03, 0.12]^2, each moved
 // by up to half the skin along x and along y.
 inline void stir(Particles& p, Rng& rng, double radius, double skin) {

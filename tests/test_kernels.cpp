@@ -16,7 +16,6 @@
 namespace gd::test {
 namespace {
 
-// Restores the CPU's own best target when a test ends.
 ForceResult reference(const ForceSetup& s, Particles& p, const NeighbourList& nl, const Intruder* in) {
   ForceResult r;
   forces_reference(s, p, nl, in, r);

@@ -1,5 +1,5 @@
-// What float arithmetic would do to the contact law's geometry (issue 9, "where the methods fail"; the kernels
-// are FP64, docs/performance.md). The container's coordinates reach 1 m, where floats are 6e-8 m apart, while a
+// What float arithmetic would do to the contact law's geometry (issue 9, "where the methods fail"; written before the
+// float pairs, Precision::Float, which follow it, docs/performance.md). The container's coordinates reach 1 m, where floats are 6e-8 m apart, while a
 // grain resting near the free surface overlaps its neighbour by ~2e-6 m: overlaps formed from float coordinates
 // measured from the container's corner are wrong by percents, and the Hertz force by half again as much.
 // Measured from the corner of the grain's cell (coordinates below a cell's 4.6 mm) they are right to 1e-3.
