@@ -1,5 +1,5 @@
-// Conservation laws: energy with an elastic frictionless law (error ~ dt^2), and linear and angular momentum,
-// Newton's third law for forces and torques in a dense, randomly overlapping cluster.
+// Conservation laws: energy with an elastic frictionless law (error ~ dt^2), friction that only dissipates, and linear
+// and angular momentum, Newton's third law for forces and torques in a dense, randomly overlapping cluster.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,6 +154,43 @@ TEST(Momentum, NewtonsThirdLawPairByPair) {
         ASSERT_NEAR(fij.torque + fji.torque + moment, 0.0, 1e-12 * scale);
       }
     EXPECT_GT(touching, 100);
+  }
+}
+
+// Friction never does positive work (contact_law.hpp: the levers that split r_ij in the ratio of the radii are those of
+// the slip): at every touching pair of the cluster, under each friction model, the power of the friction forces and
+// torques on both grains, F_t . (v_i - v_j) + tau_i omega_i + tau_j omega_j, is <= 0, and < 0 where there is slip. The
+// friction is the pair's force with mu less its force without.
+TEST(Energy, FrictionNeverDoesPositiveWork) {
+  SystemParams params = quiet_params(1e-6);
+  for (auto model : {FrictionModel::Sign, FrictionModel::SlipCap, FrictionModel::Viscous}) {
+    params.law.friction = model;
+    const Particles p = cluster(3);
+    const LawTerms<double> k = make_terms(params.law, params.dt);
+    int dissipating = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        auto pair = [&](std::size_t a, std::size_t b, double mu) {
+          BodyForce<double> f;
+          with_friction(model, [&](auto fm) {
+            f = grain_grain<fm.value>(k, mu, p.x[a] - p.x[b], p.y[a] - p.y[b], p.vx[a] - p.vx[b], p.vy[a] - p.vy[b],
+                                      p.radius[a], p.radius[b], rim_speed_of(p, a), rim_speed_of(p, b), p.inv_mass[a],
+                                      p.inv_mass[b], inv_rim_inertia_of(p, a), inv_rim_inertia_of(p, b));
+          });
+          return f;
+        };
+        const BodyForce<double> with = pair(i, j, 0.5), normal = pair(i, j, 0.0), on_j = pair(j, i, 0.5);
+        if (with.fx == 0.0 && with.fy == 0.0) continue;
+        const double ftx = with.fx - normal.fx, fty = with.fy - normal.fy;
+        const double power = ftx * (p.vx[i] - p.vx[j]) + fty * (p.vy[i] - p.vy[j]) + with.torque * p.omega[i] +
+                             on_j.torque * p.omega[j];
+        const double speed = std::hypot(p.vx[i] - p.vx[j], p.vy[i] - p.vy[j]) +
+                             p.radius[i] * std::fabs(p.omega[i]) + p.radius[j] * std::fabs(p.omega[j]);
+        const double scale = std::hypot(with.fx, with.fy) * speed;
+        ASSERT_LE(power, 1e-12 * scale) << "pair " << i << ", " << j;
+        dissipating += power < -1e-6 * scale;
+      }
+    EXPECT_GT(dissipating, 40);  // 55 of the cluster's pairs
   }
 }
 

@@ -43,6 +43,7 @@ void expect_kernels_agree(Particles p, const Intruder* in, double width) {
   for (const auto& [fm, precision] : {std::pair{FrictionModel::Sign, Precision::Double},
                                       {FrictionModel::SlipCap, Precision::Double},
                                       {FrictionModel::Viscous, Precision::Double},
+                                      {FrictionModel::Sign, Precision::Float},
                                       {FrictionModel::SlipCap, Precision::Float},
                                       {FrictionModel::Viscous, Precision::Float}}) {
     setup.law.friction = fm;
