@@ -163,8 +163,9 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   if (base >= p.size()) return;
   const std::size_t count = std::min(lanes, p.size() - base);
   // The grains' own state, straight from the arrays (they are consecutive, and their records are made from them
-  // with the same operations); in the last, partly filled vector, lanes past the last grain hold a unit disk at
-  // the origin (finite arithmetic, never stored). The walls and the kick read omega and I themselves.
+  // with the same operations); in the last, partly filled vector, lanes past the last grain hold a unit disk of unit
+  // mass at the origin, never stored (with the padding's immovable neighbours a massless lane would make the slip
+  // cap 0/0). The walls and the kick read omega and I themselves.
   auto field = [&](const double* f, double fill) {
     return count == lanes ? load(f + base) : load_first(f + base, count, fill);
   };
@@ -172,7 +173,7 @@ void grains_in_lanes(const KernelArgs& a, const Broadcast& c, std::size_t b, std
   const V inv_inertia = field(p.inv_inertia.data(), 0.0);
   const Records i{field(p.x.data(), 0.0),  field(p.y.data(), 0.0),         field(p.vx.data(), 0.0),
                   field(p.vy.data(), 0.0), rim_speed(radius, omega),       radius,
-                  field(p.inv_mass.data(), 0.0), inv_rim_inertia(radius, inv_inertia)};
+                  field(p.inv_mass.data(), 1.0), inv_rim_inertia(radius, inv_inertia)};
 
   const Sums s = [&] {
     if constexpr (P == Precision::Float)

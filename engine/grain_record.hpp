@@ -30,8 +30,8 @@ inline GrainRecord record_of(const Particles& p, std::size_t i) {
   return {p.x[i], p.y[i], p.vx[i], p.vy[i], rim_speed_of(p, i), p.radius[i], p.inv_mass[i], inv_rim_inertia_of(p, i)};
 }
 
-// Padding in the neighbour lanes points at this record, one past the last grain: a massless point so far
-// away that it never touches anything, and every term of the law stays finite (its force is +-0, which
+// Padding in the neighbour lanes points at this record, one past the last grain: an immovable point (no inverse
+// mass or inertia) so far away that it never touches anything, and every term of the law stays finite (its force is +-0, which
 // leaves a sum that starts at +0 bit for bit unchanged).
 inline constexpr GrainRecord sentinel_record = {-1e100, -1e100, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
@@ -74,8 +74,9 @@ inline void find_corners(const CellList& cells, std::size_t n, Corners& corners,
   });
 }
 
-// records = the grains, the sentinel (slot n: a massless point far away; its squares stay finite in float),
-// and the fill of the lanes past the last grain (slot n + 1: a unit disk at its cell corner, as the double kernel's).
+// records = the grains, the sentinel (slot n: an immovable point far away; its squares stay finite in float),
+// and the fill of the lanes past the last grain (slot n + 1: a unit disk of unit mass at its cell corner, as the
+// double kernel's).
 // Where the drift writes them (kick_drift_pack), with the corners of the last list build.
 struct FloatRecordsOut {
   FloatRecord* records = nullptr;
@@ -109,7 +110,7 @@ inline void pack_float_records(const Particles& p, const Corners& corners, Float
       records[i] = float_record_of(p, corners.x.data(), corners.y.data(), i);
   });
   records[n] = {-1e6f, -1e6f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-  records[n + 1] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f};
+  records[n + 1] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 1.0f, 0.0f};
 }
 
 // Records the drift has just written with the corners before (every other field as pack_float_records makes it):

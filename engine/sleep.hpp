@@ -35,7 +35,7 @@ struct SleepParams {
 
 // What a checkpoint keeps of the sleep, per grain slot (empty when sleep is off).
 struct SleepState {
-  AlignedVector<double> mobile;            // 1 awake, 0 asleep (a sleeper's kicks leave it at +0)
+  AlignedVector<double> mobile;            // 1 awake, 0 asleep (a sleeper's kicks leave it at zero, +0 or -0)
   AlignedVector<double> anchor_x, anchor_y;  // where the grain's current still period started
   std::vector<std::uint64_t> anchor_step;  // and when (System::steps())
   AlignedVector<double> mean_fx, mean_fy;  // contact force, exponential mean over force_time

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -56,7 +57,10 @@ void expect_kernels_agree(Particles p, const Intruder* in, double width) {
       force_simd_target(target);
       ASSERT_EQ(simd_target(), simd_target_name(target));
       Particles by_simd = p;
+      // Every lane's arithmetic is finite, the padding's too (no 0/0 to hide behind a lane never stored).
+      std::feclearexcept(FE_INVALID);
       const ForceResult got = simd(setup, by_simd, nl, in);
+      EXPECT_FALSE(std::fetestexcept(FE_INVALID)) << "an invalid operation (0/0, inf - inf, sqrt(-1))";
       expect_same_grains(by_simd, by_reference);
       expect_same_result(got, want);
     }
