@@ -45,7 +45,10 @@ class Outline : public ::testing::TestWithParam<Shape> {};
 
 TEST_P(Outline, ClosestPointMatchesBruteForce) {
   const Shape shape = GetParam();
-  const auto pts = outline(shape, 200000);  // spacing ~ 2e-7 m
+  const auto pts = outline(shape, 200000);
+  // The nearest sample lies within half a spacing of the exact closest point (the full circle's arc spacing, 4e-7 m,
+  // is the largest), so the distances and points agree to that: a fifth of a resting contact's overlap (~2e-6 m).
+  const double spacing = 2 * std::numbers::pi * R / 200000, half = 0.5 * spacing;
   Rng rng(11);
   int corners = 0, flats = 0;
   for (int trial = 0; trial < 3000; ++trial) {
@@ -59,15 +62,14 @@ TEST_P(Outline, ClosestPointMatchesBruteForce) {
     }
     const double brute = (inside(shape, q.x(), q.y()) ? -1.0 : 1.0) * std::sqrt(best);
     const SurfacePoint sp = closest_point(shape, R, q.x(), q.y());
-    ASSERT_NEAR(sp.s, brute, 1e-6) << "q = " << q.transpose();
+    ASSERT_NEAR(sp.s, brute, half) << "q = " << q.transpose();
     corners += sp.feature == Feature::Corner;
     flats += sp.feature == Feature::Flat;
     if (brute > 1e-4) {  // outside (a convex body: the closest point is unique)
-      EXPECT_NEAR(sp.px, nearest.x(), 1e-6);
-      EXPECT_NEAR(sp.py, nearest.y(), 1e-6);
+      EXPECT_NEAR(sp.px, nearest.x(), half);
+      EXPECT_NEAR(sp.py, nearest.y(), half);
       const Eigen::Vector2d n = (q - nearest).normalized();
       // The sampled direction is off by up to half a sample spacing over the distance.
-      const double spacing = 2 * std::numbers::pi * R / 200000;
       EXPECT_NEAR(sp.nx * n.y() - sp.ny * n.x(), 0.0, spacing / brute) << "normal direction at q = " << q.transpose();
       EXPECT_GT(sp.nx * n.x() + sp.ny * n.y(), 0.0);
       // q = p + s n exactly.
