@@ -147,11 +147,11 @@ class Replica:
 
     @property
     def shape(self):
-        return self.config.get("intruder.shape", "circle")
+        return self.config["intruder.shape"]
 
     @property
     def intruder_radius(self):
-        return 0.5 * self.config.get("intruder.diameter", 0.0254)
+        return 0.5 * self.config["intruder.diameter"]
 
     def intruder_at(self, time):
         """The intruder centre (x, y) in m at drag time `time`: it starts at intruder.start_x and moves at V."""

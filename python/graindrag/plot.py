@@ -60,7 +60,7 @@ def _save(fig, out, name, fmt):
 def plot_timeseries(rep, out, fmt):
     plt = _plt()
     ts = rep.timeseries
-    disp = (ts["x"] - rep.config.get("intruder.start_x", 0.0381)) * 100
+    disp = (ts["x"] - rep.config["intruder.start_x"]) * 100
     awake = "awake_fraction" in ts and np.any(ts["awake_fraction"] < 1.0)
     fig, axes = plt.subplots(3 if awake else 2, 1, figsize=(8, 7 if awake else 5.5), sharex=True)
     w0, w1 = (v * 100 for v in rep.window())
@@ -162,7 +162,7 @@ def plot_snapshots(rep, out, fmt, color_by="species", window=None):
             ax.set_xlim(ix - window / 2, ix + window / 2)
             ax.set_ylim(iy - window / 2, iy + window / 2)
         else:
-            ax.set_xlim(0, rep.config.get("bed.width", 1.0))
+            ax.set_xlim(0, rep.config["bed.width"])
             ax.set_ylim(0, max(s.y.max() + s.radius.max(), iy + rep.intruder_radius) * 1.02)
         ax.set_aspect("equal")
         ax.set_xlabel("x (m)")
@@ -210,7 +210,7 @@ def plot_bed(path, out, fmt="png"):
         what = f"the {shape} held at ({bed.intruder['x'] * 100:.1f}, {bed.intruder['y'] * 100:.1f}) cm"
     h = bed.settle["surface_height"]
     ax.axhline(h, color="k", lw=0.6, ls="--")
-    ax.set_xlim(0, bed.config.get("bed.width", 1.0))
+    ax.set_xlim(0, bed.config["bed.width"])
     ax.set_ylim(0, (g["y"] + g["radius"]).max() * 1.05)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
