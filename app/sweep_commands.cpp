@@ -80,33 +80,10 @@ void print_plan(const cfg::Sweep& sweep, const Plan& plan, const fs::path& confi
       drag + settle, drag, settle);
 }
 
-// What this process will compute: the drags of `todo` and the beds they still need.
-double work_of(const Layout& layout, const PlanTable& t, const std::vector<std::size_t>& todo) {
-  double work = 0;
-  std::vector<bool> bed(t.beds.size(), false);
-  for (std::size_t i : todo) {
-    work += static_cast<double>(t.replicas[i].drag_particle_steps());
-    bed[t.replicas[i].bed] = true;
-  }
-  for (std::size_t b = 0; b < t.beds.size(); ++b)
-    if (bed[b] && !fs::exists(layout.bed(t.beds[b].id)))
-      work += static_cast<double>(t.beds[b].grains * t.beds[b].settle_steps);
-  return work;
-}
-
 std::size_t scope_of(const Census& c) {
   std::size_t n = 0;
   for (const auto& list : c.replicas) n += list.size();
   return n;
-}
-
-// The replicas of the census still to run, in plan order.
-std::vector<std::size_t> unfinished(const Census& c) {
-  std::vector<std::size_t> todo;
-  for (State s : {State::Running, State::Checkpointed, State::Pending})
-    todo.insert(todo.end(), c.in(s).begin(), c.in(s).end());
-  std::sort(todo.begin(), todo.end());
-  return todo;
 }
 
 std::string census_text(const Census& c) {
@@ -173,7 +150,7 @@ int sweep_command(const SweepCommands::SweepArgs& a) {
     RunReport run;
     {
       Monitor monitor(scope_of(before), before.in(State::Done).size(), before.in(State::Failed).size(),
-                      work_of(layout, t, todo));
+                      work_left(layout, t, todo));
       const Context ctx{plan, layout, journal, monitor};
       run = run_replicas(ctx, todo, threads);
       totals = monitor.totals();

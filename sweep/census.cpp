@@ -1,5 +1,6 @@
 #include "sweep/census.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include "sweep/result_read.hpp"
@@ -46,6 +47,30 @@ std::string failure_message(const Layout& layout, const std::string& id) {
   std::string line;
   std::getline(in, line);
   return line;
+}
+
+std::vector<std::size_t> unfinished(const Census& c) {
+  std::vector<std::size_t> todo;
+  for (State s : {State::Running, State::Checkpointed, State::Pending})
+    todo.insert(todo.end(), c.in(s).begin(), c.in(s).end());
+  std::sort(todo.begin(), todo.end());
+  return todo;
+}
+
+double work_left(const Layout& layout, const PlanTable& t, const std::vector<std::size_t>& todo,
+                 double settle_steps_per_bed) {
+  double work = 0;
+  std::vector<bool> needs_bed(t.beds.size(), false);
+  for (std::size_t i : todo) {
+    work += static_cast<double>(t.replicas[i].drag_particle_steps());
+    needs_bed[t.replicas[i].bed] = true;
+  }
+  for (std::size_t b = 0; b < t.beds.size(); ++b)
+    if (needs_bed[b] && !fs::exists(layout.bed(t.beds[b].id))) {
+      const double steps = settle_steps_per_bed > 0 ? settle_steps_per_bed : static_cast<double>(t.beds[b].settle_steps);
+      work += steps * static_cast<double>(t.beds[b].grains);
+    }
+  return work;
 }
 
 }  // namespace gd::sweep

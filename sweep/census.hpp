@@ -27,4 +27,12 @@ Census take_census(const Layout& layout, const PlanTable& table, const Shard& sh
 // The message a failed replica left (failed/<id>.txt), one line.
 std::string failure_message(const Layout& layout, const std::string& id);
 
+// The replicas still to run (running, checkpointed or pending), in plan order.
+std::vector<std::size_t> unfinished(const Census& c);
+
+// What running `todo` still costs, in particle-steps: their drags, and the settling of the beds they need that are not
+// made yet, each taking `settle_steps_per_bed` steps if it is > 0 (a rate measured so far), the plan's estimate if not.
+double work_left(const Layout& layout, const PlanTable& t, const std::vector<std::size_t>& todo,
+                 double settle_steps_per_bed = 0);
+
 }  // namespace gd::sweep

@@ -79,20 +79,9 @@ std::string status_report(const Layout& layout) {
       "process(es)\n",
       rate * 1e-6, tp.completed / (tp.active_seconds / 3600), duration_text(tp.active_seconds), tp.processes);
 
-  // What is left: the drags of unfinished replicas and the settling of the beds they still need.
-  double left = 0;
-  std::vector<bool> needs_bed(t.beds.size(), false);
-  for (State s : {State::Running, State::Checkpointed, State::Pending})
-    for (std::size_t i : c.in(s)) {
-      left += static_cast<double>(t.replicas[i].drag_particle_steps());
-      needs_bed[t.replicas[i].bed] = true;
-    }
-  for (std::size_t b = 0; b < t.beds.size(); ++b)
-    if (needs_bed[b] && !std::filesystem::exists(layout.bed(t.beds[b].id))) {
-      const double steps =
-          tp.settle_steps_per_bed > 0 ? tp.settle_steps_per_bed : static_cast<double>(t.beds[b].settle_steps);
-      left += steps * static_cast<double>(t.beds[b].grains);
-    }
+  // What is left: the drags of unfinished replicas and the settling of the beds they still need, at the measured
+  // settling per bed.
+  const double left = work_left(layout, t, unfinished(c), tp.settle_steps_per_bed);
   if (left > 0)
     out += fmt::format("  left: ~{:.3g} particle-steps, ETA {} at that rate\n", left, duration_text(left / rate));
   return out;
