@@ -5,11 +5,14 @@
 
 #include "config/config.hpp"
 #include "replica/replica.hpp"
+#include "replica/result_schema.hpp"
 
 namespace gd::store {
 
 // Attributes that change from run to run of the same inputs (timings): left out of bit-for-bit comparisons.
-inline const std::vector<std::string> kTimingAttributes{"wall_seconds", "relax_wall_seconds"};
+// (/settle's wall_seconds has /summary's name.)
+inline const std::vector<std::string> kTimingAttributes{std::string(replica::result::summary::wall_seconds.name),
+                                                        std::string(replica::result::settle::relax_wall_seconds.name)};
 
 // The sidecars of a result with snapshots: `path` with the extension .xdmf (grains and intruder, io/xdmf.hpp) and
 // .intruder.xdmf (the intruder alone).
