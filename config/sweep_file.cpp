@@ -129,12 +129,6 @@ Config Sweep::config(std::size_t i) const {
   return c;
 }
 
-std::vector<std::vector<Override>> Sweep::expand() const {
-  std::vector<std::vector<Override>> all;
-  for (std::size_t i = 0; i < size(); ++i) all.push_back(overrides(i));
-  return all;
-}
-
 namespace {
 
 std::vector<GridParts> read_grids(const Schema& schema, const toml::table& doc, const std::filesystem::path& file) {

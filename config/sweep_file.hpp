@@ -82,7 +82,6 @@ class Sweep {
   // they give config(i).
   std::vector<Override> overrides(std::size_t i) const;
   Config config(std::size_t i) const;
-  std::vector<std::vector<Override>> expand() const;  // overrides(i) for every i
 
  private:
   friend Sweep parse_sweep(const Schema&, std::string_view, const std::filesystem::path&);

@@ -19,6 +19,13 @@ Sweep sweep_of(std::string_view text) { return parse_sweep(schema(), text, data(
 
 std::string base_line() { return "base = \"default.toml\"\n"; }
 
+// overrides(i) for every i.
+std::vector<std::vector<Override>> expand(const Sweep& s) {
+  std::vector<std::vector<Override>> all;
+  for (std::size_t i = 0; i < s.size(); ++i) all.push_back(s.overrides(i));
+  return all;
+}
+
 TEST(ConfigSweep, TheIssueExampleResolvesItsBaseNextToTheSweepFile) {
   const Sweep s = load_sweep(schema(), data("sweep/issue.toml"));
   EXPECT_EQ(s.grids()[0].bases().front(), data("sweep/default.toml").lexically_normal());
@@ -54,7 +61,7 @@ TEST(ConfigSweep, TheLastAxisInSchemaOrderVariesFastest) {
 
 TEST(ConfigSweep, ExpansionIsTheFullProductOnce) {
   const Sweep s = load_sweep(schema(), data("sweep/issue.toml"));
-  const auto all = s.expand();
+  const auto all = expand(s);
   ASSERT_EQ(all.size(), 60u);
   std::set<std::string> distinct;
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -112,7 +119,7 @@ TEST(ConfigSweep, AxesAndSetAcceptTablesAndDottedKeys) {
   const Sweep a = sweep_of(base_line() + "[axes]\ndrag.speed = [1, 2]\n[set.bed]\ngrains = 3\n");
   const Sweep b = sweep_of(base_line() + "[axes.drag]\nspeed = [1.0, 2.0]\n[set]\n\"bed.grains\" = 3\n");
   ASSERT_EQ(a.size(), 2u);
-  EXPECT_EQ(a.expand(), b.expand());
+  EXPECT_EQ(expand(a), expand(b));
 }
 
 TEST(ConfigSweep, Errors) {
