@@ -123,27 +123,36 @@ Momenta momenta(const Particles& p) {
   return m;
 }
 
-TEST(Momentum, NewtonsThirdLawPairByPair) {
+// The law for grains a and b of p, i's force and torque, friction coefficient mu.
+BodyForce<double> pair_law(FrictionModel model, const LawTerms<double>& k, const Particles& p, std::size_t a,
+                           std::size_t b, double mu) {
+  BodyForce<double> f;
+  with_friction(model, [&](auto fm) {
+    f = grain_grain<fm.value>(k, mu, p.x[a] - p.x[b], p.y[a] - p.y[b], p.vx[a] - p.vx[b], p.vy[a] - p.vy[b],
+                              p.radius[a], p.radius[b], rim_speed_of(p, a), rim_speed_of(p, b), p.inv_mass[a],
+                              p.inv_mass[b], inv_rim_inertia_of(p, a), inv_rim_inertia_of(p, b));
+  });
+  return f;
+}
+
+// f(model, terms, grains) for each friction model, on the cluster of seed 3 (the law's terms at a 1 us step).
+template <class F>
+void each_model_on_the_cluster(F&& f) {
   SystemParams params = quiet_params(1e-6);
+  const Particles p = cluster(3);
   for (auto model : {FrictionModel::Sign, FrictionModel::SlipCap, FrictionModel::Viscous}) {
     params.law.friction = model;
-    const Particles p = cluster(3);
-    const LawTerms<double> k = make_terms(params.law, params.dt);
+    f(model, make_terms(params.law, params.dt), p);
+  }
+}
+
+TEST(Momentum, NewtonsThirdLawPairByPair) {
+  each_model_on_the_cluster([](FrictionModel model, const LawTerms<double>& k, const Particles& p) {
     int touching = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = 0; j < p.size(); ++j) {
         if (i == j) continue;
-        auto pair = [&](std::size_t a, std::size_t b) {
-          BodyForce<double> f;
-          with_friction(model, [&](auto fm) {
-            f = grain_grain<fm.value>(k, 0.1, p.x[a] - p.x[b], p.y[a] - p.y[b], p.vx[a] - p.vx[b],
-                                      p.vy[a] - p.vy[b], p.radius[a], p.radius[b], rim_speed_of(p, a),
-                                      rim_speed_of(p, b), p.inv_mass[a], p.inv_mass[b], inv_rim_inertia_of(p, a),
-                                      inv_rim_inertia_of(p, b));
-          });
-          return f;
-        };
-        const BodyForce<double> fij = pair(i, j), fji = pair(j, i);
+        const BodyForce<double> fij = pair_law(model, k, p, i, j, 0.1), fji = pair_law(model, k, p, j, i, 0.1);
         ASSERT_EQ(fij.fx, -fji.fx);  // bit for bit
         ASSERT_EQ(fij.fy, -fji.fy);
         if (fij.fx == 0.0 && fij.fy == 0.0) continue;
@@ -154,7 +163,7 @@ TEST(Momentum, NewtonsThirdLawPairByPair) {
         ASSERT_NEAR(fij.torque + fji.torque + moment, 0.0, 1e-12 * scale);
       }
     EXPECT_GT(touching, 100);
-  }
+  });
 }
 
 // Friction never does positive work (contact_law.hpp: the levers that split r_ij in the ratio of the radii are those of
@@ -162,24 +171,12 @@ TEST(Momentum, NewtonsThirdLawPairByPair) {
 // torques on both grains, F_t . (v_i - v_j) + tau_i omega_i + tau_j omega_j, is <= 0, and < 0 where there is slip. The
 // friction is the pair's force with mu less its force without.
 TEST(Energy, FrictionNeverDoesPositiveWork) {
-  SystemParams params = quiet_params(1e-6);
-  for (auto model : {FrictionModel::Sign, FrictionModel::SlipCap, FrictionModel::Viscous}) {
-    params.law.friction = model;
-    const Particles p = cluster(3);
-    const LawTerms<double> k = make_terms(params.law, params.dt);
+  each_model_on_the_cluster([](FrictionModel model, const LawTerms<double>& k, const Particles& p) {
     int dissipating = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = i + 1; j < p.size(); ++j) {
-        auto pair = [&](std::size_t a, std::size_t b, double mu) {
-          BodyForce<double> f;
-          with_friction(model, [&](auto fm) {
-            f = grain_grain<fm.value>(k, mu, p.x[a] - p.x[b], p.y[a] - p.y[b], p.vx[a] - p.vx[b], p.vy[a] - p.vy[b],
-                                      p.radius[a], p.radius[b], rim_speed_of(p, a), rim_speed_of(p, b), p.inv_mass[a],
-                                      p.inv_mass[b], inv_rim_inertia_of(p, a), inv_rim_inertia_of(p, b));
-          });
-          return f;
-        };
-        const BodyForce<double> with = pair(i, j, 0.5), normal = pair(i, j, 0.0), on_j = pair(j, i, 0.5);
+        const BodyForce<double> with = pair_law(model, k, p, i, j, 0.5), normal = pair_law(model, k, p, i, j, 0.0),
+                                on_j = pair_law(model, k, p, j, i, 0.5);
         if (with.fx == 0.0 && with.fy == 0.0) continue;
         const double ftx = with.fx - normal.fx, fty = with.fy - normal.fy;
         const double power = ftx * (p.vx[i] - p.vx[j]) + fty * (p.vy[i] - p.vy[j]) + with.torque * p.omega[i] +
@@ -191,7 +188,7 @@ TEST(Energy, FrictionNeverDoesPositiveWork) {
         dissipating += power < -1e-6 * scale;
       }
     EXPECT_GT(dissipating, 40);  // 55 of the cluster's pairs
-  }
+  });
 }
 
 TEST(Momentum, ConservedByTheDynamicsOfADenseCluster) {
