@@ -5,6 +5,8 @@
 #include <tuple>
 #include <utility>
 
+#include "engine/permute.hpp"
+
 namespace gd {
 
 std::pair<double, double> extremes(const double* v, std::size_t n) {
@@ -57,9 +59,7 @@ void CellList::build(const double* x, const double* y, std::size_t n, double min
 
 void CellList::renumber(const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& new_slot) {
   for (std::uint32_t& i : items_) i = new_slot[i];
-  std::vector<std::uint32_t> cell(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) cell[k] = cell_of_[order[k]];
-  cell_of_.swap(cell);
+  permute_by(cell_of_, order);
   descents_ = 0;
   for (std::size_t k = 1; k < cell_of_.size(); ++k) descents_ += cell_of_[k] < cell_of_[k - 1];
 }

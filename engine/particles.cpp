@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "engine/permute.hpp"
+
 namespace gd {
 
 void Particles::add(double px, double py, double r, double m, double moment) {
@@ -21,15 +23,6 @@ void Particles::add(double px, double py, double r, double m, double moment) {
   inv_inertia.push_back(1.0 / moment);
 }
 
-namespace {
-template <class V>
-void apply(V& v, const std::vector<std::uint32_t>& order, V& scratch) {
-  scratch.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
-  v.swap(scratch);
-}
-}  // namespace
-
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   SerialExecutor serial;
   permute(order, serial);
@@ -39,13 +32,10 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
 void Particles::permute(const std::vector<std::uint32_t>& order, Executor& exec) {
   const std::array arrays{&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &inv_mass, &inv_inertia, &mass, &inertia};
   exec.run(arrays.size() + 1, [&](std::size_t t) {
-    if (t == arrays.size()) {
-      std::vector<std::uint32_t> scratch;
-      apply(id, order, scratch);
-    } else {
-      AlignedVector<double> scratch;
-      apply(*arrays[t], order, scratch);
-    }
+    if (t == arrays.size())
+      permute_by(id, order);
+    else
+      permute_by(*arrays[t], order);
   });
 }
 

@@ -4,17 +4,11 @@
 #include <cmath>
 
 #include "engine/lane_list.hpp"
+#include "engine/permute.hpp"
 
 namespace gd {
 
 namespace {
-template <class V>
-void gather(V& v, const std::vector<std::uint32_t>& order) {
-  V out(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-  v.swap(out);
-}
-
 // Calls f(slot) for every grain whose centre is within `reach` of the intruder's centre (the cell list is
 // that of the last build; sleepers have not moved since, awake grains are tested by distance anyway).
 template <class F>
@@ -43,14 +37,14 @@ void SleepState::wake_all(const Particles& p, std::uint64_t step) {
 }
 
 void SleepState::permute(const std::vector<std::uint32_t>& order) {
-  gather(mobile, order);
-  gather(anchor_x, order);
-  gather(anchor_y, order);
-  gather(anchor_step, order);
-  gather(mean_fx, order);
-  gather(mean_fy, order);
-  gather(rest_fx, order);
-  gather(rest_fy, order);
+  permute_by(mobile, order);
+  permute_by(anchor_x, order);
+  permute_by(anchor_y, order);
+  permute_by(anchor_step, order);
+  permute_by(mean_fx, order);
+  permute_by(mean_fy, order);
+  permute_by(rest_fx, order);
+  permute_by(rest_fy, order);
 }
 
 // Every awake grain, every sleeper with an awake neighbour, and the blocks to visit, from scratch (after a list
