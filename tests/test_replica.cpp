@@ -431,23 +431,27 @@ TEST(Replica, DragInFloatIsAnotherCloseTrajectoryAndResumesBitIdentical) {
 
 // The sleep state (who sleeps, their anchors and rest forces) is part of a checkpoint: a drag with sleeping grains
 // resumed at every checkpoint finishes as the one that never stopped.
+// With the pairs in double and in float (whose records the sleep keeps too).
 TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {
   const Inline& in = inline_run();
-  const cfg::Config config = small_config({"sleep.enabled=true", "sleep.window=0.01", "sleep.distance=4e-5",
-                                           "sleep.wake_acceleration=20000",
-                                           "sleep.intruder_margin=0.01"});
-  const ReplicaSpec spec = to_spec(config, "small.toml");
-  Replica straight = Replica::from_bed(spec, *in.bed);
-  run_to_end(straight);
-  const auto& awake = straight.series().columns[TimeSeries::AwakeFraction];
-  EXPECT_LT(*std::min_element(awake.begin(), awake.end()), 0.97);  // dozens of grains fall asleep (and wake)
-  store::write_replica(in.dir / "sleep-straight.h5", straight, config);
+  for (const std::string precision : {"double", "float"}) {
+    SCOPED_TRACE(precision);
+    const cfg::Config config = small_config({"sleep.enabled=true", "sleep.window=0.01", "sleep.distance=4e-5",
+                                             "sleep.wake_acceleration=20000", "sleep.intruder_margin=0.01",
+                                             "drag.precision=" + precision});
+    const ReplicaSpec spec = to_spec(config, "small.toml");
+    Replica straight = Replica::from_bed(spec, *in.bed);
+    run_to_end(straight);
+    const auto& awake = straight.series().columns[TimeSeries::AwakeFraction];
+    EXPECT_LT(*std::min_element(awake.begin(), awake.end()), 0.97);  // dozens of grains fall asleep (and wake)
+    store::write_replica(in.dir / "sleep-straight.h5", straight, config);
 
-  int resumes = 0;
-  const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "sleep-ckpt.h5",
-                                                     [&](const ReplicaState&) { ++resumes; });
-  EXPECT_GE(resumes, 2);
-  EXPECT_TRUE(same_result(in.dir / "sleep-straight.h5", in.dir / "sleep-resumed.h5", r, config));
+    int resumes = 0;
+    const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "sleep-ckpt.h5",
+                                                       [&](const ReplicaState&) { ++resumes; });
+    EXPECT_GE(resumes, 2);
+    EXPECT_TRUE(same_result(in.dir / "sleep-straight.h5", in.dir / "sleep-resumed.h5", r, config));
+  }
 }
 
 TEST(Replica, BedOfAnotherRunIsRefusedNamingTheKey) {
