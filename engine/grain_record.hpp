@@ -31,8 +31,8 @@ inline GrainRecord record_of(const Particles& p, std::size_t i) {
 }
 
 // Padding in the neighbour lanes points at this record, one past the last grain: an immovable point (no inverse
-// mass or inertia) so far away that it never touches anything, and every term of the law stays finite (its force is +-0, which
-// leaves a sum that starts at +0 bit for bit unchanged).
+// mass or inertia) so far away that it never touches anything, and every term of the law stays finite (its force
+// is +-0, which leaves a sum that starts at +0 bit for bit unchanged).
 inline constexpr GrainRecord sentinel_record = {-1e100, -1e100, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 using GrainRecords = AlignedVector<GrainRecord>;

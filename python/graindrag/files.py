@@ -252,9 +252,13 @@ class Results:
         """Indices of the rows whose columns equal the given values, e.g. rows(shape="circle", depth=0.075)."""
         keep = np.ones(len(self.columns["shape"]), bool)
         for k, v in where.items():
-            col = self.columns[k]
-            keep &= (col == v) if col.dtype.kind in "US" else np.isclose(col, v)
+            keep &= matches(self.columns[k], v)
         return np.flatnonzero(keep)
+
+
+def matches(column, value):
+    """Where a table column equals value: numbers to rounding, booleans and text exactly."""
+    return np.isclose(column, value) if column.dtype.kind in "fiu" else column == value
 
 
 UNITS_LINE = "# units: "
@@ -284,7 +288,8 @@ def load_results(path):
         csv_path = os.path.splitext(path)[0] + ".csv"  # X.csv, or the X.csv beside X.h5
     with open(csv_path, newline="") as fh:
         lines = fh.read().splitlines()
-    unit_fields = next((line[len(UNITS_LINE):].split(",") for line in lines if line.startswith(UNITS_LINE)), None)
+    unit_fields = next((next(csv.reader([line[len(UNITS_LINE):]])) for line in lines if line.startswith(UNITS_LINE)),
+                       None)
     rows = list(csv.reader(line for line in lines if not line.startswith("#")))
     header, body = (rows[0], rows[1:]) if rows else ([], [])
     columns = {name: _column(name, [r[c] for r in body]) for c, name in enumerate(header)}

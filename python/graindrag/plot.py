@@ -13,7 +13,7 @@ import numpy as np
 
 import h5py
 
-from .files import load_bed, load_replica, load_results
+from .files import load_bed, load_replica, load_results, matches
 
 SHAPE_LABEL = {"circle": "circle", "half-circle": "half-circle", "inverted-half-circle": "inverted half-circle"}
 SMALL, LARGE = [0.25, 0.45, 0.75, 1], [0.80, 0.45, 0.20, 1]
@@ -260,10 +260,6 @@ def check_out(out):
         raise BadInput(f"--out {out}: {there} is not writable ({e.strerror})") from None
 
 
-def _equal(column, value):
-    return np.isclose(column, value) if column.dtype.kind in "fiu" else column == value
-
-
 def _shown(value):
     return f"{value:g}" if isinstance(value, (float, np.floating)) else str(value)
 
@@ -298,7 +294,7 @@ def plot_sweep(directory, out, fmt="png"):
                 told = [i for i, k in enumerate(extra) if len({g[i] for g in groups}) == len(groups)][:1] or \
                     [i for i, k in enumerate(extra) if len({g[i] for g in groups}) > 1]
                 for i, (g, v) in enumerate((g, v) for g in groups for v in sorted(set(c[series][rows]))):
-                    r = rows[np.isclose(c[series][rows], v) & np.all([_equal(c[k][rows], x)
+                    r = rows[np.isclose(c[series][rows], v) & np.all([matches(c[k][rows], x)
                                                                        for k, x in zip(extra, g)], axis=0)]
                     if len(r) == 0:
                         continue
