@@ -238,6 +238,18 @@ Replica drag_resumed_at_every_checkpoint(const ReplicaSpec& spec, const cfg::Con
   return std::move(*r);
 }
 
+// `straight`, run to its end from the inline run's bed, against the same drag resumed at every checkpoint (at least
+// twice): the same result file. The files are named NAME-straight.h5, NAME-ckpt.h5 and NAME-resumed.h5.
+void expect_resumed_at_every_checkpoint_the_same(const Inline& in, const std::string& name, const ReplicaSpec& spec,
+                                                 const cfg::Config& config, const Replica& straight) {
+  store::write_replica(in.dir / (name + "-straight.h5"), straight, config);
+  int resumes = 0;
+  const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / (name + "-ckpt.h5"),
+                                                     [&](const ReplicaState&) { ++resumes; });
+  EXPECT_GE(resumes, 2);
+  EXPECT_TRUE(same_result(in.dir / (name + "-straight.h5"), in.dir / (name + "-resumed.h5"), r, config));
+}
+
 // Frames every snapshots.interval besides the listed times, carried through checkpoints: the frame taken at a
 // checkpoint holds the grains' spin and the intruder of the checkpoint file, and a drag resumed at every checkpoint
 // writes the same frames as the one that never stopped.
@@ -421,12 +433,7 @@ TEST(Replica, DragInFloatIsAnotherCloseTrajectoryAndResumesBitIdentical) {
   ASSERT_GE(drag.size(), 30u);
   for (std::size_t row = 0; row < 10; ++row) EXPECT_NEAR(drag[row] / drag_double[row], 1.0, 1e-4) << "row " << row;
   EXPECT_NEAR(s.at("contacts_mean"), in.summary.at("contacts_mean"), 0.5);
-  store::write_replica(in.dir / "float-straight.h5", straight, config);
-  int resumes = 0;
-  const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "float-ckpt.h5",
-                                                     [&](const ReplicaState&) { ++resumes; });
-  EXPECT_GE(resumes, 2);
-  EXPECT_TRUE(same_result(in.dir / "float-straight.h5", in.dir / "float-resumed.h5", r, config));
+  expect_resumed_at_every_checkpoint_the_same(in, "float", spec, config, straight);
 }
 
 // The sleep state (who sleeps, their anchors and rest forces) is part of a checkpoint: a drag with sleeping grains
@@ -444,13 +451,7 @@ TEST(Replica, WithSleepingGrainsResumedAtEveryCheckpointFinishesBitIdentical) {
     run_to_end(straight);
     const auto& awake = straight.series().columns[TimeSeries::AwakeFraction];
     EXPECT_LT(*std::min_element(awake.begin(), awake.end()), 0.97);  // dozens of grains fall asleep (and wake)
-    store::write_replica(in.dir / "sleep-straight.h5", straight, config);
-
-    int resumes = 0;
-    const Replica r = drag_resumed_at_every_checkpoint(spec, config, *in.bed, in.dir / "sleep-ckpt.h5",
-                                                       [&](const ReplicaState&) { ++resumes; });
-    EXPECT_GE(resumes, 2);
-    EXPECT_TRUE(same_result(in.dir / "sleep-straight.h5", in.dir / "sleep-resumed.h5", r, config));
+    expect_resumed_at_every_checkpoint_the_same(in, "sleep-" + precision, spec, config, straight);
   }
 }
 
